@@ -51,37 +51,57 @@ void PrintHeader() {
   std::printf("%-34s %9s %9s %9s %9s %9s\n", "[us]", "samples", "p50", "p99", "p99.9", "max");
 }
 
-/// Percentiles of a cyclictest histogram (1 us buckets) read from its stdout.
+/// Wake-ups later than this count as a stall of the machine (a whole frame or more lost) [ns].
+constexpr std::int64_t kStallNs = 10'000'000;
+
+/// Percentiles of a cyclictest histogram (1 us buckets) read from its stdout. Wake-ups later
+/// than the histogram's range are counted by cyclictest as overflows and enter here at its
+/// reported maximum, so the tail is not lost.
 struct CyclictestResult {
   bool ok = false;
   LatencyHistogram h;
+  unsigned long long stalls = 0;  ///< wake-ups later than kStallNs [-]
 };
 
 CyclictestResult ParseCyclictest(const std::string& text) {
   CyclictestResult r;
+  unsigned long long overflows = 0;
+  unsigned long long max_us = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
     const std::size_t end = text.find('\n', pos);
     const std::string line =
         text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     pos = end == std::string::npos ? text.size() : end + 1;
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      std::sscanf(line.c_str(), "# Histogram Overflows: %llu", &overflows);
+      std::sscanf(line.c_str(), "# Max Latencies: %llu", &max_us);
+      continue;
+    }
     unsigned long long us = 0;
     unsigned long long count = 0;
     if (std::sscanf(line.c_str(), "%llu %llu", &us, &count) == 2) {
       for (unsigned long long i = 0; i < count; ++i)
         r.h.Record(static_cast<std::int64_t>(us) * 1000);
+      if (static_cast<std::int64_t>(us) * 1000 > kStallNs) r.stalls += count;
       r.ok = true;
     }
   }
+  for (unsigned long long i = 0; i < overflows; ++i)
+    r.h.Record(static_cast<std::int64_t>(max_us) * 1000);
+  r.stalls += overflows;
   return r;
 }
+
+/// Range of cyclictest's histogram [us]; later wake-ups are overflows.
+constexpr long long kCyclictestRangeUs = 200000;
 
 int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string& config_path) {
   // cyclictest in the background with the same interval, priority and CPU
   const auto interval_us = static_cast<long long>(1e6 / rate_hz);
   std::string cmd = "cyclictest -q -m -D " + std::to_string(static_cast<int>(seconds)) + " -i " +
-                    std::to_string(interval_us) + " -h 20000";
+                    std::to_string(interval_us) + " -h " + std::to_string(kCyclictestRangeUs);
   if (fifo > 0) cmd += " -p " + std::to_string(fifo);
   if (cpu >= 0) cmd += " -a " + std::to_string(cpu);
   cmd += " 2>/dev/null";
@@ -103,6 +123,7 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
   }
   LatencyHistogram wake;
   LatencyHistogram compute;
+  unsigned long long stalls = 0;
   std::thread loop([&] {
     aar::RealtimeConfig rt;
     rt.lock_memory = true;
@@ -120,7 +141,9 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
     schedule.Start(aar::node::MonotonicNowNs() + period);
     const auto n = static_cast<long long>(seconds * rate_hz);
     for (long long k = 0; k < n; ++k) {
-      wake.Record(aar::node::SleepUntil(schedule.deadline()));
+      const std::int64_t late = aar::node::SleepUntil(schedule.deadline());
+      wake.Record(late);
+      if (late > kStallNs) ++stalls;
       const std::int64_t t0 = aar::node::MonotonicNowNs();
       if (sim) {
         in.tanker.p_WB.x() = config.flight.true_airspeed_mps * static_cast<double>(k) / rate_hz;
@@ -145,6 +168,10 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
   } else {
     std::printf("cyclictest: no histogram (not installed or not permitted)\n");
   }
+  // a stall seen by both threads at independent times is the machine (the hypervisor
+  // descheduling a vCPU), not the loop
+  std::printf("wake-ups later than %lld ms: aar loop %llu, cyclictest %llu\n",
+              static_cast<long long>(kStallNs / 1'000'000), stalls, c.ok ? c.stalls : 0ULL);
   return aar::kExitOk;
 }
 
