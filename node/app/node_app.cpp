@@ -109,13 +109,16 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
     PrintStatus(v, loop->counters(), true);
     const LoopCounters& c = loop->counters();
     std::fprintf(stderr,
-                 "aar_node: %llu frames at %.0f Hz (%s), %llu HoseState written, %llu overruns, "
-                 "%llu skipped slots, %llu simulator faults, %llu samples accepted, "
+                 "aar_node: %llu frames at %.0f Hz (%s), %llu HoseState written, %llu overruns "
+                 "(%llu of the loop's own work), %llu frames blocked, %llu skipped slots, %llu "
+                 "simulator faults, %llu samples accepted, "
                  "%llu health reports\n",
                  static_cast<unsigned long long>(c.frames.load()), config.node.rate_hz,
                  config.node.timing == TimingMode::kLockstep ? "lock-step" : "free-running",
                  static_cast<unsigned long long>(v.states_written),
                  static_cast<unsigned long long>(c.overruns.load()),
+                 static_cast<unsigned long long>(c.work_overruns.load()),
+                 static_cast<unsigned long long>(c.blocked_frames.load()),
                  static_cast<unsigned long long>(c.skipped_slots.load()),
                  static_cast<unsigned long long>(c.faults.load()),
                  static_cast<unsigned long long>(v.health.samples_accepted),

@@ -339,6 +339,8 @@ void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHeal
   }
   out.status(ToIdl(in.status));
   out.hose_states_dropped(in.hose_states_dropped);
+  out.work_overruns(in.work_overruns);
+  out.blocked_frames(in.blocked_frames);
 }
 
 HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
@@ -367,6 +369,8 @@ HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
   }
   r.status = FromIdl(in.status());
   r.hose_states_dropped = in.hose_states_dropped();
+  r.work_overruns = in.work_overruns();
+  r.blocked_frames = in.blocked_frames();
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "node/loop/node_loop.hpp"
 
+#include <sys/resource.h>
 #include <time.h>
 
 #include <cerrno>
@@ -15,6 +16,13 @@ constexpr std::int64_t kHealthPeriodNs = kNsPerS;          // NodeHealth at 1 Hz
 constexpr std::int64_t kTickWaitNs = 100'000'000;          // re-check stop while waiting [ns]
 constexpr std::int64_t kLockstepInputWaitNs = 50'000'000;  // wait for the frame's samples [ns]
 constexpr std::int64_t kLockstepInputPollNs = 100'000;     // ... polling at this interval [ns]
+
+// voluntary context switches of the calling thread so far: one more means it blocked
+long VoluntarySwitches() noexcept {
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_nvcsw;
+}
 
 InputStamp StampOf(const AircraftSample& s) noexcept {
   return InputStamp{s.sequence, s.sim_time_s, s.source_time_ns};
@@ -111,11 +119,20 @@ void NodeLoop::RunFree(const std::atomic<bool>& stop) noexcept {
     const std::int64_t latency = SleepUntil(schedule_.deadline(), &stop);
     if (stop.load(std::memory_order_relaxed)) break;
     wakeup_.Record(latency);
+    const std::int64_t woke = MonotonicNowNs();
+    const long switches = VoluntarySwitches();
     if (observer_ != nullptr) observer_->BeginIteration();
     DrainInputs();
     Frame(std::numeric_limits<double>::quiet_NaN(), schedule_.deadline());
-    const ScheduleDecision decision = schedule_.Advance(MonotonicNowNs());
+    if (VoluntarySwitches() != switches) {
+      counters_.blocked_frames.fetch_add(1, std::memory_order_relaxed);
+    }
+    const std::int64_t done = MonotonicNowNs();
+    const ScheduleDecision decision = schedule_.Advance(done);
     (void)decision;
+    if (done - woke > schedule_.period()) {
+      counters_.work_overruns.fetch_add(1, std::memory_order_relaxed);
+    }
     counters_.overruns.store(schedule_.overruns(), std::memory_order_relaxed);
     counters_.skipped_slots.store(schedule_.skipped(), std::memory_order_relaxed);
     MaybeReportHealth(MonotonicNowNs());
@@ -144,9 +161,18 @@ void NodeLoop::RunLockstep(const std::atomic<bool>& stop) noexcept {
       SleepFor(kLockstepInputPollNs);
       DrainInputs();
     }
-    Frame(tick.sim_time_s, MonotonicNowNs());
+    const std::int64_t frame_start = MonotonicNowNs();
+    const long switches = VoluntarySwitches();
+    Frame(tick.sim_time_s, frame_start);
+    if (VoluntarySwitches() != switches) {
+      counters_.blocked_frames.fetch_add(1, std::memory_order_relaxed);
+    }
     previous_tick_s_ = tick.sim_time_s;
-    if (MonotonicNowNs() - woke > schedule_.period()) ++overruns;
+    const std::int64_t done = MonotonicNowNs();
+    if (done - woke > schedule_.period()) ++overruns;
+    if (done - frame_start > schedule_.period()) {
+      counters_.work_overruns.fetch_add(1, std::memory_order_relaxed);
+    }
     counters_.overruns.store(overruns, std::memory_order_relaxed);
     MaybeReportHealth(MonotonicNowNs());
     if (observer_ != nullptr) observer_->EndIteration();
@@ -309,6 +335,8 @@ void NodeLoop::MaybeReportHealth(std::int64_t now_ns) noexcept {
   }
   h.status = status_;
   h.hose_states_dropped = counters_.states_dropped.load(std::memory_order_relaxed);
+  h.work_overruns = counters_.work_overruns.load(std::memory_order_relaxed);
+  h.blocked_frames = counters_.blocked_frames.load(std::memory_order_relaxed);
   if (queues_.health.TryPush(h)) sem_post(&queues_.output_posted);
   compute_.Reset();
   wakeup_.Reset();

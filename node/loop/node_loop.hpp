@@ -71,8 +71,12 @@ class LoopObserver {
 
 /// What the loop has done so far (written by the loop, read by anyone).
 struct LoopCounters {
-  std::atomic<std::uint64_t> frames{0};          ///< frames stepped [-]
-  std::atomic<std::uint64_t> overruns{0};        ///< overruns [-]
+  std::atomic<std::uint64_t> frames{0};    ///< frames stepped [-]
+  std::atomic<std::uint64_t> overruns{0};  ///< overruns [-]
+  /// Overruns of the loop's own work: wake-up to done longer than a period [-].
+  std::atomic<std::uint64_t> work_overruns{0};
+  /// Iterations during whose work the loop thread blocked (voluntary context switches) [-].
+  std::atomic<std::uint64_t> blocked_frames{0};
   std::atomic<std::uint64_t> skipped_slots{0};   ///< skipped slots [-]
   std::atomic<std::uint64_t> states_dropped{0};  ///< HoseState records refused by a full ring [-]
   std::atomic<std::uint64_t> faults{0};          ///< steps the simulator rejected [-]

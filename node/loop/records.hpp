@@ -63,6 +63,12 @@ struct HealthRecord {
   std::array<double, kMaxNodeReceivers> receiver_input_age_s{};  ///< ages (-1: none) [s]
   NodeStatus status = NodeStatus::kRunning;                      ///< input state now
   std::uint64_t hose_states_dropped = 0;  ///< outputs lost because the ring was full [-]
+  /// Frames whose own work (wake-up to done) took longer than a period [-]; the other overruns
+  /// woke up late (the machine did not run the loop in time).
+  std::uint64_t work_overruns = 0;
+  /// Frames during whose work the loop thread blocked (voluntary context switches) [-]: 0 in a
+  /// healthy node, whatever the machine's timing.
+  std::uint64_t blocked_frames = 0;
 };
 
 /// Kind of a coupling event (aar::CouplingEventKind, same order).

@@ -70,7 +70,7 @@ std::string HealthHeader() {
       "compute_p99_us,compute_max_us,wakeup_latency_p50_us,wakeup_latency_p99_us,"
       "wakeup_latency_max_us,overruns,skipped_slots,samples_accepted";
   for (unsigned r = 0; r < aar::REJECT_REASON_COUNT; ++r) h += ",rejected_" + std::to_string(r);
-  h += ",tanker_input_age_s,status,hose_states_dropped";
+  h += ",tanker_input_age_s,status,hose_states_dropped,work_overruns,blocked_frames";
   return h;
 }
 
@@ -204,8 +204,11 @@ class Recorder : public fdds::DataReaderListener {
     for (auto r : h.rejected_by_reason()) {
       std::fprintf(f, ",%llu", static_cast<unsigned long long>(r));
     }
-    std::fprintf(f, ",%.9g,%d,%llu\n", h.tanker_input_age_s(), static_cast<int>(h.status()),
-                 static_cast<unsigned long long>(h.hose_states_dropped()));
+    std::fprintf(f, ",%.9g,%d,%llu,%llu,%llu\n", h.tanker_input_age_s(),
+                 static_cast<int>(h.status()),
+                 static_cast<unsigned long long>(h.hose_states_dropped()),
+                 static_cast<unsigned long long>(h.work_overruns()),
+                 static_cast<unsigned long long>(h.blocked_frames()));
     ++n_health_;
   }
 

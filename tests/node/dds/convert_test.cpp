@@ -220,6 +220,8 @@ TEST(Convert, HealthRoundTripKeepsEveryField) {
   h.receiver_input_age_s = {0.01, -1.0, 0, 0, 0, 0, 0, 0};
   h.status = NodeStatus::kFrozen;
   h.hose_states_dropped = 4;
+  h.work_overruns = 1;
+  h.blocked_frames = 5;
   ::aar::NodeHealth sample;
   ToNodeHealth(h, 3, sample);
   EXPECT_EQ(sample.node_id(), 3u);
@@ -244,6 +246,8 @@ TEST(Convert, HealthRoundTripKeepsEveryField) {
   EXPECT_EQ(b.receiver_input_age_s, h.receiver_input_age_s);
   EXPECT_EQ(b.status, h.status);
   EXPECT_EQ(b.hose_states_dropped, h.hose_states_dropped);
+  EXPECT_EQ(b.work_overruns, h.work_overruns);
+  EXPECT_EQ(b.blocked_frames, h.blocked_frames);
 }
 
 TEST(Convert, CouplingEventRoundTripKeepsEveryField) {

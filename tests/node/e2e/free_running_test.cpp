@@ -202,19 +202,30 @@ TEST(FreeRunning, ALateJoiningImageGeneratorGetsTheModelRebuildsTheHoseAndSeesEv
   for (std::size_t r = 1; r < states.rows.size(); ++r) {
     ASSERT_EQ(states.U(r, "frame"), states.U(r - 1, "frame") + 1) << "row " << r;
   }
-  // overruns from the last health report before the join to the end: reported, not asserted
-  // (an overrun is a timing outcome, and this machine is shared; aar_bench measures them)
+  // The join never makes the loop thread block in its work (it never writes: the DDS work of a
+  // new reader stays on other threads; Fast DDS issue #3566). Blocking is counted as voluntary
+  // context switches during the work, which no timing of the machine can produce. Overruns are
+  // reported only: this virtual machine sometimes deschedules a vCPU for ~100 ms, and cyclictest
+  // sees the same stalls (aar_bench wakeup).
   const Csv health = ReadCsv(dir / "monitor" / "health.csv");
   ASSERT_GT(health.rows.size(), 0u);
   unsigned long long before = 0;
+  unsigned long long work_before = 0;
+  unsigned long long blocked_before = 0;
   for (std::size_t r = 0; r < health.rows.size(); ++r) {
     if (health.D(r, "receive_time_ns") < static_cast<double>(join_ns)) {
       before = health.U(r, "overruns");
+      work_before = health.U(r, "work_overruns");
+      blocked_before = health.U(r, "blocked_frames");
     }
   }
+  const std::size_t last = health.rows.size() - 1;
+  EXPECT_EQ(health.U(last, "blocked_frames"), blocked_before)
+      << "the loop thread blocked in its work after the join";
+  RecordProperty("work_overruns_after_join",
+                 std::to_string(health.U(last, "work_overruns") - work_before));
   RecordProperty("overruns_before_join", std::to_string(before));
-  RecordProperty("overruns_after_join",
-                 std::to_string(health.U(health.rows.size() - 1, "overruns") - before));
+  RecordProperty("overruns_after_join", std::to_string(health.U(last, "overruns") - before));
 }
 
 }  // namespace

@@ -13,9 +13,16 @@ namespace {
 // its outputs count frames and time so that the records can be matched to the steps.
 class InputRecordingSimulator final : public HoseSimulator {
  public:
-  explicit InputRecordingSimulator(double dt) : dt_(dt) { inputs_.reserve(4096); }
+  /// `block_every` > 0: every so many steps sleep briefly (a step that blocks).
+  explicit InputRecordingSimulator(double dt, int block_every = 0)
+      : dt_(dt), block_every_(block_every) {
+    inputs_.reserve(4096);
+  }
   SimStatus Step(const SimInputs& in) noexcept override {
     if (inputs_.size() < inputs_.capacity()) inputs_.push_back(in);
+    if (block_every_ > 0 && (out_.frame + 1) % static_cast<std::uint64_t>(block_every_) == 0) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
     ++out_.frame;
     out_.sim_time_s = static_cast<double>(out_.frame) * dt_;
     return SimStatus::kOk;
@@ -29,6 +36,7 @@ class InputRecordingSimulator final : public HoseSimulator {
 
  private:
   double dt_;
+  int block_every_;
   SimOutputs out_;
   std::vector<SimInputs> inputs_;
 };
@@ -71,12 +79,14 @@ AircraftSample Tanker(double t) {
 struct LockstepRun {
   std::vector<HoseStateRecord> records;
   std::vector<SimInputs> inputs;
+  std::uint64_t blocked_frames = 0;
 };
 
 LockstepRun RunLockstep(const std::vector<double>& ticks,
-                        const std::vector<std::pair<std::size_t, AircraftSample>>& samples) {
+                        const std::vector<std::pair<std::size_t, AircraftSample>>& samples,
+                        int block_every = 0) {
   const Config config = LockstepConfig();
-  InputRecordingSimulator sim(kDt);
+  InputRecordingSimulator sim(kDt, block_every);
   auto queues = std::make_unique<LoopQueues>();
   NodeLoop loop(config, sim, *queues);
   std::atomic<bool> stop{false};
@@ -102,6 +112,7 @@ LockstepRun RunLockstep(const std::vector<double>& ticks,
   stop.store(true);
   thread.join();
   run.inputs = sim.inputs();
+  run.blocked_frames = loop.counters().blocked_frames.load();
   return run;
 }
 
@@ -129,6 +140,21 @@ TEST(NodeLoop, LockstepHandsTheSimulatorExactlyTheSamplesTakenAtTheFrameTimes) {
     EXPECT_EQ(run.records[k].status, NodeStatus::kRunning);
     EXPECT_EQ(run.records[k].tanker.sequence, s.sequence);
   }
+}
+
+TEST(NodeLoop, CountsTheFramesDuringWhoseWorkTheLoopThreadBlocked) {
+  // a step that sleeps is a voluntary context switch of the loop thread: exactly those frames
+  // are counted, and a step that never sleeps is never counted
+  constexpr int kBlockEvery = 10;
+  constexpr std::size_t kFrames = 50;
+  std::vector<double> ticks;
+  std::vector<std::pair<std::size_t, AircraftSample>> samples;
+  for (std::size_t k = 0; k < kFrames; ++k) {
+    ticks.push_back(static_cast<double>(k) * kDt);
+    samples.emplace_back(k, Tanker(ticks.back()));
+  }
+  EXPECT_EQ(RunLockstep(ticks, samples).blocked_frames, 0u);
+  EXPECT_EQ(RunLockstep(ticks, samples, kBlockEvery).blocked_frames, kFrames / kBlockEvery);
 }
 
 TEST(NodeLoop, LockstepDeadReckonsASampleOlderThanTheFrame) {
