@@ -56,8 +56,8 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
                                                    aar_warnings)
   target_compile_definitions(aar_node_e2e_tests PRIVATE
     AAR_NODE_EXE="$<TARGET_FILE:aar_node>" AAR_PLAYER_EXE="$<TARGET_FILE:aar_player>"
-    AAR_RECORDER_EXE="$<TARGET_FILE:aar_recorder>")
-  add_dependencies(aar_node_e2e_tests aar_node aar_player aar_recorder)
+    AAR_RECORDER_EXE="$<TARGET_FILE:aar_recorder>" AAR_CONTROL_EXE="$<TARGET_FILE:aar_control>")
+  add_dependencies(aar_node_e2e_tests aar_node aar_player aar_recorder aar_control)
   gtest_discover_tests(aar_node_e2e_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS e2e FIXTURES_REQUIRED dds RUN_SERIAL TRUE
                                   TIMEOUT 120)

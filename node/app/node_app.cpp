@@ -9,6 +9,7 @@
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/scenario.hpp"
 #include "node/dds/node_io.hpp"
+#include "node/loop/modal_host.hpp"
 #include "node/loop/node_loop.hpp"
 #include "node/player/scenario_player.hpp"
 #include "node/rt/realtime_os.hpp"
@@ -42,12 +43,12 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   if (options.demo) scenario = std::make_unique<Scenario>(LoadScenario(options.scenario));
 
   // everything that allocates or creates threads happens here, before the loop starts
-  ModalSimulator sim(config);
+  ModalHost host(config);
   auto queues = std::make_unique<LoopQueues>();
   Participant participant(config.node.qos_profile, config.node.domain_id);
   NodeIo io(participant, config, *queues);
-  io.PublishModel(sim.description(), Vec3(-config.drogue.cg_offset_m, 0.0, 0.0));
-  auto loop = std::make_unique<NodeLoop>(config, sim, *queues);
+  io.PublishModel(host.simulator().description(), Vec3(-config.drogue.cg_offset_m, 0.0, 0.0));
+  auto loop = std::make_unique<NodeLoop>(config, host, *queues);
   io.Start();
 
   std::atomic<bool> loop_stop{false};

@@ -111,6 +111,43 @@ std::uint16_t Count(int n, int cap) noexcept {
   return static_cast<std::uint16_t>(std::clamp(n, 0, cap));
 }
 
+::aar::SimCommand ToIdl(ControlCommand c) noexcept {
+  switch (c) {
+    case ControlCommand::kReset:
+      return ::aar::CMD_RESET;
+    case ControlCommand::kFreeze:
+      return ::aar::CMD_FREEZE;
+    case ControlCommand::kRun:
+      return ::aar::CMD_RUN;
+    case ControlCommand::kSetHoseExtension:
+      return ::aar::CMD_SET_HOSE_EXTENSION;
+    case ControlCommand::kLoadParameters:
+      return ::aar::CMD_LOAD_PARAMETERS;
+  }
+  return ::aar::CMD_RUN;
+}
+
+bool FromIdl(::aar::SimCommand c, ControlCommand& out) noexcept {
+  switch (c) {
+    case ::aar::CMD_RESET:
+      out = ControlCommand::kReset;
+      return true;
+    case ::aar::CMD_FREEZE:
+      out = ControlCommand::kFreeze;
+      return true;
+    case ::aar::CMD_RUN:
+      out = ControlCommand::kRun;
+      return true;
+    case ::aar::CMD_SET_HOSE_EXTENSION:
+      out = ControlCommand::kSetHoseExtension;
+      return true;
+    case ::aar::CMD_LOAD_PARAMETERS:
+      out = ControlCommand::kLoadParameters;
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 const char* NodeStatusName(NodeStatus status) noexcept {
@@ -341,6 +378,8 @@ void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHeal
   out.hose_states_dropped(in.hose_states_dropped);
   out.work_overruns(in.work_overruns);
   out.blocked_frames(in.blocked_frames);
+  out.commands_accepted(in.commands_accepted);
+  out.commands_rejected(in.commands_rejected);
 }
 
 HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
@@ -371,6 +410,8 @@ HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
   r.hose_states_dropped = in.hose_states_dropped();
   r.work_overruns = in.work_overruns();
   r.blocked_frames = in.blocked_frames();
+  r.commands_accepted = in.commands_accepted();
+  r.commands_rejected = in.commands_rejected();
   return r;
 }
 
@@ -440,6 +481,32 @@ void ToIgCoefficients(const ::aar::HoseState& in, aar_ig::HoseCoefficients& out)
   out.q_WA[1] = in.q_WA().x();
   out.q_WA[2] = in.q_WA().y();
   out.q_WA[3] = in.q_WA().z();
+}
+
+bool FromSimControl(const ::aar::SimControl& in, ControlRecord& out) noexcept {
+  if (!FromIdl(in.command(), out.command)) return false;
+  out.sequence = in.sequence_number();
+  out.hose_length_m = in.hose_length_m();
+  const auto& text = in.parameter_set();
+  std::size_t i = 0;
+  for (; i + 1 < out.parameters.size() && i < text.size() && text[i] != '\0'; ++i) {
+    out.parameters[i] = text[i];
+  }
+  out.parameters[i] = '\0';
+  return true;
+}
+
+void ToSimControl(const ControlRecord& in, std::uint32_t hose_id, ::aar::SimControl& out) noexcept {
+  out.hose_id(hose_id);
+  out.sequence_number(in.sequence);
+  out.command(ToIdl(in.command));
+  out.hose_length_m(in.hose_length_m);
+  auto& text = out.parameter_set();
+  std::size_t i = 0;
+  for (; i + 1 < text.size() && i < in.parameters.size() && in.parameters[i] != '\0'; ++i) {
+    text[i] = in.parameters[i];
+  }
+  for (; i < text.size(); ++i) text[i] = '\0';
 }
 
 }  // namespace aar::node

@@ -49,6 +49,13 @@ void ToCouplingEvent(const EventRecord& in, std::uint32_t hose_id,
 /// The record a CouplingEvent was made from.
 EventRecord FromCouplingEvent(const ::aar::CouplingEvent& in) noexcept;
 
+/// The loop's record of a SimControl; false for a command the node does not know. A parameter
+/// text without its NUL is cut to fit. Real-time safe.
+bool FromSimControl(const ::aar::SimControl& in, ControlRecord& out) noexcept;
+
+/// The SimControl of hose `hose_id` that carries `in`.
+void ToSimControl(const ControlRecord& in, std::uint32_t hose_id, ::aar::SimControl& out) noexcept;
+
 /// The image-generator description (tools/ig/aar_hose_ig.h) of a HoseModel.
 void ToIgDescription(const ::aar::HoseModel& in, aar_ig::HoseDescription& out) noexcept;
 

@@ -68,6 +68,30 @@ class NodeIo::TickListener : public dds::DataReaderListener {
   dds::SampleInfo info_;
 };
 
+/// Takes SimControl samples of this node's hose and queues them for the loop; commands for other
+/// hoses are not this node's, and unknown commands are counted as rejected by the loop's peer.
+class NodeIo::ControlListener : public dds::DataReaderListener {
+ public:
+  ControlListener(LoopQueues& queues, std::uint32_t hose_id) : queues_(queues), hose_id_(hose_id) {}
+  void on_data_available(dds::DataReader* reader) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    while (reader->take_next_sample(&sample_, &info_) == ReturnCode_t::RETCODE_OK) {
+      if (!info_.valid_data || sample_.hose_id() != hose_id_) continue;
+      ControlRecord record;
+      if (!FromSimControl(sample_, record) || !queues_.controls.TryPush(record)) {
+        queues_.controls_dropped.fetch_add(1);
+      }
+    }
+  }
+
+ private:
+  LoopQueues& queues_;
+  std::uint32_t hose_id_;
+  std::mutex mutex_;
+  ::aar::SimControl sample_;
+  dds::SampleInfo info_;
+};
+
 struct NodeIo::Samples {
   HoseStateRecord state_record;
   HealthRecord health_record;
@@ -84,6 +108,7 @@ NodeIo::NodeIo(Participant& participant, const Config& config, LoopQueues& queue
       node_id_(static_cast<std::uint32_t>(config.node.node_id)),
       aircraft_listener_(std::make_unique<AircraftListener>(queues)),
       tick_listener_(std::make_unique<TickListener>(queues)),
+      control_listener_(std::make_unique<ControlListener>(queues, hose_id_)),
       samples_(std::make_unique<Samples>()) {
   Participant& p = participant_;
   state_writer_ =
@@ -104,8 +129,12 @@ NodeIo::NodeIo(Participant& participant, const Config& config, LoopQueues& queue
   tick_reader_ =
       p.CreateReader(p.GetTopic(kTopicFrameTick, dds::TypeSupport(new ::aar::FrameTickPubSubType)),
                      "frame_tick_reader");
+  control_reader_ = p.CreateReader(
+      p.GetTopic(kTopicSimControl, dds::TypeSupport(new ::aar::SimControlPubSubType)),
+      "sim_control_reader");
   aircraft_reader_->set_listener(aircraft_listener_.get());
   tick_reader_->set_listener(tick_listener_.get());
+  control_reader_->set_listener(control_listener_.get());
 }
 
 NodeIo::~NodeIo() {
@@ -113,6 +142,7 @@ NodeIo::~NodeIo() {
   // the readers outlive this object (the participant owns them): detach the listeners first
   aircraft_reader_->set_listener(nullptr);
   tick_reader_->set_listener(nullptr);
+  control_reader_->set_listener(nullptr);
 }
 
 void NodeIo::PublishModel(const HoseDescriptionData& description, const Vec3& p_DC_D) {

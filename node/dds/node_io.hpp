@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// The DDS side of aar_node: readers whose listeners (Fast DDS threads, not real time) take
-/// AircraftState and FrameTick samples into preallocated storage and queue them for the loop,
-/// and a publisher thread that drains the loop's output queues and writes HoseState, NodeHealth
-/// and CouplingEvent. The loop thread never calls a DDS function. Not real-time safe itself.
+/// AircraftState, FrameTick and SimControl samples into preallocated storage and queue them for the
+/// loop, and a publisher thread that drains the loop's output queues and writes HoseState,
+/// NodeHealth and CouplingEvent. The loop thread never calls a DDS function. Not real-time safe
+/// itself.
 
 #include <atomic>
 #include <memory>
@@ -51,6 +52,7 @@ class NodeIo {
  private:
   class AircraftListener;
   class TickListener;
+  class ControlListener;
   void PublisherMain();
   bool DrainOnce();
 
@@ -60,8 +62,10 @@ class NodeIo {
   std::uint32_t node_id_;
   std::unique_ptr<AircraftListener> aircraft_listener_;
   std::unique_ptr<TickListener> tick_listener_;
+  std::unique_ptr<ControlListener> control_listener_;
   eprosima::fastdds::dds::DataReader* aircraft_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* tick_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* control_reader_ = nullptr;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* model_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* health_writer_ = nullptr;

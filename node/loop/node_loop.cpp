@@ -81,10 +81,10 @@ LoopQueues::~LoopQueues() {
   sem_destroy(&output_posted);
 }
 
-NodeLoop::NodeLoop(const Config& config, HoseSimulator& sim, LoopQueues& queues)
-    : sim_(sim),
+NodeLoop::NodeLoop(const Config& config, SimulatorHost& host, LoopQueues& queues)
+    : host_(host),
       queues_(queues),
-      dt_s_(sim.dt()),
+      dt_s_(host.active().dt()),
       timing_(config.node.timing),
       publish_every_(
           static_cast<int>(std::lround(config.node.rate_hz / config.node.publish_rate_hz))),
@@ -93,13 +93,13 @@ NodeLoop::NodeLoop(const Config& config, HoseSimulator& sim, LoopQueues& queues)
       tanker_id_(static_cast<std::uint32_t>(config.node.tanker_id)),
       n_receivers_(static_cast<int>(config.node.receiver_ids.size())),
       conditioner_(MakeConditioner(config.node)),
-      schedule_(static_cast<std::int64_t>(std::llround(sim.dt() * 1e9))) {
+      schedule_(static_cast<std::int64_t>(std::llround(dt_s_ * 1e9))) {
   for (int i = 0; i < n_receivers_; ++i) {
     receiver_ids_[static_cast<std::size_t>(i)] =
         static_cast<std::uint32_t>(config.node.receiver_ids[static_cast<std::size_t>(i)]);
   }
   if (publish_every_ < 1) publish_every_ = 1;
-  coupling_ = sim.outputs().coupling;
+  coupling_ = host.active().outputs().coupling;
 }
 
 void NodeLoop::Run(const std::atomic<bool>& stop) noexcept {
@@ -123,6 +123,7 @@ void NodeLoop::RunFree(const std::atomic<bool>& stop) noexcept {
     const long switches = VoluntarySwitches();
     if (observer_ != nullptr) observer_->BeginIteration();
     DrainInputs();
+    DrainControls();
     Frame(std::numeric_limits<double>::quiet_NaN(), schedule_.deadline());
     if (VoluntarySwitches() != switches) {
       counters_.blocked_frames.fetch_add(1, std::memory_order_relaxed);
@@ -163,6 +164,7 @@ void NodeLoop::RunLockstep(const std::atomic<bool>& stop) noexcept {
     }
     const std::int64_t frame_start = MonotonicNowNs();
     const long switches = VoluntarySwitches();
+    DrainControls();
     Frame(tick.sim_time_s, frame_start);
     if (VoluntarySwitches() != switches) {
       counters_.blocked_frames.fetch_add(1, std::memory_order_relaxed);
@@ -182,6 +184,33 @@ void NodeLoop::RunLockstep(const std::atomic<bool>& stop) noexcept {
 void NodeLoop::DrainInputs() noexcept {
   AircraftSample s;
   while (queues_.inputs.TryPop(s)) conditioner_.Offer(s);
+}
+
+void NodeLoop::DrainControls() noexcept {
+  ControlRecord c;
+  while (queues_.controls.TryPop(c)) {
+    CommandOutcome outcome = CommandOutcome::kDone;
+    switch (c.command) {
+      case ControlCommand::kFreeze:
+        operator_freeze_ = true;
+        break;
+      case ControlCommand::kRun:
+        operator_freeze_ = false;
+        break;
+      case ControlCommand::kReset:
+        outcome = host_.ResetToSteady();
+        break;
+      case ControlCommand::kSetHoseExtension:
+        outcome = host_.SetHoseLength(c.hose_length_m);
+        break;
+      case ControlCommand::kLoadParameters:
+        outcome = host_.LoadParameters(c.parameters.data(), c.parameters.size());
+        break;
+    }
+    const bool taken = outcome == CommandOutcome::kDone || outcome == CommandOutcome::kQueued;
+    (taken ? counters_.commands_accepted : counters_.commands_rejected)
+        .fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 bool NodeLoop::LockstepInputsReady(double frame_time_s) const noexcept {
@@ -247,14 +276,19 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
     status_ = tanker_age <= freeze_after_s_ ? NodeStatus::kHold : NodeStatus::kFrozen;
     in.freeze = status_ == NodeStatus::kFrozen;
   }
+  if (operator_freeze_) {
+    in.freeze = true;
+    status_ = NodeStatus::kFrozen;
+  }
 
-  // step
-  const SimStatus step = sim_.Step(in);
+  // step (the host may swap in a re-linearised simulator after it)
+  const SimStatus step = host_.active().Step(in);
+  host_.AfterStep();
   const std::int64_t t1 = MonotonicNowNs();
   compute_.Record(t1 - t0);
   ++frame_;
   counters_.frames.store(frame_, std::memory_order_relaxed);
-  const SimOutputs& out = sim_.outputs();
+  const SimOutputs& out = host_.active().outputs();
   if (step != SimStatus::kOk) counters_.faults.fetch_add(1, std::memory_order_relaxed);
 
   // outputs
@@ -280,7 +314,7 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
 
 void NodeLoop::EmitCouplingEvent(CouplingState from, CouplingState to,
                                  const SimInputs& in) noexcept {
-  const SimOutputs& out = sim_.outputs();
+  const SimOutputs& out = host_.active().outputs();
   EventRecord e;
   e.event_sequence = ++event_sequence_;
   e.sim_time_s = out.sim_time_s;
@@ -304,7 +338,7 @@ void NodeLoop::MaybeReportHealth(std::int64_t now_ns) noexcept {
   next_health_ns_ += kHealthPeriodNs;
   if (next_health_ns_ <= now_ns) next_health_ns_ = now_ns + kHealthPeriodNs;
   HealthRecord& h = health_;
-  h.sim_time_s = sim_.outputs().sim_time_s;
+  h.sim_time_s = host_.active().outputs().sim_time_s;
   h.frames = frame_;
   h.period_mean_s = period_.mean() * 1e-9;
   h.period_max_s = static_cast<double>(period_.max()) * 1e-9;
@@ -337,6 +371,9 @@ void NodeLoop::MaybeReportHealth(std::int64_t now_ns) noexcept {
   h.hose_states_dropped = counters_.states_dropped.load(std::memory_order_relaxed);
   h.work_overruns = counters_.work_overruns.load(std::memory_order_relaxed);
   h.blocked_frames = counters_.blocked_frames.load(std::memory_order_relaxed);
+  h.commands_accepted = counters_.commands_accepted.load(std::memory_order_relaxed);
+  h.commands_rejected = counters_.commands_rejected.load(std::memory_order_relaxed) +
+                        queues_.controls_dropped.load(std::memory_order_relaxed);
   if (queues_.health.TryPush(h)) sem_post(&queues_.output_posted);
   compute_.Reset();
   wakeup_.Reset();

@@ -7,6 +7,9 @@
 /// touches is allocated at construction; after that the loop allocates nothing, takes no lock and
 /// calls no DDS function (Fast DDS 2.9 write() allocates and can block, issue #3566).
 ///
+/// Operator commands (aar/SimControl) are taken at the start of a frame: freeze and run at once,
+/// reset and the commands that need a new linearisation through the SimulatorHost.
+///
 /// Input staleness: a tanker sample older than node.input_timeout_s makes the loop HOLD (the
 /// simulator keeps stepping with the inputs of the last fresh frame, not extrapolated further);
 /// older than node.freeze_after_s it FREEZES the hose (SimInputs::freeze). The first fresh sample
@@ -22,6 +25,7 @@
 #include "core/sim/simulator.hpp"
 #include "node/input/aircraft_input.hpp"
 #include "node/loop/records.hpp"
+#include "node/loop/simulator_host.hpp"
 #include "node/rt/latency_histogram.hpp"
 #include "node/rt/periodic_schedule.hpp"
 #include "node/rt/spsc_ring.hpp"
@@ -40,6 +44,7 @@ inline constexpr std::size_t kTickRingCapacity = 256;    ///< frame ticks
 inline constexpr std::size_t kStateRingCapacity = 64;    ///< HoseState records to publish
 inline constexpr std::size_t kHealthRingCapacity = 8;    ///< health records to publish
 inline constexpr std::size_t kEventRingCapacity = 64;    ///< coupling events to publish
+inline constexpr std::size_t kControlRingCapacity = 16;  ///< operator commands
 
 /// The queues between the DDS threads and the loop. Each ring has one producer and one
 /// consumer; the semaphores wake the consumers (sem_post is wait-free and allocates nothing).
@@ -49,14 +54,17 @@ struct LoopQueues {
   LoopQueues(const LoopQueues&) = delete;
   LoopQueues& operator=(const LoopQueues&) = delete;
 
-  SpscRing<AircraftSample, kInputRingCapacity> inputs;   ///< DDS reader -> loop
-  SpscRing<TickRecord, kTickRingCapacity> ticks;         ///< DDS reader -> loop (lock-step)
-  SpscRing<HoseStateRecord, kStateRingCapacity> states;  ///< loop -> publisher
-  SpscRing<HealthRecord, kHealthRingCapacity> health;    ///< loop -> publisher
-  SpscRing<EventRecord, kEventRingCapacity> events;      ///< loop -> publisher
-  sem_t tick_posted;                                     ///< posted after every tick push
-  sem_t output_posted;                                   ///< posted after every output push
+  SpscRing<AircraftSample, kInputRingCapacity> inputs;     ///< DDS reader -> loop
+  SpscRing<TickRecord, kTickRingCapacity> ticks;           ///< DDS reader -> loop (lock-step)
+  SpscRing<HoseStateRecord, kStateRingCapacity> states;    ///< loop -> publisher
+  SpscRing<HealthRecord, kHealthRingCapacity> health;      ///< loop -> publisher
+  SpscRing<EventRecord, kEventRingCapacity> events;        ///< loop -> publisher
+  SpscRing<ControlRecord, kControlRingCapacity> controls;  ///< DDS reader -> loop
+  sem_t tick_posted;                                       ///< posted after every tick push
+  sem_t output_posted;                                     ///< posted after every output push
   std::atomic<std::uint64_t> inputs_dropped{0};  ///< samples refused by a full input ring [-]
+  /// Commands refused before the loop saw them (full ring, unknown command) [-].
+  std::atomic<std::uint64_t> controls_dropped{0};
 };
 
 /// Called on the loop thread around each iteration (tests count allocations with it).
@@ -77,7 +85,9 @@ struct LoopCounters {
   std::atomic<std::uint64_t> work_overruns{0};
   /// Iterations during whose work the loop thread blocked (voluntary context switches) [-].
   std::atomic<std::uint64_t> blocked_frames{0};
-  std::atomic<std::uint64_t> skipped_slots{0};   ///< skipped slots [-]
+  std::atomic<std::uint64_t> commands_accepted{0};  ///< operator commands taken [-]
+  std::atomic<std::uint64_t> commands_rejected{0};  ///< operator commands refused [-]
+  std::atomic<std::uint64_t> skipped_slots{0};      ///< skipped slots [-]
   std::atomic<std::uint64_t> states_dropped{0};  ///< HoseState records refused by a full ring [-]
   std::atomic<std::uint64_t> faults{0};          ///< steps the simulator rejected [-]
 };
@@ -85,9 +95,9 @@ struct LoopCounters {
 /// The loop. Built and started from a non-real-time thread; Run() on the loop thread.
 class NodeLoop {
  public:
-  /// Builds the loop for `config` around `sim` (not owned; must outlive the loop) and `queues`.
+  /// Builds the loop for `config` around `host` (not owned; must outlive the loop) and `queues`.
   /// Not real-time safe.
-  NodeLoop(const Config& config, HoseSimulator& sim, LoopQueues& queues);
+  NodeLoop(const Config& config, SimulatorHost& host, LoopQueues& queues);
 
   /// Runs until `stop` becomes true: free-running on CLOCK_MONOTONIC, or one frame per tick in
   /// lock-step mode. Returns within one frame period (free) or 100 ms (lock-step) of `stop`.
@@ -105,6 +115,7 @@ class NodeLoop {
 
  private:
   void DrainInputs() noexcept;
+  void DrainControls() noexcept;
   bool LockstepInputsReady(double frame_time_s) const noexcept;
   // one frame at frame time `t_frame_s` (host time; lock-step) or wall time `now_ns` (free)
   void Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept;
@@ -115,7 +126,7 @@ class NodeLoop {
   void MaybeReportHealth(std::int64_t now_ns) noexcept;
   void EmitCouplingEvent(CouplingState from, CouplingState to, const SimInputs& in) noexcept;
 
-  HoseSimulator& sim_;
+  SimulatorHost& host_;
   LoopQueues& queues_;
   LoopObserver* observer_ = nullptr;
   LoopCounters counters_;
@@ -137,6 +148,7 @@ class NodeLoop {
   InputStamp held_tanker_;
   InputStamp held_receiver_;
   NodeStatus status_ = NodeStatus::kRunning;
+  bool operator_freeze_ = false;  // CMD_FREEZE until CMD_RUN
   double last_frame_time_s_ = 0.0;
   double previous_tick_s_ = -std::numeric_limits<double>::infinity();  // lock-step [s]
   std::int64_t last_frame_mono_ns_ = 0;

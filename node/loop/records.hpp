@@ -69,6 +69,28 @@ struct HealthRecord {
   /// Frames during whose work the loop thread blocked (voluntary context switches) [-]: 0 in a
   /// healthy node, whatever the machine's timing.
   std::uint64_t blocked_frames = 0;
+  std::uint64_t commands_accepted = 0;  ///< SimControl commands carried out or queued [-]
+  std::uint64_t commands_rejected = 0;  ///< SimControl commands refused [-]
+};
+
+/// An operator's command (aar::SimCommand, same order).
+enum class ControlCommand : int {
+  kReset = 0,         ///< back to the steady state
+  kFreeze,            ///< hold the hose where it is
+  kRun,               ///< resume
+  kSetHoseExtension,  ///< reel the hose to a length
+  kLoadParameters,    ///< load "key=value;key=value" parameters
+};
+
+/// Capacity of a command's parameter text, NUL included (aar::SimControl.parameter_set) [-].
+inline constexpr std::size_t kParameterSetSize = 128;
+
+/// One SimControl sample for the loop.
+struct ControlRecord {
+  std::uint64_t sequence = 0;                        ///< SimControl.sequence_number [-]
+  ControlCommand command = ControlCommand::kRun;     ///< what to do
+  double hose_length_m = 0.0;                        ///< kSetHoseExtension target [m]
+  std::array<char, kParameterSetSize> parameters{};  ///< kLoadParameters text, NUL-terminated
 };
 
 /// Kind of a coupling event (aar::CouplingEventKind, same order).

@@ -70,7 +70,8 @@ std::string HealthHeader() {
       "compute_p99_us,compute_max_us,wakeup_latency_p50_us,wakeup_latency_p99_us,"
       "wakeup_latency_max_us,overruns,skipped_slots,samples_accepted";
   for (unsigned r = 0; r < aar::REJECT_REASON_COUNT; ++r) h += ",rejected_" + std::to_string(r);
-  h += ",tanker_input_age_s,status,hose_states_dropped,work_overruns,blocked_frames";
+  h += ",tanker_input_age_s,status,hose_states_dropped,work_overruns,blocked_frames,"
+       "commands_accepted,commands_rejected";
   return h;
 }
 
@@ -204,11 +205,13 @@ class Recorder : public fdds::DataReaderListener {
     for (auto r : h.rejected_by_reason()) {
       std::fprintf(f, ",%llu", static_cast<unsigned long long>(r));
     }
-    std::fprintf(f, ",%.9g,%d,%llu,%llu,%llu\n", h.tanker_input_age_s(),
+    std::fprintf(f, ",%.9g,%d,%llu,%llu,%llu,%llu,%llu\n", h.tanker_input_age_s(),
                  static_cast<int>(h.status()),
                  static_cast<unsigned long long>(h.hose_states_dropped()),
                  static_cast<unsigned long long>(h.work_overruns()),
-                 static_cast<unsigned long long>(h.blocked_frames()));
+                 static_cast<unsigned long long>(h.blocked_frames()),
+                 static_cast<unsigned long long>(h.commands_accepted()),
+                 static_cast<unsigned long long>(h.commands_rejected()));
     ++n_health_;
   }
 

@@ -222,6 +222,8 @@ TEST(Convert, HealthRoundTripKeepsEveryField) {
   h.hose_states_dropped = 4;
   h.work_overruns = 1;
   h.blocked_frames = 5;
+  h.commands_accepted = 6;
+  h.commands_rejected = 7;
   ::aar::NodeHealth sample;
   ToNodeHealth(h, 3, sample);
   EXPECT_EQ(sample.node_id(), 3u);
@@ -248,6 +250,8 @@ TEST(Convert, HealthRoundTripKeepsEveryField) {
   EXPECT_EQ(b.hose_states_dropped, h.hose_states_dropped);
   EXPECT_EQ(b.work_overruns, h.work_overruns);
   EXPECT_EQ(b.blocked_frames, h.blocked_frames);
+  EXPECT_EQ(b.commands_accepted, h.commands_accepted);
+  EXPECT_EQ(b.commands_rejected, h.commands_rejected);
 }
 
 TEST(Convert, CouplingEventRoundTripKeepsEveryField) {
@@ -301,6 +305,34 @@ TEST(Convert, ImageGeneratorViewRebuildsTheReferenceShapeWithZeroCoefficients) {
     const Vec3 expected = r.outputs.p_WH + Vec3(-s, 0.01 * s, 0.2 * s);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(points[i][a], expected[a], kRounding) << i;
   }
+}
+
+TEST(Convert, SimControlRoundTripKeepsEveryCommandAndCutsAnOverlongText) {
+  for (ControlCommand c : {ControlCommand::kReset, ControlCommand::kFreeze, ControlCommand::kRun,
+                           ControlCommand::kSetHoseExtension, ControlCommand::kLoadParameters}) {
+    ControlRecord in;
+    in.sequence = 42;
+    in.command = c;
+    in.hose_length_m = 21.5;
+    const char text[] = "hose.normal_drag_coefficient=1.1;drogue.mass_kg=30";
+    std::copy(std::begin(text), std::end(text), in.parameters.begin());
+    ::aar::SimControl sample;
+    ToSimControl(in, 3, sample);
+    EXPECT_EQ(sample.hose_id(), 3u);
+    ControlRecord out;
+    ASSERT_TRUE(FromSimControl(sample, out));
+    EXPECT_EQ(out.sequence, in.sequence);
+    EXPECT_EQ(out.command, in.command);
+    EXPECT_EQ(out.hose_length_m, in.hose_length_m);
+    EXPECT_STREQ(out.parameters.data(), text);
+  }
+  // a remote text without its NUL is cut to fit, never read past
+  ::aar::SimControl sample;
+  sample.command(::aar::CMD_LOAD_PARAMETERS);
+  sample.parameter_set().fill('x');
+  ControlRecord out;
+  ASSERT_TRUE(FromSimControl(sample, out));
+  EXPECT_EQ(std::string(out.parameters.data()).size(), out.parameters.size() - 1);
 }
 
 }  // namespace

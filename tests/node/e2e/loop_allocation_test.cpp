@@ -7,6 +7,7 @@
 
 #include "core/sim/modal_simulator.hpp"
 #include "node/dds/node_io.hpp"
+#include "node/loop/modal_host.hpp"
 #include "node/loop/node_loop.hpp"
 #include "tests/node/e2e/e2e_support.hpp"
 #include "tests/support/alloc_counter.hpp"
@@ -45,12 +46,12 @@ TEST(LoopAllocation, NoHeapAllocationInTenThousandIterationsWithDdsTraffic) {
   constexpr int kDomain = 45;
   Config config = LoadConfig(
       DefaultConfigPath(), {"node.rate_hz=2000", "node.publish_rate_hz=1000", "node.domain_id=45"});
-  ModalSimulator sim(config);
+  node::ModalHost sim_host(config);
   auto queues = std::make_unique<node::LoopQueues>();
   node::Participant participant(node::DefaultQosProfileFile(), kDomain);
   node::NodeIo io(participant, config, *queues);
-  io.PublishModel(sim.description(), Vec3::Zero());
-  node::NodeLoop loop(config, sim, *queues);
+  io.PublishModel(sim_host.simulator().description(), Vec3::Zero());
+  node::NodeLoop loop(config, sim_host, *queues);
   CountingObserver observer;
   loop.SetObserver(&observer);
   io.Start();

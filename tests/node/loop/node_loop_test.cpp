@@ -88,7 +88,8 @@ LockstepRun RunLockstep(const std::vector<double>& ticks,
   const Config config = LockstepConfig();
   InputRecordingSimulator sim(kDt, block_every);
   auto queues = std::make_unique<LoopQueues>();
-  NodeLoop loop(config, sim, *queues);
+  FixedSimulatorHost host(sim);
+  NodeLoop loop(config, host, *queues);
   std::atomic<bool> stop{false};
   std::thread thread([&] { loop.Run(stop); });
   LockstepRun run;

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// What the real-time loop steps: the active simulator, and the operator's commands on it
+/// (aar/SimControl) that need more than one step's work. A host may swap the active simulator
+/// between two steps (re-linearisation, DESIGN.md §4.9), so the loop asks for it every frame.
+/// Every member is called on the loop thread and is real-time safe.
+
+#include <cstddef>
+
+#include "core/sim/simulator.hpp"
+
+namespace aar::node {
+
+/// How a command was taken.
+enum class CommandOutcome {
+  kDone,         ///< carried out now
+  kQueued,       ///< handed to a worker; takes effect at a later step boundary
+  kRejected,     ///< refused (a value out of range, a worker busy with another command)
+  kUnsupported,  ///< this host cannot do it
+};
+
+/// The loop's view of the simulator it steps.
+class SimulatorHost {
+ public:
+  virtual ~SimulatorHost() = default;
+  /// The simulator to step this frame. Real-time safe.
+  virtual HoseSimulator& active() noexcept = 0;
+  /// Called after every step, before the outputs are queued: the host may swap in a
+  /// re-linearised simulator here. Real-time safe.
+  virtual void AfterStep() noexcept = 0;
+  /// Back to the steady state (time and frame go on). Real-time safe.
+  virtual CommandOutcome ResetToSteady() noexcept = 0;
+  /// Reel the hose to `length_m` [m]. Real-time safe.
+  virtual CommandOutcome SetHoseLength(double length_m) noexcept = 0;
+  /// Load "key=value;key=value" parameters (`text`, NUL-terminated, at most `size` bytes).
+  /// Real-time safe.
+  virtual CommandOutcome LoadParameters(const char* text, std::size_t size) noexcept = 0;
+};
+
+/// A host around one simulator that never changes: the loop's tests and any simulator without a
+/// real-time reset. Only stepping is supported.
+class FixedSimulatorHost final : public SimulatorHost {
+ public:
+  /// Steps `sim` (not owned; must outlive the host).
+  explicit FixedSimulatorHost(HoseSimulator& sim) noexcept : sim_(sim) {}
+  HoseSimulator& active() noexcept override { return sim_; }
+  void AfterStep() noexcept override {}
+  CommandOutcome ResetToSteady() noexcept override { return CommandOutcome::kUnsupported; }
+  CommandOutcome SetHoseLength(double) noexcept override { return CommandOutcome::kUnsupported; }
+  CommandOutcome LoadParameters(const char*, std::size_t) noexcept override {
+    return CommandOutcome::kUnsupported;
+  }
+
+ private:
+  HoseSimulator& sim_;
+};
+
+}  // namespace aar::node

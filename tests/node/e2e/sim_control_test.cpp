@@ -1,0 +1,135 @@
+// The operator's commands (aar/SimControl) sent by aar_control to a free-running aar_node while a
+// host flies a heaving tanker and a recorder listens, each a separate process on the
+// loopback-only profile.
+
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "tests/node/e2e/e2e_support.hpp"
+#include "tests/support/child_process.hpp"
+
+namespace aar::test::e2e {
+namespace {
+
+constexpr double kStopWait_s = 5.0;      // bounds a failing stop only
+constexpr double kCommandWait_s = 20.0;  // bounds a failing aar_control only
+constexpr double kHostRate_hz = 50.0;
+constexpr double kHeave_m = 0.5;      // tanker heave amplitude [m]
+constexpr double kHeave_radps = 2.0;  // its angular frequency [rad/s]
+constexpr int kStatusRunning = 0;     // ModelStatus of the IDL
+constexpr int kStatusFrozen = 2;
+
+// The level tanker of the default configuration heaving by kHeave_m: the hose moves.
+node::AircraftSample HeavingTanker(double t, std::uint64_t sequence) {
+  node::AircraftSample s = LevelTanker(t, sequence);
+  const double w = kHeave_radps;
+  s.p_WB.z() += kHeave_m * std::sin(w * t);
+  s.v_WB.z() = kHeave_m * w * std::cos(w * t);
+  s.a_WB.z() = -kHeave_m * w * w * std::sin(w * t);
+  return s;
+}
+
+int SendCommand(int domain, const std::vector<std::string>& command,
+                const std::filesystem::path& log) {
+  std::vector<std::string> argv = {AAR_CONTROL_EXE, "--config", DefaultConfigPath(), "--set",
+                                   "node.domain_id=" + std::to_string(domain)};
+  argv.insert(argv.end(), command.begin(), command.end());
+  ChildProcess control(argv, log.string());
+  const int code = control.Wait(kCommandWait_s);
+  if (code != 0) ADD_FAILURE() << control.Log();
+  return code;
+}
+
+double CoefficientNorm(const Csv& states, std::size_t r) {
+  double sum = 0.0;
+  for (const char* d : {"tangent", "normal", "binormal"}) {
+    for (int k = 0; k < 12; ++k) {
+      const double c = states.D(r, "c_" + std::string(d) + std::to_string(k));
+      sum += c * c;
+    }
+  }
+  return std::sqrt(sum);
+}
+
+TEST(SimControl, FreezeHoldsTheHoseResetReturnsItToSteadyAndRunResumes) {
+  constexpr int kDomain = 47;
+  const auto dir = ScratchDir("control");
+  ChildProcess recorder(RecorderCommand(kDomain, dir), (dir / "recorder.log").string());
+  ChildProcess node(NodeCommand(kDomain, {}), (dir / "node.log").string());
+  std::atomic<bool> flying{true};
+  std::thread host_thread([&] {
+    Host host(kDomain);
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; flying.load(); ++k) {
+      const double t = k / kHostRate_hz;
+      host.Write(HeavingTanker(t, static_cast<std::uint64_t>(k) + 1));
+      std::this_thread::sleep_until(start + std::chrono::duration<double>((k + 1) / kHostRate_hz));
+    }
+  });
+  auto pause = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
+  pause(3.0);  // the hose follows the heave
+  EXPECT_EQ(SendCommand(kDomain, {"--freeze"}, dir / "freeze.log"), 0);
+  pause(1.0);
+  EXPECT_EQ(SendCommand(kDomain, {"--reset"}, dir / "reset.log"), 0);
+  pause(1.0);
+  EXPECT_EQ(SendCommand(kDomain, {"--run"}, dir / "run.log"), 0);
+  pause(2.0);
+  // a command for another hose is not this node's: neither taken nor refused
+  EXPECT_EQ(SendCommand(kDomain, {"--reset", "--set", "node.hose_id=9"}, dir / "other.log"), 0);
+  pause(1.5);
+  EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
+  flying.store(false);
+  host_thread.join();
+  EXPECT_EQ(recorder.Stop(SIGINT, kStopWait_s), 0) << recorder.Log();
+
+  const Csv states = ReadCsv(dir / "hose_state.csv");
+  ASSERT_GT(states.rows.size(), 300u) << node.Log() << recorder.Log();
+  // the phases in the order the recorder saw them: running, frozen (held, then reset), running
+  std::size_t first_frozen = states.rows.size();
+  std::size_t last_frozen = 0;
+  for (std::size_t r = 0; r < states.rows.size(); ++r) {
+    if (states.U(r, "status") == kStatusFrozen) {
+      first_frozen = std::min(first_frozen, r);
+      last_frozen = r;
+    }
+  }
+  ASSERT_LT(first_frozen, states.rows.size()) << "no frozen HoseState";
+  ASSERT_GT(first_frozen, 0u);
+  ASSERT_LT(last_frozen + 1, states.rows.size()) << "never resumed";
+  for (std::size_t r = first_frozen; r <= last_frozen; ++r) {
+    ASSERT_EQ(states.U(r, "status"), static_cast<unsigned long long>(kStatusFrozen)) << r;
+  }
+  for (std::size_t r = last_frozen + 1; r < states.rows.size(); ++r) {
+    ASSERT_EQ(states.U(r, "status"), static_cast<unsigned long long>(kStatusRunning)) << r;
+  }
+  // frozen: the coefficients stay exactly as they were, until the reset sets them to the steady
+  // state's (all zero) exactly; the heave had moved the hose before
+  EXPECT_GT(CoefficientNorm(states, first_frozen), 0.0);
+  std::size_t reset_row = first_frozen;
+  while (reset_row <= last_frozen && CoefficientNorm(states, reset_row) != 0.0) ++reset_row;
+  ASSERT_LE(reset_row, last_frozen) << "the reset did not reach the steady state";
+  for (std::size_t r = first_frozen + 1; r < reset_row; ++r) {
+    EXPECT_EQ(CoefficientNorm(states, r), CoefficientNorm(states, first_frozen)) << r;
+  }
+  for (std::size_t r = reset_row; r <= last_frozen; ++r) {
+    EXPECT_EQ(CoefficientNorm(states, r), 0.0) << r;
+  }
+  // running again: the heave moves the hose away from the steady state
+  EXPECT_GT(CoefficientNorm(states, states.rows.size() - 1), 0.0);
+  // frame numbers go on across freeze and reset
+  for (std::size_t r = 1; r < states.rows.size(); ++r) {
+    ASSERT_EQ(states.U(r, "frame"), states.U(r - 1, "frame") + 1) << r;
+  }
+  const Csv health = ReadCsv(dir / "health.csv");
+  ASSERT_GT(health.rows.size(), 0u);
+  const std::size_t last = health.rows.size() - 1;
+  EXPECT_EQ(health.U(last, "commands_accepted"), 3u);
+  EXPECT_EQ(health.U(last, "commands_rejected"), 0u);
+}
+
+}  // namespace
+}  // namespace aar::test::e2e
