@@ -6,6 +6,9 @@
 ///            p99, p99.9 and max, next to cyclictest run at the same time with the same settings.
 ///   pingpong --seconds S: a bare Fast DDS round trip of the node's sample sizes (AircraftState
 ///            out, HoseState back) between two processes, one-way = round trip / 2.
+///   latency  --config FILE --seconds S: the node's lock-step path (AircraftState and FrameTick
+///            written -> that frame's HoseState received, node in a child process) next to the
+///            bare ping-pong, over shared memory and over UDP loopback, all in the same run.
 ///   echo     (internal) the other side of pingpong.
 /// Exit codes: 0 ok, 2 bad input.
 
@@ -16,17 +19,22 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "aar/idl/aar.h"
 #include "aar/idl/aarPubSubTypes.h"
 #include "core/app/program.hpp"
+#include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "node/app/stop_signal.hpp"
 #include "node/dds/convert.hpp"
@@ -42,13 +50,13 @@ using aar::node::LatencyHistogram;
 
 void PrintRow(const char* what, const LatencyHistogram& h) {
   std::printf(
-      "%-34s %9llu %9.1f %9.1f %9.1f %9.1f\n", what, static_cast<unsigned long long>(h.count()),
+      "%-42s %9llu %9.1f %9.1f %9.1f %9.1f\n", what, static_cast<unsigned long long>(h.count()),
       1e-3 * static_cast<double>(h.Percentile(0.5)), 1e-3 * static_cast<double>(h.Percentile(0.99)),
       1e-3 * static_cast<double>(h.Percentile(0.999)), 1e-3 * static_cast<double>(h.max()));
 }
 
 void PrintHeader() {
-  std::printf("%-34s %9s %9s %9s %9s %9s\n", "[us]", "samples", "p50", "p99", "p99.9", "max");
+  std::printf("%-42s %9s %9s %9s %9s %9s\n", "[us]", "samples", "p50", "p99", "p99.9", "max");
 }
 
 /// Wake-ups later than this count as a stall of the machine (a whole frame or more lost) [ns].
@@ -179,8 +187,8 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
 constexpr const char* kPing = "aar_bench/Ping";
 constexpr const char* kPong = "aar_bench/Pong";
 
-int Echo(int domain, const std::atomic<bool>& stop) {
-  aar::node::Participant p("", domain);
+int Echo(int domain, const std::string& profile, const std::atomic<bool>& stop) {
+  aar::node::Participant p(profile, domain);
   auto* reader =
       p.CreateReader(p.GetTopic(kPing, fdds::TypeSupport(new aar::AircraftStatePubSubType)),
                      "aircraft_state_reader");
@@ -200,39 +208,76 @@ int Echo(int domain, const std::atomic<bool>& stop) {
   return aar::kExitOk;
 }
 
-int PingPong(double seconds, int domain, const char* self) {
-  const pid_t child = fork();
-  if (child == 0) {
-    execl(self, self, "echo", "--domain", std::to_string(domain).c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
+/// A child process, stopped (SIGTERM, then waited for) when this object goes.
+class Child {
+ public:
+  explicit Child(const std::vector<std::string>& argv) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
   }
+  ~Child() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+ private:
+  pid_t pid_ = -1;
+};
+
+/// Waits (at most 10 s) until `writer` and `reader` have matched a peer.
+void WaitForMatch(fdds::DataWriter* writer, fdds::DataReader* reader) {
+  for (int i = 0; i < 1000; ++i) {
+    fdds::PublicationMatchedStatus w;
+    writer->get_publication_matched_status(w);
+    fdds::SubscriptionMatchedStatus r;
+    reader->get_subscription_matched_status(r);
+    if (w.current_count > 0 && r.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the rest of discovery
+}
+
+/// Latencies of one measurement and the samples that never came back.
+struct LatencyResult {
+  LatencyHistogram h;        ///< request written -> reply received [ns]
+  LatencyHistogram one_way;  ///< half of it (ping-pong only) [ns]
+  std::uint64_t lost = 0;    ///< replies that never came [-]
+};
+
+constexpr std::int64_t kReplyWaitNs = 100'000'000;  // a reply later than this is lost [ns]
+
+// a bare round trip of the node's sample sizes: AircraftState out, HoseState back, one way =
+// round trip / 2
+LatencyResult PingPong(double seconds, int domain, const std::string& profile, const char* self) {
+  Child echo({self, "echo", "--domain", std::to_string(domain), "--qos-profile", profile});
   aar::node::Participant p("", domain);
   auto* writer =
       p.CreateWriter(p.GetTopic(kPing, fdds::TypeSupport(new aar::AircraftStatePubSubType)),
                      "aircraft_state_writer");
   auto* reader = p.CreateReader(p.GetTopic(kPong, fdds::TypeSupport(new aar::HoseStatePubSubType)),
                                 "hose_state_reader");
-  // discovery
-  for (int i = 0; i < 1000; ++i) {
-    fdds::PublicationMatchedStatus st;
-    writer->get_publication_matched_status(st);
-    if (st.current_count > 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  WaitForMatch(writer, reader);
   aar::AircraftState ping;
   auto pong = std::make_unique<aar::HoseState>();
   fdds::SampleInfo info;
-  LatencyHistogram one_way;
-  std::uint64_t lost = 0;
+  LatencyResult r;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (std::uint64_t seq = 1; std::chrono::steady_clock::now() < end; ++seq) {
     ping.sequence_number(seq);
     const std::int64_t t0 = aar::node::MonotonicNowNs();
     writer->write(&ping);
     bool got = false;
-    while (aar::node::MonotonicNowNs() - t0 < 100'000'000) {
+    while (aar::node::MonotonicNowNs() - t0 < kReplyWaitNs) {
       if (reader->take_next_sample(pong.get(), &info) == ReturnCode_t::RETCODE_OK &&
           info.valid_data && pong->frame() == seq) {
         got = true;
@@ -240,21 +285,132 @@ int PingPong(double seconds, int domain, const char* self) {
       }
     }
     if (got) {
-      one_way.Record((aar::node::MonotonicNowNs() - t0) / 2);
+      const std::int64_t round_trip = aar::node::MonotonicNowNs() - t0;
+      r.h.Record(round_trip);
+      r.one_way.Record(round_trip / 2);
     } else {
-      ++lost;
+      ++r.lost;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  kill(child, SIGTERM);
-  int status = 0;
-  waitpid(child, &status, 0);
-  std::printf(
-      "bare Fast DDS ping-pong, AircraftState -> HoseState, two processes, loopback "
-      "profile (%llu lost)\n",
-      static_cast<unsigned long long>(lost));
+  return r;
+}
+
+// the node's own path in lock-step: an AircraftState and its FrameTick written, the HoseState
+// of that frame received (the node's input conditioning, step and publisher thread included)
+LatencyResult LockstepEndToEnd(double seconds, int domain, const std::string& profile,
+                               const std::string& node_exe, const std::string& config_path) {
+  const aar::Config config = aar::LoadConfig(config_path);
+  Child node({node_exe, "--config", config_path, "--quiet", "--set", "node.timing=lockstep",
+              "--set", "node.domain_id=" + std::to_string(domain), "--set",
+              "node.qos_profile=" + profile});
+  aar::node::Participant p("", domain);
+  auto* state_writer =
+      p.CreateWriter(p.GetTopic(aar::node::kTopicAircraftState,
+                                fdds::TypeSupport(new aar::AircraftStatePubSubType)),
+                     "aircraft_state_writer");
+  auto* tick_writer = p.CreateWriter(
+      p.GetTopic(aar::node::kTopicFrameTick, fdds::TypeSupport(new aar::FrameTickPubSubType)),
+      "frame_tick_writer");
+  auto* hose_reader = p.CreateReader(
+      p.GetTopic(aar::node::kTopicHoseState, fdds::TypeSupport(new aar::HoseStatePubSubType)),
+      "hose_state_reader");
+  WaitForMatch(state_writer, hose_reader);
+  WaitForMatch(tick_writer, hose_reader);
+  const aar::SimInputs level = aar::SteadyFlightInputs(config);
+  const double dt = 1.0 / config.node.rate_hz;
+  aar::AircraftState state;
+  aar::FrameTick tick;
+  auto hose = std::make_unique<aar::HoseState>();
+  fdds::SampleInfo info;
+  LatencyResult r;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (std::uint64_t k = 0; std::chrono::steady_clock::now() < end; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    aar::AircraftKinematics tanker = level.tanker;
+    tanker.p_WB += tanker.v_WB * t;
+    aar::node::ToAircraftState(
+        aar::node::SampleFromKinematics(tanker, static_cast<std::uint32_t>(config.node.tanker_id),
+                                        aar::node::AircraftRole::kTanker, t, k + 1),
+        state);
+    tick.frame(k);
+    tick.sim_time_s(t);
+    const std::int64_t t0 = aar::node::MonotonicNowNs();
+    state_writer->write(&state);
+    tick_writer->write(&tick);
+    bool got = false;
+    while (aar::node::MonotonicNowNs() - t0 < kReplyWaitNs) {
+      if (hose_reader->take_next_sample(hose.get(), &info) == ReturnCode_t::RETCODE_OK &&
+          info.valid_data && hose->tanker_sequence() == k + 1) {
+        got = true;
+        break;
+      }
+    }
+    if (got) {
+      r.h.Record(aar::node::MonotonicNowNs() - t0);
+    } else {
+      ++r.lost;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return r;
+}
+
+// the loopback profile without its shared-memory transport: UDP on 127.0.0.1 only. The peer
+// process (echo, node) takes it; this process keeps the loopback profile (one set of profile
+// names per process), and with a peer that offers no shared memory the traffic goes over UDP.
+std::string UdpOnlyProfile(const std::string& loopback) {
+  std::ifstream in(loopback);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string shm = "<transport_id>aar_shm</transport_id>";
+  const std::size_t users = xml.find("<userTransports>");
+  const std::size_t at = users == std::string::npos ? users : xml.find(shm, users);
+  if (at == std::string::npos) {
+    throw aar::InputError(loopback + ": no shared-memory transport in its participant profile");
+  }
+  xml.erase(at, shm.size());
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("aar_bench_udp_" + std::to_string(getpid()) + ".xml");
+  std::ofstream(path) << xml;
+  return path.string();
+}
+
+int Latency(double seconds, int domain, const std::string& config_path, const std::string& node_exe,
+            const char* self) {
+  const std::string shm_profile = aar::node::DefaultQosProfileFile();
+  const std::string udp_profile = UdpOnlyProfile(shm_profile);
+  struct Row {
+    const char* what;
+    LatencyResult r;
+  };
+  std::vector<Row> rows;
+  for (const auto& [name, profile] :
+       {std::pair<const char*, std::string>{"shared memory", shm_profile},
+        std::pair<const char*, std::string>{"UDP loopback", udp_profile}}) {
+    std::fprintf(stderr, "aar_bench: %s: ping-pong %.0f s, then the node in lock-step %.0f s\n",
+                 name, seconds, seconds);
+    rows.push_back({name, PingPong(seconds, domain, profile, self)});
+    rows.push_back({name, LockstepEndToEnd(seconds, domain, profile, node_exe, config_path)});
+  }
+  std::filesystem::remove(udp_profile);
+  // both rows are a round trip through another process: AircraftState out, HoseState back
+  std::printf("AircraftState written -> HoseState received, two processes, same run\n");
   PrintHeader();
-  PrintRow("one way (round trip / 2)", one_way);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string label =
+        std::string(rows[i].what) + (i % 2 == 0 ? ": bare ping-pong" : ": node, lock-step");
+    PrintRow(label.c_str(), rows[i].r.h);
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].r.lost > 0) {
+      std::printf("%s, %s: %llu replies later than %lld ms (lost)\n", rows[i].what,
+                  i % 2 == 0 ? "ping-pong" : "node",
+                  static_cast<unsigned long long>(rows[i].r.lost),
+                  static_cast<long long>(kReplyWaitNs / 1'000'000));
+    }
+  }
   return aar::kExitOk;
 }
 
@@ -276,16 +432,39 @@ int main(int argc, char** argv) {
   wakeup->add_option("--fifo", fifo, "SCHED_FIFO priority (0 = off)")->check(CLI::Range(0, 99));
   wakeup->add_option("--cpu", cpu, "pin to this CPU (-1 = no)")->check(CLI::Range(-1, 1023));
   wakeup->add_option("--config", config, "also step this configuration's simulator");
+  std::string profile;
+  std::string node_exe = AAR_NODE_EXE;
   CLI::App* pingpong =
       app.add_subcommand("pingpong", "bare Fast DDS ping-pong of the node's sizes");
   pingpong->add_option("--seconds", seconds, "duration")->check(CLI::Range(1.0, 3600.0));
   pingpong->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
+  pingpong->add_option("--qos-profile", profile, "Fast DDS XML profile (default: loopback)");
+  CLI::App* latency = app.add_subcommand(
+      "latency", "the node's lock-step path next to a bare ping-pong, SHM and UDP, same run");
+  latency->add_option("--seconds", seconds, "duration of each of the four measurements")
+      ->check(CLI::Range(1.0, 3600.0));
+  latency->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
+  latency->add_option("--config", config, "the node's configuration")->required();
+  latency->add_option("--node", node_exe, "aar_node executable");
   CLI::App* echo = app.add_subcommand("echo", "the echo side of pingpong (internal)");
   echo->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
+  echo->add_option("--qos-profile", profile, "Fast DDS XML profile");
   if (const int code = aar::cli::Parse(app, argc, argv); code >= 0) return code;
   return aar::RunGuarded("aar_bench", [&] {
     if (wakeup->parsed()) return Wakeup(rate_hz, seconds, fifo, cpu, config);
-    if (pingpong->parsed()) return PingPong(seconds, domain, "/proc/self/exe");
-    return Echo(domain, stop);
+    if (pingpong->parsed()) {
+      const std::string p = profile.empty() ? aar::node::DefaultQosProfileFile() : profile;
+      const LatencyResult r = PingPong(seconds, domain, p, "/proc/self/exe");
+      std::printf(
+          "bare Fast DDS ping-pong, AircraftState -> HoseState, two processes, %s (%llu "
+          "lost)\n",
+          p.c_str(), static_cast<unsigned long long>(r.lost));
+      PrintHeader();
+      PrintRow("round trip", r.h);
+      PrintRow("one way (round trip / 2)", r.one_way);
+      return static_cast<int>(aar::kExitOk);
+    }
+    if (latency->parsed()) return Latency(seconds, domain, config, node_exe, "/proc/self/exe");
+    return Echo(domain, profile, stop);
   });
 }
