@@ -115,11 +115,14 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
     t[jj] = d / len[jj];
     const double rate = t[jj].dot(vb - va);
     const double tension = ea * (len[jj] / l0_ - 1.0 + params_.internal_damping * rate / l0_);
-    const Vec3 mid = 0.5 * (xa + xb);
-    const Vec3 v_rel = in.air_A[jj - 1] - in.w_A.cross(mid) - 0.5 * (va + vb);
-    const Vec3 fa = len[jj] * HoseAeroLoad(sp.hose_aero, air, v_rel, t[jj], (j - 0.5) * l0_);
-    force[jj] += -tension * t[jj] + 0.5 * fa;
-    force[jj - 1] += tension * t[jj] + 0.5 * fa;
+    // each half of the segment at its own node's velocity (trapezoidal rule): a midpoint
+    // velocity would leave the node-to-node zig-zag without aerodynamic damping
+    const Vec3& u = in.air_A[jj - 1];
+    const double s_mid = (j - 0.5) * l0_;
+    const Vec3 fa = HoseAeroLoad(sp.hose_aero, air, u - in.w_A.cross(xa) - va, t[jj], s_mid);
+    const Vec3 fb = HoseAeroLoad(sp.hose_aero, air, u - in.w_A.cross(xb) - vb, t[jj], s_mid);
+    force[jj] += -tension * t[jj] + 0.5 * len[jj] * fb;
+    force[jj - 1] += tension * t[jj] + 0.5 * len[jj] * fa;
   }
   // bending springs E = kb (1 - t_a . t_b) between consecutive segments (and the root tangent)
   const double kb = params_.bending_stiffness / l0_;

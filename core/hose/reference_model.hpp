@@ -8,9 +8,14 @@
 /// carries m_i = \mu l_0 (\mu l_0 / 2 at the end). Segment j (nodes j-1, j), d_j = x_j -
 /// x_{j-1}, t_j = d_j/|d_j|, carries the tension (extensible, Kelvin-Voigt internal damping c)
 ///   T_j = EA (\varepsilon_j + c \dot\varepsilon_j),  \varepsilon_j = |d_j|/l_0 - 1,
-/// and the hose loads of seed eq. (1)(2) (HoseAeroLoad) at its midpoint for the exact relative
-/// velocity of the midpoint, v = u(m_j) - w_A x m_j - \dot m_j, times the stretched length
-/// |d_j|, half to each node. Bending: a discrete curvature spring at every interior node with
+/// and the hose loads of seed eq. (1)(2) (HoseAeroLoad) by the trapezoidal rule: the half at
+/// node k in {j-1, j} is f(v_k, t_j) |d_j|/2 for that node's exact relative velocity
+/// v_k = u(m_j) - w_A x x_k - \dot x_k, with the air u sampled at the midpoint m_j. (A midpoint
+/// rule, f(u(m_j) - w_A x m_j - \dot m_j) |d_j| halved, is as accurate, O(l_0^2), but cannot see
+/// the node-to-node zig-zag, \dot x_k = (-1)^k w, whose midpoint velocity is zero: those grid
+/// modes keep almost no damping (damping ratio 5e-5 at N = 40 against 0.03-0.1 for the smooth
+/// modes), and energy passed to them by large motions stays there as a whip with kinks of a
+/// radian between segments.) Bending: a discrete curvature spring at every interior node with
 /// the energy E_i = (EI/l_0)(1 - t_i \cdot t_{i+1}) (= EI \kappa^2 l_0/2 for small angles, so it
 /// converges to EI/2 \int \kappa^2 ds), and at the root for a clamped root condition against the
 /// steady root tangent. Gravity \mu g and the apparent loads of the turning, accelerating frame A

@@ -108,6 +108,94 @@ std::vector<int> ParseList(const std::string& text) {
   return out;
 }
 
+/// Relative tolerances of a reference convergence sweep, each in (0, 1e-2] (the config rule).
+std::vector<double> ParseTolerances(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !(v >= 1e-12 && v <= 1e-2)) {
+      throw InputError("--reference-rtol: '" + item + "' is not a tolerance in [1e-12, 1e-2]");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// Segment counts of a reference convergence sweep, each in [4, 255] (the config rule).
+std::vector<int> ParseSegments(const std::string& text) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    std::size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || v < 4 || v > 255) {
+      throw InputError("--reference-segments: '" + item + "' is not a segment count in [4, 255]");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// One reference run of a convergence sweep.
+struct SweepRun {
+  int segments = 0;   ///< N [-]
+  double rtol = 0.0;  ///< rtol = atol [-, m]
+  Track track;        ///< what it did
+};
+
+/// Each run of `runs` (ordered coarse to fine) against the next finer one, as JSON rows, and a
+/// table on stderr.
+nlohmann::ordered_json ConvergenceRows(const char* what, const std::vector<SweepRun>& runs) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::fprintf(stderr, "  reference convergence in %s:\n", what);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const SweepRun& r = runs[k];
+    nlohmann::ordered_json row = {{"segments", r.segments},
+                                  {"rtol", r.rtol},
+                                  {"complete", r.track.complete},
+                                  {"cpu_s_per_simulated_s", r.track.cpu_per_simulated_s}};
+    if (k + 1 < runs.size()) {
+      const Track& finer = runs[k + 1].track;
+      const Difference d = Compare(r.track, finer);
+      double mean = 0.0;
+      for (double t : finer.tension) mean += t;
+      if (!finer.tension.empty()) mean /= static_cast<double>(finer.tension.size());
+      const double share = mean != 0.0 ? d.tension_rms_N / std::abs(mean) : 0.0;
+      row["against"] = {{"segments", runs[k + 1].segments}, {"rtol", runs[k + 1].rtol}};
+      row["basket_change_max_m"] = d.basket_max_m;
+      row["basket_change_rms_m"] = d.basket_rms_m;
+      row["tension_change_rms_N"] = d.tension_rms_N;
+      row["tension_change_rms_share"] = share;
+      std::fprintf(stderr,
+                   "    N %3d rtol %.0e vs N %3d rtol %.0e: basket max %.4f rms %.4f m, root "
+                   "tension rms %.1f N (%.2f %%); %.3e CPU s per s\n",
+                   r.segments, r.rtol, runs[k + 1].segments, runs[k + 1].rtol, d.basket_max_m,
+                   d.basket_rms_m, d.tension_rms_N, 100.0 * share, r.track.cpu_per_simulated_s);
+    } else {
+      std::fprintf(stderr, "    N %3d rtol %.0e (finest): %.3e CPU s per s\n", r.segments, r.rtol,
+                   r.track.cpu_per_simulated_s);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 /// Trail, lateral and drop of both basket trajectories against time.
 void WritePlot(const std::string& dir, const std::string& title) {
   const std::string png = dir + "/trajectories.png";
@@ -145,6 +233,8 @@ Command AddCompareCommand(CLI::App& root) {
     std::string out;
     std::string modes;
     std::vector<double> shape_times;
+    std::string reference_segments;
+    std::string reference_rtol;
     bool plot = true;
   };
   auto options = std::make_shared<Options>();
@@ -165,6 +255,12 @@ Command AddCompareCommand(CLI::App& root) {
   app->add_option("--modes", options->modes,
                   "also run the modal model with these functions per direction, e.g. "
                   "4,8,12,16,24 (error table against the reference)");
+  app->add_option("--reference-segments", options->reference_segments,
+                  "also run the reference with these segment counts (at the configured "
+                  "tolerances), e.g. 20,40,80; each is compared with the next finer one");
+  app->add_option("--reference-rtol", options->reference_rtol,
+                  "also run the reference with these tolerances, rtol = atol (at the configured "
+                  "N), e.g. 1e-5,1e-6,1e-7,1e-8; each is compared with the next finer one");
   app->add_flag("!--no-plot", options->plot, "do not draw trajectories.png");
   return {
       app, [options] {
@@ -172,6 +268,10 @@ Command AddCompareCommand(CLI::App& root) {
         const Config config =
             LoadConfigForScenario(options->config.path, scenario, options->config.sets);
         const std::vector<int> sweep = ParseList(options->modes);
+        std::vector<int> segment_sweep = ParseSegments(options->reference_segments);
+        std::vector<double> rtol_sweep = ParseTolerances(options->reference_rtol);
+        std::sort(segment_sweep.begin(), segment_sweep.end());
+        std::sort(rtol_sweep.begin(), rtol_sweep.end(), [](double a, double b) { return a > b; });
         std::vector<double> shape_times = options->shape_times;
         if (shape_times.empty()) {
           for (double f : {0.25, 0.5, 0.75, 1.0}) shape_times.push_back(f * scenario.duration_s);
@@ -180,8 +280,10 @@ Command AddCompareCommand(CLI::App& root) {
         std::error_code ec;
         std::filesystem::create_directories(options->out, ec);
         if (ec) throw InputError(options->out + ": cannot create the folder: " + ec.message());
-        std::fprintf(stderr, "aar_sim compare: %s, %.1f s; reference N = %d\n",
-                     scenario.source.c_str(), scenario.duration_s, config.reference.segments);
+        std::fprintf(stderr,
+                     "aar_sim compare: %s, %.1f s; reference N = %d, rtol %.0e, atol %.0e\n",
+                     scenario.source.c_str(), scenario.duration_s, config.reference.segments,
+                     config.reference.rtol, config.reference.atol);
 
         ReferenceSimulator reference(config);
         ModalSimulator modal(config);
@@ -248,6 +350,38 @@ Command AddCompareCommand(CLI::App& root) {
                                 {"cpu_s_per_simulated_s", t.cpu_per_simulated_s}});
         }
 
+        // the reference's own convergence: the run above is reused where its setting recurs
+        auto run_reference = [&](int segments, double rtol) {
+          SweepRun r{segments, rtol, {}};
+          if (segments == config.reference.segments && rtol == config.reference.rtol &&
+              rtol == config.reference.atol) {
+            r.track = ref;
+            return r;
+          }
+          Config c = config;
+          c.reference.segments = segments;
+          c.reference.rtol = rtol;
+          c.reference.atol = rtol;
+          ReferenceSimulator sim(c);
+          r.track = Run(sim, scenario, c, {});
+          return r;
+        };
+        nlohmann::ordered_json convergence;
+        if (!segment_sweep.empty()) {
+          std::vector<SweepRun> runs;
+          for (int segments : segment_sweep) {
+            runs.push_back(run_reference(segments, config.reference.rtol));
+          }
+          convergence["segments"] = ConvergenceRows("N", runs);
+        }
+        if (!rtol_sweep.empty()) {
+          std::vector<SweepRun> runs;
+          for (double rtol : rtol_sweep) {
+            runs.push_back(run_reference(config.reference.segments, rtol));
+          }
+          convergence["tolerance"] = ConvergenceRows("rtol = atol", runs);
+        }
+
         const ReferenceIntegratorStats stats = reference.stats();
         nlohmann::ordered_json j;
         j["scenario"] = scenario.source;
@@ -255,6 +389,7 @@ Command AddCompareCommand(CLI::App& root) {
         j["simulated_s"] = static_cast<double>(ref.summary.frames) * reference.dt();
         j["reference_segments"] = config.reference.segments;
         j["reference_rtol"] = config.reference.rtol;
+        j["reference_atol"] = config.reference.atol;
         j["reference_steps"] = stats.steps;
         j["reference_rhs_evaluations"] = stats.rhs_evaluations;
         j["reference_jacobian_updates"] = stats.jacobian_updates;
@@ -272,6 +407,7 @@ Command AddCompareCommand(CLI::App& root) {
         j["cpu_ratio_reference_over_modal"] =
             mod.cpu_per_simulated_s > 0.0 ? ref.cpu_per_simulated_s / mod.cpu_per_simulated_s : 0.0;
         j["modes_sweep"] = sweep_json;
+        if (!convergence.empty()) j["reference_convergence"] = convergence;
         std::ofstream(options->out + "/summary.json") << j.dump(2) << "\n";
         if (options->plot) WritePlot(options->out, scenario.description);
         std::fprintf(stderr,
