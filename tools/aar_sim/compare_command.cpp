@@ -183,8 +183,8 @@ nlohmann::ordered_json ConvergenceRows(const char* what, const std::vector<Sweep
       row["tension_change_rms_N"] = d.tension_rms_N;
       row["tension_change_rms_share"] = share;
       std::fprintf(stderr,
-                   "    N %3d rtol %.0e vs N %3d rtol %.0e: basket max %.4f rms %.4f m, root "
-                   "tension rms %.1f N (%.2f %%); %.3e CPU s per s\n",
+                   "    N %3d rtol %.0e vs N %3d rtol %.0e: basket max %.2e rms %.2e m, root "
+                   "tension rms %.2e N (%.3f %%); %.3e CPU s per s\n",
                    r.segments, r.rtol, runs[k + 1].segments, runs[k + 1].rtol, d.basket_max_m,
                    d.basket_rms_m, d.tension_rms_N, 100.0 * share, r.track.cpu_per_simulated_s);
     } else {

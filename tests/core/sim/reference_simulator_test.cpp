@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/hose/reference_model.hpp"
 #include "core/sim/hose_environment.hpp"
@@ -80,6 +84,77 @@ TEST(ReferenceSimulator, ProjectedCoefficientsVanishAtRest) {
     ASSERT_GT(c.n, 0);
     for (int k = 0; k < c.n; ++k) EXPECT_EQ(c.c[static_cast<std::size_t>(k)], 0.0);
   }
+}
+
+/// Slowest decay rate -Re(lambda) [1/s] of the oscillatory modes of the default configuration's
+/// reference model (hose aerodynamics, bending and internal damping on) with the tanker's wake
+/// and slipstream off, so that the air is the uniform stream -V x_A, linearised at its static
+/// equilibrium; `min_sin_alpha` receives the smallest sine of the angle between a segment and
+/// the stream [-].
+double SlowestDecayRate(int segments, double& min_sin_alpha) {
+  Config config = ConfigWithSegments(
+      segments, {"flow.tanker_wake.enabled=false", "flow.slipstream.enabled=false"});
+  const ReferenceSimulator ref(config);
+  const ReferenceModel& model = ref.model();
+  const std::vector<double>& y = ref.equilibrium();
+  const SteadyStateParams& sp = model.params().steady;
+  ReferenceLoadsInput in;
+  in.air_A.fill(Vec3(-sp.airspeed, 0.0, 0.0));
+  in.air_basket_A = Vec3(-sp.airspeed, 0.0, 0.0);
+  in.density = sp.air.density;
+  min_sin_alpha = 1.0;
+  const Vec3 stream = in.air_basket_A.normalized();
+  for (int j = 1; j <= segments; ++j) {
+    const Vec3 t = (model.Node(y.data(), j) - model.Node(y.data(), j - 1)).normalized();
+    min_sin_alpha = std::min(min_sin_alpha, t.cross(stream).norm());
+  }
+  const int n = model.size();
+  Eigen::MatrixXd jac(n, n);
+  std::vector<double> yp = y, fp(y.size()), fm(y.size());
+  constexpr double kStep = 1e-6;  // central-difference step [m, m/s]
+  for (int c = 0; c < n; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    yp[cc] = y[cc] + kStep;
+    model.Derivative(yp.data(), in, fp.data());
+    yp[cc] = y[cc] - kStep;
+    model.Derivative(yp.data(), in, fm.data());
+    yp[cc] = y[cc];
+    for (int r = 0; r < n; ++r) {
+      const auto rr = static_cast<std::size_t>(r);
+      jac(r, c) = (fp[rr] - fm[rr]) / (2.0 * kStep);
+    }
+  }
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(jac, false);
+  double slowest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const std::complex<double> lambda = solver.eigenvalues()(i);
+    if (lambda.imag() > 1e-3) slowest = std::min(slowest, -lambda.real());
+  }
+  return slowest;
+}
+
+TEST(ReferenceSimulator, EveryModeIsDampedByTheCrossflowDrag) {
+  // a hose element moving at w normal to itself and to the stream (component V sin(alpha) across
+  // it) feels f = -1/2 rho d c_fn V sin(alpha) w per unit length (eq. (2) linearised; twice that
+  // for motion in the plane of hose and stream), so every mode of the continuous hose decays at
+  // least at sigma = rho d c_fn V sin(alpha_min) / (4 mu), whatever its wavelength. A lumped
+  // model that takes the loads at the segment midpoint velocity loses this for the
+  // node-to-node zig-zag (midpoint velocity zero): its decay rate fell to 0.0024 1/s at N = 40
+  // against sigma ~ 0.1 1/s, and large motions left a whip in those modes.
+  constexpr int kSegments = 40;  // the default N, where the zig-zag was measured
+  const ReferenceModelParams p = ReferenceModelParamsFromConfig(ConfigWithSegments(kSegments));
+  double min_sin_alpha = 0.0;
+  const double slowest = SlowestDecayRate(kSegments, min_sin_alpha);
+  const double sigma = p.steady.air.density * p.steady.hose_aero.outer_diameter *
+                       p.steady.hose_aero.c_fn * p.steady.airspeed * min_sin_alpha /
+                       (4.0 * p.steady.linear_density);
+  std::printf("[measured] slowest decay rate %.4f 1/s, crossflow bound %.4f 1/s (sin alpha %.3f)\n",
+              slowest, sigma, min_sin_alpha);
+  // the basket's mass at the end node and the aerodynamic stiffness (non-symmetric) shift the
+  // modal decay rates from the element bound by a factor of order one: half of it is required,
+  // 40x above the midpoint rule's zig-zag
+  constexpr double kBoundShare = 0.5;
+  EXPECT_GT(slowest, kBoundShare * sigma);
 }
 
 /// Differences between the modal and the reference model over the first `window_s` of a
