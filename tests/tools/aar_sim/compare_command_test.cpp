@@ -53,6 +53,43 @@ TEST(AarSimCompare, WritesTheDifferencesAndBothCpuCosts) {
   EXPECT_TRUE(std::filesystem::exists(out + "/shapes.csv"));
 }
 
+TEST(AarSimCompare, SweepsTheReferenceAgainstItsNextFinerSetting) {
+  const auto dir = std::filesystem::path(AAR_BINARY_DIR) / "compare_command_test_sweep";
+  const std::string scenario = WriteShortScenario(dir);
+  const std::string out = (dir / "out").string();
+  const auto r = test::RunCommand(kSim + " compare --config " + kDefault + " --scenario " +
+                                  scenario + " --out " + out +
+                                  " --set reference.segments=10 --reference-segments 10,8"
+                                  " --reference-rtol 1e-5,1e-4 --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/summary.json");
+  ASSERT_TRUE(in) << "summary.json";
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& segments = j["reference_convergence"]["segments"];
+  ASSERT_EQ(segments.size(), 2U);
+  // ordered coarse to fine, each against the next finer; the finest has nothing to compare with
+  EXPECT_EQ(segments[0]["segments"].get<int>(), 8);
+  EXPECT_EQ(segments[0]["against"]["segments"].get<int>(), 10);
+  // a coarser lumping moves the basket: O(l0^2) of a 0.1 m pulse response is not zero
+  EXPECT_GT(segments[0]["basket_change_max_m"].get<double>(), 0.0);
+  EXPECT_FALSE(segments[1].contains("against"));
+  const nlohmann::json& tolerance = j["reference_convergence"]["tolerance"];
+  ASSERT_EQ(tolerance.size(), 2U);
+  EXPECT_DOUBLE_EQ(tolerance[0]["rtol"].get<double>(), 1e-4);
+  EXPECT_DOUBLE_EQ(tolerance[0]["against"]["rtol"].get<double>(), 1e-5);
+  EXPECT_GT(tolerance[1]["cpu_s_per_simulated_s"].get<double>(), 0.0);
+}
+
+TEST(AarSimCompare, RejectsABadReferenceTolerance) {
+  const auto dir = std::filesystem::path(AAR_BINARY_DIR) / "compare_command_test_bad_rtol";
+  const std::string scenario = WriteShortScenario(dir);
+  const auto r =
+      test::RunCommand(kSim + " compare --config " + kDefault + " --scenario " + scenario +
+                       " --out " + (dir / "out").string() + " --reference-rtol 1e-6,0.5");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--reference-rtol"), std::string::npos) << r.err;
+}
+
 TEST(AarSimCompare, RejectsABadModeList) {
   const auto dir = std::filesystem::path(AAR_BINARY_DIR) / "compare_command_test_bad";
   const std::string scenario = WriteShortScenario(dir);
