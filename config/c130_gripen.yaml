@@ -93,7 +93,7 @@ flow:
     seed: 1
 
 reference:                      # the nonlinear reference model (aar_sim run --model reference)
-  segments: 40                  # lumped-mass segments; converged to < 1 cm at the basket (docs/validation.md)
+  segments: 40                  # lumped-mass segments; basket path within 2 cm of N = 80 (docs/validation.md §1)
   rtol: 1.0e-6                  # ARKODE adaptive-step tolerances
   atol: 1.0e-6
   # ASSUMPTION: rubber-hose loss factor eta = c omega ~ 0.03 at the first axial mode (26 rad/s),
