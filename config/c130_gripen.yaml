@@ -113,5 +113,8 @@ node:
   qos_profile: ""               # "" = the shipped loopback-only profile
   input_timeout_s: 0.5          # stale after 0.5 s without a sample: hold
   freeze_after_s: 2.0           # stale for 2 s: freeze the hose
+  # CMD_SET_HOSE_EXTENSION reels the hose in steps, each a new linearisation at the new length.
+  reel_speed_mps: 1.0           # ASSUMPTION: a drum-type hose reel trails 1 m/s
+  reel_step_m: 0.1              # ASSUMPTION: the basket moves ~0.1 m per step (10 steps/s at 1 m/s)
   tanker_id: 1                  # AircraftState.aircraft_id of the tanker (the host's choice)
   receiver_ids: [2]             # receivers tracked, at most 8; any other id is rejected

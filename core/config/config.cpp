@@ -203,6 +203,8 @@ void Visit(V& v, Config& c) {
     s.Text("qos_profile", n.qos_profile, true);
     s.Number("input_timeout_s", n.input_timeout_s, "s", Positive());
     s.Number("freeze_after_s", n.freeze_after_s, "s", Positive());
+    s.Number("reel_speed_mps", n.reel_speed_mps, "m/s", Positive());
+    s.Number("reel_step_m", n.reel_step_m, "m", Positive());
     s.Integer("tanker_id", n.tanker_id, 0, std::numeric_limits<int>::max());
     s.Integers("receiver_ids", n.receiver_ids, 0, std::numeric_limits<int>::max(),
                kMaxNodeReceivers);

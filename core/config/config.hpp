@@ -193,6 +193,8 @@ struct NodeConfig {
   std::string qos_profile;       ///< Fast DDS XML profile file (resolved); "" = shipped loopback
   double input_timeout_s = 0.5;  ///< input older than this is stale: hold [s]
   double freeze_after_s = 2.0;   ///< stale longer than this: freeze the hose [s]
+  double reel_speed_mps = 1.0;   ///< hose reel speed for CMD_SET_HOSE_EXTENSION [m/s]
+  double reel_step_m = 0.1;      ///< length change per re-linearisation of the reel [m]
   int tanker_id = 1;             ///< AircraftState.aircraft_id of the tanker [-]
   std::vector<int> receiver_ids = {2};  ///< ids of the receivers tracked (at most 8) [-]
 };

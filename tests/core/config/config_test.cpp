@@ -250,6 +250,8 @@ TEST(ConfigRejects, BowWaveWithoutTable) {
 
 TEST(ConfigRejects, PriorityOutOfRange) {
   ExpectRejected("node: {realtime: {priority: 120}}", {"node.realtime.priority = 120"});
+  ExpectRejected("node: {reel_speed_mps: 0}", {"node.reel_speed_mps = 0 m/s"});
+  ExpectRejected("node: {reel_step_m: -0.1}", {"node.reel_step_m = -0.1 m"});
 }
 
 TEST(ConfigRejects, ReceiverIdsNotIntegers) {
