@@ -49,9 +49,10 @@ constexpr std::array<double, 5> kGaussWeights = {0.1184634425280945, 0.239314335
 
 /// Where a turn is and what it does at a time.
 struct BankHistory {
-  double bank_rad = 0.0;         ///< phi
-  double bank_rate_radps = 0.0;  ///< phi_dot
-  double heading_rad = 0.0;      ///< psi
+  double bank_rad = 0.0;           ///< phi
+  double bank_rate_radps = 0.0;    ///< phi_dot
+  double bank_accel_radps2 = 0.0;  ///< phi_ddot (between the profile's breakpoints)
+  double heading_rad = 0.0;        ///< psi
 };
 
 /// Kinematics of the tanker at one time: reference point and the angles its attitude is built of.
@@ -64,13 +65,68 @@ struct TankerMotion {
   double heading_accel = 0.0;  ///< psi_ddot [rad/s^2]
   double bank_rad = 0.0;       ///< wind-axis bank phi [rad]
   double bank_rate = 0.0;      ///< phi_dot [rad/s]
+  double bank_accel = 0.0;     ///< phi_ddot [rad/s^2]
   double airspeed_mps = 0.0;   ///< true airspeed V [m/s]
 };
 
 Vec3 Horizontal(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad), 0.0}; }
 
+/// True when the turn's roll phases follow a trapezoidal rate profile.
+bool Ramped(const TankerSegment& s) { return s.roll_accel_radps2 > 0.0; }
+
+/// The trapezoidal (or triangular) roll-rate profile of a ramped roll phase: |phi_dot| rises at
+/// the acceleration a for t_ramp, holds the peak rate for t_hold, falls at a for t_ramp.
+struct RollProfile {
+  double accel = 0.0;      ///< a [rad/s^2]
+  double t_ramp = 0.0;     ///< length of each ramp [s]
+  double t_hold = 0.0;     ///< length of the constant-rate part [s]
+  double peak_rate = 0.0;  ///< a t_ramp: r, or sqrt(a |bank|) for a triangle [rad/s]
+  double bank = 0.0;       ///< |bank| [rad]
+  double total = 0.0;      ///< 2 t_ramp + t_hold [s]
+};
+
+RollProfile Profile(const TankerSegment& s) {
+  RollProfile p;
+  p.accel = s.roll_accel_radps2;
+  p.bank = std::abs(s.bank_rad);
+  const double r = s.roll_rate_radps;
+  if (r * r / p.accel <= p.bank) {
+    p.t_ramp = r / p.accel;
+    p.t_hold = (p.bank - r * r / p.accel) / r;
+    p.peak_rate = r;
+  } else {
+    p.t_ramp = std::sqrt(p.bank / p.accel);
+    p.peak_rate = p.accel * p.t_ramp;
+  }
+  p.total = 2.0 * p.t_ramp + p.t_hold;
+  return p;
+}
+
+/// |phi| rolled since the start of a ramped roll phase u [s] into it, with its first two
+/// derivatives: a u^2/2, then the peak rate, then |bank| - a (T - u)^2/2.
+BankHistory ProfileAt(const RollProfile& p, double u) {
+  BankHistory b;
+  if (u < p.t_ramp) {
+    b.bank_rad = 0.5 * p.accel * u * u;
+    b.bank_rate_radps = p.accel * u;
+    b.bank_accel_radps2 = p.accel;
+  } else if (u < p.t_ramp + p.t_hold) {
+    b.bank_rad = 0.5 * p.accel * p.t_ramp * p.t_ramp + p.peak_rate * (u - p.t_ramp);
+    b.bank_rate_radps = p.peak_rate;
+  } else {
+    const double w = std::max(0.0, p.total - u);
+    b.bank_rad = p.bank - 0.5 * p.accel * w * w;
+    b.bank_rate_radps = p.accel * w;
+    b.bank_accel_radps2 = -p.accel;
+  }
+  return b;
+}
+
 /// Length of a turn's roll-in (and of its roll-out) [s].
-double RollTime(const TankerSegment& s) { return std::abs(s.bank_rad) / s.roll_rate_radps; }
+double RollTime(const TankerSegment& s) {
+  if (Ramped(s)) return Profile(s).total;
+  return std::abs(s.bank_rad) / s.roll_rate_radps;
+}
 
 /// Heading change since the start of a roll phase, u [s] into it. Roll-in: phi = sgn r u, so
 /// psi_dot = (g/V) tan(phi) integrates to -sgn g/(V r) ln cos(r u). Roll-out from |phi| = c:
@@ -87,6 +143,15 @@ double RollHeadingChange(const TankerSegment& s, double airspeed, bool roll_in, 
 /// Bank and its rate u [s] into a roll phase.
 BankHistory RollBank(const TankerSegment& s, bool roll_in, double u) {
   const double sgn = s.bank_rad > 0.0 ? 1.0 : -1.0;
+  if (Ramped(s)) {
+    const RollProfile p = Profile(s);
+    const BankHistory f = ProfileAt(p, u);
+    BankHistory b;
+    b.bank_rad = roll_in ? sgn * f.bank_rad : sgn * (p.bank - f.bank_rad);
+    b.bank_rate_radps = roll_in ? sgn * f.bank_rate_radps : -sgn * f.bank_rate_radps;
+    b.bank_accel_radps2 = roll_in ? sgn * f.bank_accel_radps2 : -sgn * f.bank_accel_radps2;
+    return b;
+  }
   const double r = s.roll_rate_radps;
   BankHistory b;
   b.bank_rad = roll_in ? sgn * r * u : sgn * (std::abs(s.bank_rad) - r * u);
@@ -94,34 +159,93 @@ BankHistory RollBank(const TankerSegment& s, bool roll_in, double u) {
   return b;
 }
 
-/// Position table of a roll phase starting at heading `heading0`.
+/// Heading change g/V int_a^b tan(phi(u)) du of a ramped roll phase [rad]: five-point
+/// Gauss-Legendre on each piece of [a, b] between the profile's breakpoints, where phi is a
+/// polynomial of degree <= 2 and tan(phi) smooth.
+double RampHeadingChange(const TankerSegment& s, double airspeed, bool roll_in, double a,
+                         double b) {
+  const RollProfile p = Profile(s);
+  const std::array<double, 4> cuts = {a, std::clamp(p.t_ramp, a, b),
+                                      std::clamp(p.t_ramp + p.t_hold, a, b), b};
+  double sum = 0.0;
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    const double h = cuts[c + 1] - cuts[c];
+    if (!(h > 0.0)) continue;
+    double piece = 0.0;
+    for (std::size_t j = 0; j < kGaussNodes.size(); ++j) {
+      piece +=
+          kGaussWeights[j] * std::tan(RollBank(s, roll_in, cuts[c] + kGaussNodes[j] * h).bank_rad);
+    }
+    sum += h * piece;
+  }
+  return kStandardGravity / airspeed * sum;
+}
+
+/// Cubic Hermite interpolation of a ramped roll table's heading change at u [s] into the phase.
+double RollTableHeading(const TankerPlan::RollTable& table, double u) {
+  const auto intervals = static_cast<long>(table.psi.size()) - 1;
+  const long k = std::clamp(static_cast<long>(std::floor(u / table.step_s)), 0L, intervals - 1);
+  const double h = table.step_s;
+  const double x = u / h - static_cast<double>(k);
+  const double x2 = x * x;
+  const double x3 = x2 * x;
+  const auto i = static_cast<std::size_t>(k);
+  return (2.0 * x3 - 3.0 * x2 + 1.0) * table.psi[i] + (x3 - 2.0 * x2 + x) * h * table.psi_rate[i] +
+         (-2.0 * x3 + 3.0 * x2) * table.psi[i + 1] + (x3 - x2) * h * table.psi_rate[i + 1];
+}
+
+/// Position (and, for a ramped turn, heading) table of a roll phase starting at heading
+/// `heading0`.
 TankerPlan::RollTable MakeRollTable(const TankerSegment& s, double airspeed, double heading0,
                                     bool roll_in) {
   const double t_roll = RollTime(s);
   const int n = std::max(kMinRollIntervals, static_cast<int>(std::ceil(t_roll / kRollTableStep)));
+  const bool ramped = Ramped(s);
   TankerPlan::RollTable table;
   table.step_s = t_roll / n;
   table.p_NE.resize(static_cast<std::size_t>(n) + 1);
   table.v_NE.resize(static_cast<std::size_t>(n) + 1);
-  auto velocity = [&](double u) -> Eigen::Vector2d {
-    const double psi = heading0 + RollHeadingChange(s, airspeed, roll_in, u);
+  if (ramped) {
+    table.psi.assign(static_cast<std::size_t>(n) + 1, 0.0);
+    table.psi_rate.assign(static_cast<std::size_t>(n) + 1, 0.0);
+  }
+  // heading change at u inside interval k (starting at node k)
+  auto heading_change = [&](int k, double u) -> double {
+    if (!ramped) return RollHeadingChange(s, airspeed, roll_in, u);
+    const double u_k = k * table.step_s;
+    return table.psi[static_cast<std::size_t>(k)] +
+           RampHeadingChange(s, airspeed, roll_in, u_k, std::max(u, u_k));
+  };
+  auto velocity = [&](int k, double u) -> Eigen::Vector2d {
+    const double psi = heading0 + heading_change(k, u);
     return Eigen::Vector2d(airspeed * std::cos(psi), airspeed * std::sin(psi));
   };
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   for (int k = 0; k <= n; ++k) {
     const double u0 = k * table.step_s;
     const auto i = static_cast<std::size_t>(k);
+    if (ramped) {
+      if (k > 0) table.psi[i] = heading_change(k - 1, u0);
+      table.psi_rate[i] = kStandardGravity * std::tan(RollBank(s, roll_in, u0).bank_rad) / airspeed;
+    }
     table.p_NE[i] = p;
-    table.v_NE[i] = velocity(u0);
+    table.v_NE[i] = velocity(k, u0);
     if (k == n) break;
     // the exact velocity integrated over the interval (Gauss-Legendre, degree 9)
     Eigen::Vector2d dp = Eigen::Vector2d::Zero();
     for (std::size_t j = 0; j < kGaussNodes.size(); ++j) {
-      dp += kGaussWeights[j] * velocity(u0 + kGaussNodes[j] * table.step_s);
+      dp += kGaussWeights[j] * velocity(k, u0 + kGaussNodes[j] * table.step_s);
     }
     p += table.step_s * dp;
   }
   return table;
+}
+
+/// Heading change over a whole roll-in (or roll-out) [rad].
+double RollPhaseHeadingChange(const TankerSegment& s, double airspeed, bool roll_in,
+                              const TankerPlan::RollTable& table) {
+  if (Ramped(s)) return table.psi.back();
+  return RollHeadingChange(s, airspeed, roll_in, RollTime(s));
 }
 
 /// Cubic Hermite interpolation of a roll table at u [s] into the phase.
@@ -156,7 +280,7 @@ TankerMotion Turn(const TankerSegment& s, const TankerPlan::Start& start,
   const double t_hold = std::max(0.0, s.duration_s - 2.0 * t_roll);
   const double hold_rate = kStandardGravity * std::tan(s.bank_rad) / v;
   // the state at the start of the hold and of the roll-out
-  const double psi1 = start.heading_rad + RollHeadingChange(s, v, true, t_roll);
+  const double psi1 = start.heading_rad + RollPhaseHeadingChange(s, v, true, in);
   const Eigen::Vector2d p1 = start.p_W.head<2>() + in.p_NE.back();
   auto chord = [&](double u) -> Eigen::Vector2d {
     const double delta = hold_rate * u;
@@ -171,7 +295,9 @@ TankerMotion Turn(const TankerSegment& s, const TankerPlan::Start& start,
     const BankHistory b = RollBank(s, true, tau);
     m.bank_rad = b.bank_rad;
     m.bank_rate = b.bank_rate_radps;
-    m.heading_rad = start.heading_rad + RollHeadingChange(s, v, true, tau);
+    m.bank_accel = b.bank_accel_radps2;
+    m.heading_rad = start.heading_rad +
+                    (Ramped(s) ? RollTableHeading(in, tau) : RollHeadingChange(s, v, true, tau));
     p_NE = start.p_W.head<2>() + RollTablePosition(in, tau);
   } else if (tau < t_roll + t_hold) {
     const double u = tau - t_roll;
@@ -183,8 +309,10 @@ TankerMotion Turn(const TankerSegment& s, const TankerPlan::Start& start,
     const BankHistory b = RollBank(s, false, u);
     m.bank_rad = b.bank_rad;
     m.bank_rate = b.bank_rate_radps;
+    m.bank_accel = b.bank_accel_radps2;
     const double psi2 = psi1 + hold_rate * t_hold;
-    m.heading_rad = psi2 + RollHeadingChange(s, v, false, u);
+    m.heading_rad =
+        psi2 + (Ramped(s) ? RollTableHeading(out, u) : RollHeadingChange(s, v, false, u));
     p_NE = p1 + chord(t_hold) + RollTablePosition(out, u);
   }
   const double cos_bank = std::cos(m.bank_rad);
@@ -340,14 +468,25 @@ void CheckScenario(const Scenario& sc, const Origin& origin) {
                name + ".roll_rate_deg_per_s = " + FormatNumber(rate_deg) +
                    " deg/s: must be in (0, 90] deg/s");
         }
+        const double accel_deg = s.roll_accel_radps2 / kDegToRad;
+        if (!(std::isfinite(accel_deg) && accel_deg >= 0.0)) {
+          fail(name + ".roll_acceleration_deg_per_s2",
+               name + ".roll_acceleration_deg_per_s2 = " + FormatNumber(accel_deg) +
+                   " deg/s^2: must be finite and > 0 deg/s^2");
+        }
         // the slack forgives the rounding of deg -> rad in a turn that only rolls in and out
         const double rolling = 2.0 * RollTime(s);
         if (!(rolling <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
-          fail(name + ".duration_s",
-               name + ".duration_s = " + FormatNumber(s.duration_s) +
-                   " s: must be >= the roll-in and roll-out time 2 |bank_deg| / "
-                   "roll_rate_deg_per_s = " +
-                   FormatNumber(rolling) + " s");
+          std::string rule = "2 |bank_deg| / roll_rate_deg_per_s";
+          if (Ramped(s)) {
+            rule = Profile(s).t_hold > 0.0
+                       ? "2 (|bank_deg| / roll_rate_deg_per_s + roll_rate_deg_per_s / "
+                         "roll_acceleration_deg_per_s2)"
+                       : "4 sqrt(|bank_deg| / roll_acceleration_deg_per_s2)";
+          }
+          fail(name + ".duration_s", name + ".duration_s = " + FormatNumber(s.duration_s) +
+                                         " s: must be >= the roll-in and roll-out time " + rule +
+                                         " = " + FormatNumber(rolling) + " s");
         }
         break;
       }
@@ -451,10 +590,10 @@ TankerPlan MakePlan(const Scenario& sc) {
     if (s.kind == TankerSegment::Kind::kTurn) {
       const double v = start.airspeed_mps;
       const double t_roll = RollTime(s);
-      const double psi2 =
-          start.heading_rad + RollHeadingChange(s, v, true, t_roll) +
-          kStandardGravity * std::tan(s.bank_rad) / v * std::max(0.0, s.duration_s - 2.0 * t_roll);
       plan.roll_in[i] = MakeRollTable(s, v, start.heading_rad, true);
+      const double psi2 =
+          start.heading_rad + RollPhaseHeadingChange(s, v, true, plan.roll_in[i]) +
+          kStandardGravity * std::tan(s.bank_rad) / v * std::max(0.0, s.duration_s - 2.0 * t_roll);
       plan.roll_out[i] = MakeRollTable(s, v, psi2, false);
     }
     // the segment's own formulas at its last instant start the next one
@@ -507,6 +646,8 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
           s.Require("roll_rate_deg_per_s", "a number in deg/s");
           s.Number("roll_rate_deg_per_s", seg.roll_rate_radps, "deg/s", {0.0, 90.0, true, false},
                    kDegToRad);
+          s.Number("roll_acceleration_deg_per_s2", seg.roll_accel_radps2, "deg/s^2",
+                   schema::Positive(), kDegToRad);
           break;
         case TankerSegment::Kind::kSpeedChange:
           s.Require("target_airspeed_mps", "a number in m/s");
@@ -596,7 +737,8 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const Config& config, doubl
   const Vec3 x_heading = Horizontal(m.heading_rad);
   const Vec3 y_heading(-std::sin(m.heading_rad), std::cos(m.heading_rad), 0.0);
   const Vec3 w_WT = m.heading_rate * Vec3::UnitZ() + m.bank_rate * x_heading;
-  const Vec3 w_dot_WT = m.heading_accel * Vec3::UnitZ() + m.bank_rate * m.heading_rate * y_heading;
+  Vec3 w_dot_WT = m.heading_accel * Vec3::UnitZ() + m.bank_rate * m.heading_rate * y_heading;
+  if (m.bank_accel != 0.0) w_dot_WT += m.bank_accel * x_heading;
 
   SimInputs in;
   AircraftKinematics& tk = in.tanker;
@@ -625,7 +767,8 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const Config& config, doubl
       -k * s_phi * (1.0 + k * k * s_phi * s_phi + 2.0 * k * k * c_phi * c_phi) / (den * den);
   const double heading_A = m.heading_rad + offset;
   const Vec3 w_WA = (m.heading_rate + d_offset * m.bank_rate) * Vec3::UnitZ();
-  const Vec3 w_dot_WA = (m.heading_accel + dd_offset * m.bank_rate * m.bank_rate) * Vec3::UnitZ();
+  Vec3 w_dot_WA = (m.heading_accel + dd_offset * m.bank_rate * m.bank_rate) * Vec3::UnitZ();
+  if (m.bank_accel != 0.0) w_dot_WA += d_offset * m.bank_accel * Vec3::UnitZ();
   const Mat3 R_WA = Eigen::AngleAxisd(heading_A, Vec3::UnitZ()).toRotationMatrix();
 
   const PointMotion tanker{m.p_W, m.v_W, m.a_W};

@@ -13,10 +13,17 @@
 ///    r, holds, and rolls out at r so that the wings are level at the segment's end;
 ///    \f$\dot\psi = g \tan\phi / V\f$ (lift balances weight and supplies the centripetal force:
 ///    the steady coordinated turn of Stevens, Lewis & Johnson, Aircraft Control and Simulation),
-///    \f$a = V\dot\psi\f$ toward the centre, radius \f$V^2/(g\tan\phi)\f$. psi is closed form
-///    (\f$\int\tan = -\ln\cos\f$); the position is a circular arc in the hold and, during the
-///    roll phases, a table integrated at load time (0.01 s nodes, Gauss-Legendre) and read by cubic
-///    Hermite interpolation; v and a are always the exact closed forms.
+///    \f$a = V\dot\psi\f$ toward the centre, radius \f$V^2/(g\tan\phi)\f$. Without a roll
+///    acceleration the roll rate jumps to r at the start and end of each roll phase and psi is
+///    closed form (\f$\int\tan = -\ln\cos\f$). With a roll acceleration \f$\ddot\phi_{max}\f$
+///    each roll phase is a trapezoidal rate profile: |phi_dot| ramps up at the acceleration to r,
+///    holds r, ramps down so that |phi| arrives exactly at |bank| (a triangle with peak rate
+///    \f$\sqrt{\ddot\phi_{max}|\phi_{bank}|}\f$ when \f$r^2/\ddot\phi_{max} > |\phi_{bank}|\f$);
+///    phi and phi_dot are continuous, phi_ddot is piecewise constant, and psi during the roll
+///    phases is a table (Gauss-Legendre over the pieces of the profile, cubic Hermite with the
+///    exact psi_dot). The position is a circular arc in the hold and, during the roll phases, a
+///    table integrated at load time (0.01 s nodes, Gauss-Legendre) and read by cubic Hermite
+///    interpolation; v is V along psi and a = V psi_dot toward the centre, from the exact phi.
 ///  - speed change: constant acceleration \f$(V_1 - V_0)/T\f$ along the track.
 ///  - vertical gust: straight and level; the reference point heaves by
 ///    \f$z = \tfrac{A}{2}(1 - \cos(2\pi\tau/T_g))\f$ for \f$\tau < T_g\f$ (peak A at T_g/2),
@@ -58,6 +65,9 @@ struct TankerSegment {
   double duration_s = 0.0;       ///< length of the segment [s]
   double bank_rad = 0.0;         ///< kTurn: bank angle, right wing down > 0 (key bank_deg) [rad]
   double roll_rate_radps = 0.0;  ///< kTurn: roll-in/out rate (key roll_rate_deg_per_s) [rad/s]
+  /// kTurn: roll acceleration of the trapezoidal rate profile (key roll_acceleration_deg_per_s2;
+  /// 0 = key absent, the roll rate jumps) [rad/s^2]
+  double roll_accel_radps2 = 0.0;
   double target_airspeed_mps = 0.0;  ///< kSpeedChange: speed at the end [m/s]
   double gust_amplitude_m = 0.0;     ///< kVerticalGust: peak heave, down > 0 [m]
   double gust_period_s = 0.0;        ///< kVerticalGust: pulse length [s]
@@ -75,8 +85,9 @@ struct ReceiverPath {
 };
 
 /// The tanker's trajectory precomputed from a scenario's segments by PrepareScenario(): the
-/// state at the start of every segment and, for each turn, position tables of the roll-in and
-/// roll-out phases (where the position integral has no closed form). Not part of the file.
+/// state at the start of every segment and, for each turn, position (and, with a roll
+/// acceleration, heading) tables of the roll-in and roll-out phases (where the integrals have no
+/// closed form). Not part of the file.
 struct TankerPlan {
   /// The state at the start of a segment (entry `segments.size()`: after the last one).
   struct Start {
@@ -91,6 +102,10 @@ struct TankerPlan {
     double step_s = 0.0;                ///< node spacing [s]
     std::vector<Eigen::Vector2d> p_NE;  ///< (north, east) offset of node k [m]
     std::vector<Eigen::Vector2d> v_NE;  ///< (north, east) velocity at node k [m/s]
+    /// heading change at node k since the phase's start (turns with a roll acceleration only) [rad]
+    std::vector<double> psi;
+    /// heading rate at node k (turns with a roll acceleration only) [rad/s]
+    std::vector<double> psi_rate;
   };
   std::vector<Start> starts;        ///< segments.size() + 1 entries
   std::vector<RollTable> roll_in;   ///< per segment (empty table unless a turn)

@@ -1,5 +1,6 @@
 #include "core/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -179,6 +180,44 @@ TEST(ScenarioRejects, TurnTooShortToRollInAndOut) {
       {"s.yaml:5", "tanker.segments[1].duration_s = 5 s", "roll-in and roll-out time", "= 6 s"});
 }
 
+TEST(ScenarioRejects, TurnRollAccelerationNotPositive) {
+  ExpectRejected(WithSegment("{kind: turn, duration_s: 20, bank_deg: 15, roll_rate_deg_per_s: 5, "
+                             "roll_acceleration_deg_per_s2: 0}"),
+                 {"s.yaml:5", "tanker.segments[1].roll_acceleration_deg_per_s2 = 0 deg/s^2",
+                  "must be > 0 deg/s^2"});
+  ExpectRejected(WithSegment("{kind: turn, duration_s: 20, bank_deg: 15, roll_rate_deg_per_s: 5, "
+                             "roll_acceleration_deg_per_s2: -3}"),
+                 {"s.yaml:5", "roll_acceleration_deg_per_s2 = -3 deg/s^2", "must be > 0 deg/s^2"});
+}
+
+TEST(ScenarioRejects, TurnRollAccelerationNotFinite) {
+  ExpectRejected(WithSegment("{kind: turn, duration_s: 20, bank_deg: 15, roll_rate_deg_per_s: 5, "
+                             "roll_acceleration_deg_per_s2: .inf}"),
+                 {"s.yaml:5", "roll_acceleration_deg_per_s2 = .inf deg/s^2", "must be finite"});
+}
+
+TEST(ScenarioRejects, RampedTurnTooShortToRollInAndOut) {
+  // trapezoid: 2 (15 / 5 + 5 / 10) = 7 s
+  ExpectRejected(WithSegment("{kind: turn, duration_s: 6.5, bank_deg: 15, roll_rate_deg_per_s: 5, "
+                             "roll_acceleration_deg_per_s2: 10}"),
+                 {"s.yaml:5", "tanker.segments[1].duration_s = 6.5 s",
+                  "2 (|bank_deg| / roll_rate_deg_per_s + roll_rate_deg_per_s / "
+                  "roll_acceleration_deg_per_s2) = 7 s"});
+  // triangle (5^2 / 10 = 2.5 deg > 1 deg): 4 sqrt(1 / 10) = 1.265 s
+  ExpectRejected(WithSegment("{kind: turn, duration_s: 1.2, bank_deg: 1, roll_rate_deg_per_s: 5, "
+                             "roll_acceleration_deg_per_s2: 10}"),
+                 {"s.yaml:5", "tanker.segments[1].duration_s = 1.2 s",
+                  "4 sqrt(|bank_deg| / roll_acceleration_deg_per_s2) = 1.264911064 s"});
+}
+
+TEST(ScenarioRejects, EditedRollAccelerationIsCheckedByPrepare) {
+  Scenario sc = LoadScenario(kScenarioDir + "/turn15.yaml");
+  sc.segments[1].roll_accel_radps2 = -1.0;
+  EXPECT_THROW(PrepareScenario(sc), InputError);
+  sc.segments[1].roll_accel_radps2 = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(PrepareScenario(sc), InputError);
+}
+
 TEST(ScenarioRejects, SpeedChangeTargetOutOfRange) {
   ExpectRejected(WithSegment("{kind: speed_change, duration_s: 20, target_airspeed_mps: 400}"),
                  {"s.yaml:5", "tanker.segments[1].target_airspeed_mps = 400 m/s", "[20, 340] m/s"});
@@ -322,10 +361,17 @@ TEST(ScenarioTanker, StraightFlightIsExact) {
   }
 }
 
-/// A 15 deg right turn at 110 m/s, rolled in and out at 5 deg/s over 45 s after 5 s straight.
+/// A 15 deg right turn at 110 m/s after 5 s straight, 45 s long (config/scenarios/turn15.yaml).
+constexpr const char* kTurn15Start =
+    "tanker:\n  alpha_deg: 3\n  segments:\n    - {kind: straight, duration_s: 5}\n";
+
+/// The 15 deg turn without a roll acceleration: the roll rate jumps to 5 deg/s and back.
 class TurnTest : public ::testing::Test {
  protected:
-  Scenario sc_ = LoadScenario(kScenarioDir + "/turn15.yaml");
+  Scenario sc_ = LoadScenarioFromString(
+      std::string(kTurn15Start) +
+          "    - {kind: turn, duration_s: 45, bank_deg: 15, roll_rate_deg_per_s: 5}\n",
+      "turn_jump.yaml");
   Config config_;
   static constexpr double kV = 110.0;
   static constexpr double kBank = 15.0 * kDegToRad;
@@ -434,6 +480,227 @@ TEST_F(TurnTest, AttitudeHasTheScenariosAlphaAndNoSideslip) {
   const Vec3 y_T = hold.tanker.q_WB * Vec3::UnitY();
   constexpr double kTolBank = 16.0 * kEps;  // three rotations of a unit vector
   EXPECT_NEAR(std::asin(y_T.z()), kBank, kTolBank);
+}
+
+/// Wind-axis bank phi of the tanker from its attitude: y_T = R_z(psi) (0, cos phi, sin phi) [rad].
+double Bank(const AircraftKinematics& k) { return std::asin((k.q_WB * Vec3::UnitY()).z()); }
+
+/// Roll rate phi_dot: the tanker's angular velocity along its (horizontal) track [rad/s].
+double BankRate(const AircraftKinematics& k) {
+  return (k.q_WB * k.w_WB_B).dot(k.v_WB.normalized());
+}
+
+/// Rounding of Bank() and BankRate(): three rotations of unit vectors, |phi| < 0.3 rad.
+constexpr double kTolBankRound = 16.0 * kEps;
+
+/// The 15 deg turn of config/scenarios/turn15.yaml, rolled in and out with a trapezoidal rate
+/// profile: 0.5 s at 10 deg/s^2 up to 5 deg/s, 2.5 s at 5 deg/s, 0.5 s down to 15 deg of bank.
+class RampedTurnTest : public ::testing::Test {
+ protected:
+  Scenario sc_ = LoadScenario(kScenarioDir + "/turn15.yaml");
+  Config config_;
+  static constexpr double kV = 110.0;
+  static constexpr double kBank = 15.0 * kDegToRad;
+  static constexpr double kRollRate = 5.0 * kDegToRad;
+  static constexpr double kRollAccel = 10.0 * kDegToRad;
+  static constexpr double kRamp = 0.5;                      // r / a [s]
+  static constexpr double kRoll = 15.0 / 5.0 + 5.0 / 10.0;  // |bank| / r + r / a = 3.5 s
+  static constexpr double kStart = 5.0;                     // turn starts [s]
+  static constexpr double kEnd = kStart + 45.0;             // wings level [s]
+  static constexpr double kH = 1.0e-3;                      // difference step [s]
+
+  /// The eight breakpoints of the two roll phases, ramps between entries 2i and 2i+1 [s].
+  static std::vector<double> Boundaries() {
+    return {kStart,       kStart + kRamp,       kStart + kRoll - kRamp, kStart + kRoll,
+            kEnd - kRoll, kEnd - kRoll + kRamp, kEnd - kRamp,           kEnd};
+  }
+  AircraftKinematics At(double t) const { return ScenarioInputsAt(sc_, config_, t).tanker; }
+};
+
+TEST_F(RampedTurnTest, FileCarriesTheRollAcceleration) {
+  ASSERT_EQ(sc_.segments.size(), 3u);
+  EXPECT_NEAR(sc_.segments[1].roll_accel_radps2, kRollAccel, kEps * kRollAccel);
+}
+
+TEST_F(RampedTurnTest, BankAndRollRateAreContinuousAtEveryPhaseBoundary) {
+  // across 2 delta phi moves by at most r 2 delta and phi_dot by a 2 delta; plus rounding. A
+  // rate jump (the profile without acceleration) would show as 0.087 rad/s.
+  constexpr double kDelta = 1.0e-9;
+  constexpr double kTolPhi = kRollRate * 2.0 * kDelta + 2.0 * kTolBankRound;
+  constexpr double kTolRate = kRollAccel * 2.0 * kDelta + 2.0 * kTolBankRound;
+  for (double t : Boundaries()) {
+    SCOPED_TRACE(t);
+    const AircraftKinematics a = At(t - kDelta);
+    const AircraftKinematics b = At(t + kDelta);
+    EXPECT_NEAR(Bank(a), Bank(b), kTolPhi);
+    EXPECT_NEAR(BankRate(a), BankRate(b), kTolRate);
+  }
+  // the rate is zero where the roll phases start and end, r in between
+  for (double t : {kStart, kStart + kRoll, kEnd - kRoll, kEnd}) {
+    EXPECT_NEAR(BankRate(At(t)), 0.0, kTolRate) << t;
+  }
+  EXPECT_NEAR(BankRate(At(kStart + 0.5 * kRoll)), kRollRate, kTolBankRound);
+  EXPECT_NEAR(BankRate(At(kEnd - 0.5 * kRoll)), -kRollRate, kTolBankRound);
+}
+
+TEST_F(RampedTurnTest, BankArrivesExactlyAtTheSegmentsBank) {
+  // at the end of the roll-in and throughout the hold: bank_deg to the rounding of Bank()
+  for (double t : {kStart + kRoll, 25.0, kEnd - kRoll}) {
+    EXPECT_NEAR(Bank(At(t)), kBank, kTolBankRound) << t;
+  }
+  // wings level after the roll-out, exactly: the straight segment has no bank and no rates
+  EXPECT_NEAR(Bank(At(kEnd)), 0.0, kTolBankRound);
+  EXPECT_EQ(At(kEnd + 1.0).w_WB_B, Vec3::Zero());
+}
+
+TEST_F(RampedTurnTest, PeakRollAccelerationIsTheConfiguredOne) {
+  // phi_dot is linear in the ramps, so a forward difference there is a itself up to the rounding
+  // of two BankRate() values over h; across a breakpoint it is smaller
+  constexpr double kTolAccel = 2.0 * kTolBankRound * kRollRate / kH;
+  double peak = 0.0;
+  for (double t0 : {kStart - 0.1, kEnd - kRoll - 0.1}) {
+    for (int k = 0; k < static_cast<int>((kRoll + 0.2) / kH); ++k) {
+      const double t = t0 + k * kH;
+      peak = std::max(peak, std::abs(BankRate(At(t + kH)) - BankRate(At(t))) / kH);
+    }
+  }
+  EXPECT_NEAR(peak, kRollAccel, kTolAccel);
+  // the second difference of phi in the middle of each ramp: +a, -a, -a, +a (phi quadratic there;
+  // rounding 4 kTolBankRound / h^2)
+  constexpr double kTolSecond = 4.0 * kTolBankRound / (kH * kH);
+  const std::vector<double> b = Boundaries();
+  const std::vector<double> sign = {1.0, -1.0, -1.0, 1.0};
+  for (std::size_t i = 0; i < sign.size(); ++i) {
+    const double t = 0.5 * (b[2 * i] + b[2 * i + 1]);
+    SCOPED_TRACE(t);
+    const double second = (Bank(At(t + kH)) - 2.0 * Bank(At(t)) + Bank(At(t - kH))) / (kH * kH);
+    EXPECT_NEAR(second, sign[i] * kRollAccel, kTolSecond);
+  }
+}
+
+TEST_F(RampedTurnTest, HeadingIsTheIntegralOfTheBank) {
+  // psi_dot = g tan(phi) / V integrated here independently: composite Simpson on each piece of
+  // the profile (phi polynomial there), error L h^4/180 max|f^(4)| < 1e-18 rad at h <= 2.5e-3 s
+  auto phi = [](double u) {
+    if (u < kRamp) return 0.5 * kRollAccel * u * u;
+    if (u < kRoll - kRamp) return 0.5 * kRollAccel * kRamp * kRamp + kRollRate * (u - kRamp);
+    const double w = kRoll - u;
+    return kBank - 0.5 * kRollAccel * w * w;
+  };
+  double roll_in = 0.0;
+  const std::vector<double> cuts = {0.0, kRamp, kRoll - kRamp, kRoll};
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    const int n = 1000;
+    const double h = (cuts[c + 1] - cuts[c]) / n;
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      const double weight = (k == 0 || k == n) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+      sum += weight * std::tan(phi(cuts[c] + k * h));
+    }
+    roll_in += kG / kV * sum * h / 3.0;
+  }
+  // the roll-out mirrors the roll-in: the same heading change
+  const double expected = 2.0 * roll_in + kG * std::tan(kBank) / kV * (45.0 - 2.0 * kRoll);
+  // sums of ~700 table increments of < 1e-3 rad and the hold: 64 eps of the O(1) result (phi is
+  // continuous, so evaluating a piece's end with the next piece's formula costs a rounding)
+  constexpr double kTol = 64.0 * kEps;
+  EXPECT_NEAR(TrackHeading(At(kEnd + 1.0)), expected, kTol);
+  // the heading rate is g tan(phi) / V while rolling: central differences, error
+  // h^2/6 |psi'''| with |psi'''| <= g/V (sec^2 phi |phi_ddot| + 2 sec^2 phi tan phi phi_dot^2)
+  // = 0.017 rad/s^3 (bounded by 0.02), rounding 4 eps 2 rad / h and of tan(Bank()) g/V
+  constexpr double kTolRate =
+      kH * kH / 6.0 * 0.02 + 4.0 * kEps * 2.0 / kH + kG / kV * 2.0 * kTolBankRound;
+  for (double t :
+       {kStart + 0.25, kStart + 2.0, kStart + kRoll - 0.25, kEnd - kRoll + 0.25, kEnd - 0.25}) {
+    SCOPED_TRACE(t);
+    const double rate = (TrackHeading(At(t + kH)) - TrackHeading(At(t - kH))) / (2.0 * kH);
+    EXPECT_NEAR(rate, kG * std::tan(Bank(At(t))) / kV, kTolRate);
+  }
+}
+
+TEST_F(RampedTurnTest, PositionVelocityAndAccelerationAreConsistent) {
+  // central differences: error h^2/6 |p'''| with |p'''| <= V psi_ddot + V psi_dot^2 < 1 m/s^3 as
+  // without ramps (psi_ddot = g sec^2(phi) phi_dot / V, |phi_dot| <= r), and |v'''| = |a''| <=
+  // g sec^2(phi) |phi_ddot| + V psi_dot^3 + ... = 1.84 m/s^3 in the ramps: both below 2 m/s^3;
+  // rounding eps |p| / h with |p| < 8 km
+  constexpr double kJerk = 2.0;
+  constexpr double kTolV = kH * kH / 6.0 * kJerk + 4.0 * kEps * 8000.0 / kH;
+  constexpr double kTolA = kH * kH / 6.0 * kJerk + 4.0 * kEps * 110.0 / kH;
+  for (double t : {kStart + 0.25, kStart + 2.0, kStart + kRoll - 0.25, 25.0, kEnd - kRoll + 0.25,
+                   kEnd - 0.25, 55.0}) {
+    SCOPED_TRACE(t);
+    const AircraftKinematics now = At(t);
+    const AircraftKinematics after = At(t + kH);
+    const AircraftKinematics before = At(t - kH);
+    EXPECT_LE(((after.p_WB - before.p_WB) / (2.0 * kH) - now.v_WB).norm(), kTolV);
+    EXPECT_LE(((after.v_WB - before.v_WB) / (2.0 * kH) - now.a_WB).norm(), kTolA);
+    constexpr double kTolSpeed = 4.0 * kEps * kV;  // |V (cos, sin)|: a few roundings
+    EXPECT_NEAR(now.v_WB.norm(), kV, kTolSpeed);
+    // a = V psi_dot toward the centre with psi_dot = g tan(phi) / V from the attitude's bank
+    const double psi = TrackHeading(now);
+    const Vec3 normal(-std::sin(psi), std::cos(psi), 0.0);
+    constexpr double kTolNormal = 16.0 * kEps * 3.0 + kG * 2.0 * kTolBankRound;
+    EXPECT_LE((now.a_WB - kG * std::tan(Bank(now)) * normal).norm(), kTolNormal);
+  }
+}
+
+TEST_F(RampedTurnTest, BodyRatesMatchTheAttitudeHistory) {
+  // second-order difference of q: error h^2 (|w''|/6 + |w||w'|/12) with |w'| <= |phi_ddot| +
+  // |psi_ddot| = 0.19 rad/s^2, |w| < 0.12 rad/s, |w''| < 0.01 rad/s^3 in the ramps: 4e-9 rad/s,
+  // bounded by 1e-8; rounding eps / h = 2e-13 rad/s
+  constexpr double kTol = 1.0e-8;
+  for (double t : {kStart + 0.25, kStart + 2.0, kStart + kRoll - 0.25, kEnd - 0.25}) {
+    SCOPED_TRACE(t);
+    const Vec3 w = RateFromAttitude(At(t - kH).q_WB, At(t + kH).q_WB, kH);
+    EXPECT_LE((w - At(t).w_WB_B).norm(), kTol);
+  }
+}
+
+TEST(ScenarioTanker, TriangularRollProfileWhenTheBankIsSmall) {
+  // r^2 / a = 2.5 deg > 2 deg: no constant-rate part; ramps of sqrt(|bank| / a) = 0.447 s to a
+  // peak rate of sqrt(a |bank|) = 4.47 deg/s; a left turn
+  const Scenario sc = LoadScenarioFromString(
+      WithSegment("{kind: turn, duration_s: 10, bank_deg: -2, roll_rate_deg_per_s: 5, "
+                  "roll_acceleration_deg_per_s2: 10}"),
+      "s.yaml");
+  const Config config;
+  const double accel = 10.0 * kDegToRad;
+  const double bank = 2.0 * kDegToRad;
+  const double ramp = std::sqrt(bank / accel);
+  auto at = [&](double t) { return ScenarioInputsAt(sc, config, t).tanker; };
+  constexpr double kDelta = 1.0e-9;
+  const double tol_phi = 0.1 * 2.0 * kDelta + 2.0 * kTolBankRound;     // |phi_dot| < 0.1 rad/s
+  const double tol_rate = accel * 2.0 * kDelta + 2.0 * kTolBankRound;  // |phi_ddot| = a
+  for (double t : {1.0, 1.0 + ramp, 1.0 + 2.0 * ramp, 11.0 - 2.0 * ramp, 11.0 - ramp, 11.0}) {
+    SCOPED_TRACE(t);
+    EXPECT_NEAR(Bank(at(t - kDelta)), Bank(at(t + kDelta)), tol_phi);
+    EXPECT_NEAR(BankRate(at(t - kDelta)), BankRate(at(t + kDelta)), tol_rate);
+  }
+  EXPECT_NEAR(BankRate(at(1.0 + ramp)), -std::sqrt(accel * bank), kTolBankRound);
+  EXPECT_NEAR(Bank(at(1.0 + 2.0 * ramp)), -bank, kTolBankRound);
+  EXPECT_NEAR(Bank(at(6.0)), -bank, kTolBankRound);
+  EXPECT_NEAR(BankRate(at(11.0 - ramp)), std::sqrt(accel * bank), kTolBankRound);
+  EXPECT_LT(TrackHeading(at(11.0)), 0.0);
+}
+
+TEST(ScenarioTanker, WithoutRollAccelerationTheRollRateStillJumps) {
+  // the key absent: phi_dot steps from 0 to r at the start of the roll-in, as before the key
+  const Scenario jump = LoadScenarioFromString(
+      WithSegment("{kind: turn, duration_s: 20, bank_deg: 15, roll_rate_deg_per_s: 5}"), "s.yaml");
+  EXPECT_EQ(jump.segments[1].roll_accel_radps2, 0.0);
+  EXPECT_TRUE(jump.plan.roll_in[1].psi.empty());  // the closed-form heading, no heading table
+  const Config config;
+  constexpr double kDelta = 1.0e-9;
+  EXPECT_NEAR(BankRate(ScenarioInputsAt(jump, config, 1.0 - kDelta).tanker), 0.0, kTolBankRound);
+  EXPECT_NEAR(BankRate(ScenarioInputsAt(jump, config, 1.0 + kDelta).tanker), 5.0 * kDegToRad,
+              kTolBankRound);
+  // the same turn with a roll acceleration has only reached a delta by then
+  const Scenario ramped = LoadScenarioFromString(
+      WithSegment("{kind: turn, duration_s: 20, bank_deg: 15, roll_rate_deg_per_s: 5, "
+                  "roll_acceleration_deg_per_s2: 10}"),
+      "s.yaml");
+  EXPECT_NEAR(BankRate(ScenarioInputsAt(ramped, config, 1.0 + kDelta).tanker),
+              10.0 * kDegToRad * kDelta, kTolBankRound);
 }
 
 TEST(ScenarioTanker, SegmentBoundariesAreContinuous) {
@@ -619,6 +886,35 @@ TEST(ScenarioReceiver, KinematicsAreConsistentInATurn) {
     EXPECT_LE(((after.p_WB - before.p_WB) / (2.0 * kH) - now.v_WB).norm(), kTolV);
     EXPECT_LE(((after.v_WB - before.v_WB) / (2.0 * kH) - now.a_WB).norm(), kTolA);
     EXPECT_EQ(now.pressure_altitude_m, -now.p_WB.z());
+  }
+}
+
+TEST(ScenarioReceiver, KinematicsAreConsistentInARampedTurn) {
+  // as above with roll ramps (0.625 s at 8 deg/s^2): w_dot now carries phi_ddot along the track
+  // and frame A's rate its share d(offset)/d(phi) phi_ddot
+  const Scenario sc = LoadScenarioFromString(
+      "tanker:\n  alpha_deg: 4\n  segments:\n"
+      "    - {kind: turn, duration_s: 30, bank_deg: 25, roll_rate_deg_per_s: 5,\n"
+      "       roll_acceleration_deg_per_s2: 8}\n"
+      "receiver:\n  waypoints:\n"
+      "    - {time_s: 0, probe_tld_m: [36, 2, 10]}\n"
+      "    - {time_s: 30, probe_tld_m: [30, -1, 8]}\n",
+      "s.yaml");
+  const Config config = LoadConfig(kDefaultConfig);
+  constexpr double kH = 1.0e-3;
+  // h^2/6 |p'''| as above; the ramps add r |w'''| + 3 r |w||w'| with |w'| <= phi_ddot + psi_ddot
+  // = 0.16 rad/s^2 and r ~ 40 m: < 0.5 m/s^3, still within 3 m/s^3; rounding eps |p| / h
+  constexpr double kJerk = 3.0;
+  constexpr double kTolV = kH * kH / 6.0 * kJerk + 4.0 * kEps * 8000.0 / kH;
+  constexpr double kTolA = kH * kH / 6.0 * kJerk + 4.0 * kEps * 120.0 / kH;
+  // ramp up, constant rate, ramp down (5.0-5.625 s), hold, the roll-out's last ramp
+  for (double t : {0.3, 2.5, 5.3, 10.0, 29.7}) {
+    SCOPED_TRACE(t);
+    const AircraftKinematics now = ScenarioInputsAt(sc, config, t).receiver;
+    const AircraftKinematics after = ScenarioInputsAt(sc, config, t + kH).receiver;
+    const AircraftKinematics before = ScenarioInputsAt(sc, config, t - kH).receiver;
+    EXPECT_LE(((after.p_WB - before.p_WB) / (2.0 * kH) - now.v_WB).norm(), kTolV);
+    EXPECT_LE(((after.v_WB - before.v_WB) / (2.0 * kH) - now.a_WB).norm(), kTolA);
   }
 }
 
