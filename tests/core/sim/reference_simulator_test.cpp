@@ -223,7 +223,7 @@ TEST_P(ModalVersusReference, RmsBasketDifferenceWithinTheNonlinearBound) {
   EXPECT_LT(r.rms, RmsTolerance(r.excursion)) << GetParam().name;
 }
 
-// windows: (a) the pulse at 5-7 s and 2 s after; (b) the roll-in at 5-8 s and 2 s into the bank;
+// windows: (a) the pulse at 5-7 s and 2 s after; (b) the roll-in at 5-8.5 s and 1.5 s of bank;
 // (c) the first 4 s of the acceleration; (d) the closure at 5-10 s; (e) two correlation times
 INSTANTIATE_TEST_SUITE_P(Scenarios, ModalVersusReference,
                          ::testing::Values(ScenarioCase{"gust", 9.0}, ScenarioCase{"turn15", 10.0},
