@@ -65,6 +65,18 @@ struct AtmosphereConfig {
 };
 
 /// Refuelling hose (between root and coupling).
+/// When and how the modal model is re-linearised about a new flight condition (DESIGN §4.9;
+/// core/sim/linearisation_point.hpp has the rule).
+struct RelinearisationConfig {
+  bool enabled = true;                  ///< re-linearise when the thresholds are crossed [-]
+  double airspeed_change_mps = 2.0;     ///< |TAS - TAS_model| that triggers [m/s]
+  double gravity_direction_change_rad =
+      0.05235987755982989;              ///< apparent-gravity turn that triggers (key _deg) [rad]
+  double density_change = 0.02;         ///< |rho - rho_model| / rho_model that triggers [-]
+  double filter_time_s = 1.0;           ///< first-order filter of the measured condition [s]
+  double min_interval_s = 1.0;          ///< least time between two re-linearisations [s]
+};
+
 struct HoseConfig {
   double length_m = 30.0;                                 ///< deployed length L [m]
   double outer_diameter_m = 0.067;                        ///< outer diameter d (aerodynamic) [m]
@@ -81,6 +93,7 @@ struct HoseConfig {
   bool normal_mode_basis = false;  ///< basis: eigenfunctions of seed (7) (false) or normal modes
   std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< ARKODE DIRK table name
   std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
+  RelinearisationConfig relinearisation;  ///< re-linearisation about new flight conditions
 };
 
 /// Drogue (basket), a conical rigid body pinned at the coupling point x0 (seed §2.3, §2.4).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "core/common/units.hpp"
@@ -196,6 +197,15 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
     }
   }
   mass_inverse_ = mass_.inverse();
+  {
+    // normal matrix of the mass-weighted least squares of AdoptCoordinates: symmetric positive
+    // definite (hose mass density and the basket's mass at the end)
+    const Eigen::LLT<Eigen::MatrixXd> llt(mass_.topLeftCorner(total, total));
+    if (llt.info() != Eigen::Success) {
+      throw std::invalid_argument("modal model: the translational mass matrix is not positive");
+    }
+    projection_inverse_ = llt.solve(Eigen::MatrixXd::Identity(total, total));
+  }
 
   // linearisation by central differences of the nonlinear forces at q = 0
   k_elastic_ = Eigen::MatrixXd::Zero(n_, n_);
@@ -291,7 +301,7 @@ void ModalModel::ElasticForces(const ModalShape& shape, double* q_out) const noe
   const SteadyStateParams& sp = params_.steady;
   const double ea = sp.axial_stiffness;
   const double ei = params_.bending_stiffness;
-  const Vec3 g_A(0.0, 0.0, sp.gravity);
+  const Vec3 g_A = sp.gravity * sp.gravity_direction_A;
   PointVector along(n_quad_), across(n_quad_), bend(n_quad_);
   std::array<Vec3, kMaxQuadraturePoints> force{};
   for (int i = 0; i < n_quad_; ++i) {
@@ -399,6 +409,70 @@ void ModalModel::Remainder(const double* q, const double* q_dot, const ModalLoad
   out = aero - q_aero0_ + in.frame_forces.head(n_);
   out.noalias() += k_aero_ * qv;
   out.noalias() += damping_ * vv;
+}
+
+void ModalModel::ProjectTranslation(const Vec3* field_A, const Vec3& end_A,
+                                    double* q_out) const noexcept {
+  const SteadyStateParams& sp = params_.steady;
+  const int nt = n_ - 2;
+  CoordinateVector rhs(nt);
+  PointVector load(n_quad_);
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      load(i) = w_ds_(i) * sp.linear_density * e.dot(field_A[k]);
+    }
+    Eigen::Map<Eigen::VectorXd> segment(rhs.data() + offset_[dd], nd);
+    segment.noalias() = b_[dd].leftCols(nd).transpose() * load;
+    segment += (sp.drogue.mass * e_end_[dd].dot(end_A)) * b_end_[dd].head(nd);
+  }
+  Eigen::Map<Eigen::VectorXd>(q_out, nt).noalias() = projection_inverse_ * rhs;
+}
+
+void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_prev,
+                                  const double* v_prev, double* q_out, double* v_out,
+                                  ModalShape& scratch) const noexcept {
+  // a length counts as the same up to round-off of its arithmetic
+  constexpr double kSameLengthRel = 1e-9;
+  const int nt = n_ - 2;
+  previous.Shape(q_prev, v_prev, scratch, false);
+  const Vec3 axis_prev = scratch.axis_D;
+  const Vec3 omega_prev = scratch.omega_D;
+  if (std::abs(previous.length_ - length_) <= kSameLengthRel * length_) {
+    // the previous hose at this model's quadrature points: its own points when they coincide
+    // (same length and rule), otherwise evaluated there
+    std::array<Vec3, kMaxQuadraturePoints> position{}, velocity{};
+    const bool same_points =
+        previous.n_quad_ == n_quad_ && (previous.s_.array() == s_.array()).all();
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (same_points) {
+        position[k] = scratch.r[k] - r0_[k];
+        velocity[k] = scratch.r_dot[k];
+      } else {
+        position[k] = previous.PointAt(q_prev, s_(i)) - r0_[k];
+        velocity[k] = previous.PointAt(v_prev, s_(i)) - previous.SteadyPoint(s_(i));
+      }
+    }
+    ProjectTranslation(position.data(), scratch.x0 - steady_.p_drogue_A, q_out);
+    ProjectTranslation(velocity.data(), scratch.x0_dot, v_out);
+  } else {
+    std::copy(q_prev, q_prev + nt, q_out);
+    std::copy(v_prev, v_prev + nt, v_out);
+  }
+  // basket: the rotation taking this trim axis onto the previous basket axis is normal to the
+  // trim axis, so it lies in the span of the two rotation axes
+  const Vec3 turn = axis0_.cross(axis_prev);
+  const double sine = turn.norm();
+  const Vec3 theta =
+      sine > 0.0 ? Vec3(std::atan2(sine, axis0_.dot(axis_prev)) / sine * turn) : Vec3::Zero();
+  q_out[nt] = theta.dot(e_rot_[0]);
+  q_out[nt + 1] = theta.dot(e_rot_[1]);
+  v_out[nt] = omega_prev.dot(e_rot_[0]);
+  v_out[nt + 1] = omega_prev.dot(e_rot_[1]);
 }
 
 double ModalModel::BasisValue(int direction, int k, double u) const noexcept {

@@ -174,6 +174,31 @@ class ModalModel {
   void Remainder(const double* q, const double* q_dot, const ModalLoadsInput& in,
                  ModalShape& scratch, double* r_out) const noexcept;
 
+  /// Re-expresses the state (q, q dot) of `previous` (a model of the same configuration, so of
+  /// the same function counts, linearised about another steady state) in this model's
+  /// coordinates, so that hose and basket continue where they are. Same hose length: the hose
+  /// positions and velocities of `previous` at this model's quadrature points, minus this steady
+  /// shape, are projected onto this basis by the mass-weighted least squares
+  ///   min_c  \int \mu |\sum c B e - f|^2 ds + m |\sum c B(1) e(L) - f(L)|^2
+  /// whose normal matrix is the translational block of M (factorised at construction); the
+  /// basket rotations are the rotation from this trim axis to the basket axis of `previous`
+  /// (its roll about the axis is not a coordinate of either model) and its angular velocity
+  /// across that axis. A different length: the hose coefficients are carried over unchanged in
+  /// u = s/L (a physical projection would force the strain Delta L / L into the hose), the basket
+  /// as above. `scratch` is overwritten. Real-time safe (no allocation).
+  void AdoptCoordinates(const ModalModel& previous, const double* q_prev, const double* v_prev,
+                        double* q_out, double* v_out, ModalShape& scratch) const noexcept;
+  /// The mass-weighted least-squares coefficients (n - 2 translational ones) of a vector field
+  /// `field_A` given at the quadrature points (n_quad) and `end_A` at the coupling point [m or
+  /// m/s]; the basket rotations are not touched. Real-time safe.
+  void ProjectTranslation(const Vec3* field_A, const Vec3& end_A, double* q_out) const noexcept;
+  /// Steady position in A of quadrature point i [m].
+  [[nodiscard]] const Vec3& SteadyQuadraturePoint(int i) const noexcept {
+    return r0_[static_cast<std::size_t>(i)];
+  }
+  /// Hose length L [m].
+  [[nodiscard]] double length() const noexcept { return length_; }
+
   /// Arc length of quadrature point i [m].
   [[nodiscard]] double ArcLength(int i) const noexcept { return s_(i); }
   /// Basis function values B_{d,k}(u) for direction d (0 t, 1 n, 2 b) at u in [0, 1] [-].
@@ -215,6 +240,7 @@ class ModalModel {
   Vec3 axis0_ = -Vec3::UnitX();       // basket trim axis
   std::array<Vec3, 2> e_rot_{};       // basket rotation axes
   Eigen::MatrixXd mass_, mass_inverse_, k_elastic_, k_aero_, stiffness_, damping_;
+  Eigen::MatrixXd projection_inverse_;  // inverse of the translational block of M (n-2 x n-2)
   CoordinateVector q_el0_, q_aero0_;  // residuals at q = 0
   ModalLoadsInput steady_input_;
 };

@@ -38,7 +38,7 @@ class Shooter {
         wind_(wind),
         u_inf_A_(params.airspeed *
                  Vec3(-std::cos(params.sideslip), -std::sin(params.sideslip), 0.0)),
-        g_A_(0.0, 0.0, params.gravity) {}
+        g_A_(params.gravity * params.gravity_direction_A) {}
 
   /// Air velocity relative to hose and basket at p_A [m/s].
   [[nodiscard]] Vec3 RelativeWind(const Vec3& p_A) const {
@@ -381,6 +381,13 @@ std::string CheckSteadyStateParams(const SteadyStateParams& p) {
     if (!(std::isfinite(v) && v >= 0.0)) {
       return Format("steady state: a coefficient, speed, gravity or mass is %g (must be >= 0)", v);
     }
+  }
+  // the direction is a unit vector to round-off (a few eps of normalisation)
+  constexpr double kUnitTolerance = 1e-12;
+  if (!p.gravity_direction_A.allFinite() ||
+      !(std::abs(p.gravity_direction_A.norm() - 1.0) <= kUnitTolerance)) {
+    return Format("steady state: gravity_direction_A (%g, %g, %g) must be a unit vector",
+                  p.gravity_direction_A.x(), p.gravity_direction_A.y(), p.gravity_direction_A.z());
   }
   if (!std::isfinite(p.sideslip) || !std::isfinite(p.drogue.lift_slope) ||
       !std::isfinite(p.drogue.moment_slope) || !std::isfinite(p.drogue.cg_offset)) {

@@ -29,11 +29,14 @@ struct Config;
 /// With s the unstretched arc length from the root (s = 0) to the coupling point (s = L), the
 /// internal force \f$\mathbf F = T\mathbf t\f$ (tension T, unit tangent t towards the drogue) and
 /// the strain \f$\varepsilon = T/EA\f$, equilibrium of an element and its stretched length give
-/// \f[ \frac{d\mathbf F}{ds} = -\mu g\,\hat{\mathbf z} - (1+\varepsilon)\,
+/// \f[ \frac{d\mathbf F}{ds} = -\mu g\,\hat{\mathbf g} - (1+\varepsilon)\,
 ///     \mathbf f_a(\mathbf U + \Delta\mathbf u(\mathbf p), \mathbf t), \qquad
 ///     \frac{d\mathbf p}{ds} = (1+\varepsilon)\,\mathbf t, \f]
 /// with f_a the load per stretched length of seed eq. (1), (2) (HoseAeroLoad) and mu the mass per
-/// unstretched length. Bending stiffness is neglected: its boundary layers have the length
+/// unstretched length, g the (apparent) gravity and \f$\hat{\mathbf g}\f$ its direction in A:
+/// \f$\hat{\mathbf z}\f$ in straight, unaccelerated flight; in a level turn or a speed change the
+/// steady acceleration a of the exit tilts it, g \hat g = g_0 \hat z - a (the equilibrium of the
+/// accelerating frame). Bending stiffness is neglected: its boundary layers have the length
 /// \f$\sqrt{EI/T}\f$ (0.1-0.2 m for the default hose), well below the hose length.
 /// End conditions: \f$\mathbf p(0) = 0\f$ and \f$\mathbf F(L) = \mathbf F_B + \mathbf F_P\f$,
 /// F_B the basket's aerodynamic force at its trim attitude plus its weight (SolveDrogueTrim),
@@ -68,7 +71,9 @@ struct SteadyStateParams {
   HoseAir air{0.905, 1.69e-5};        ///< ISA at 3048 m: density [kg/m^3], viscosity [Pa s]
   double airspeed = 110.0;            ///< true airspeed V [m/s]
   double sideslip = 0.0;              ///< tanker sideslip beta [rad]
-  double gravity = kStandardGravity;  ///< g [m/s^2]
+  double gravity = kStandardGravity;  ///< magnitude g of the (apparent) gravity [m/s^2]
+  /// Direction of the (apparent) gravity in A, unit [-]; +z in straight and level flight.
+  Vec3 gravity_direction_A = Vec3::UnitZ();
   int steps = 600;                    ///< Runge-Kutta steps N along s [-]
   double max_strain = 0.05;           ///< largest accepted strain T/EA [-]
   int max_closure_iterations = 50;    ///< free end in a non-uniform flow [-]

@@ -9,6 +9,7 @@
 #include "core/atmosphere/isa.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/reference_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "core/solver/imex_integrator.hpp"
 
 namespace aar {
@@ -23,17 +24,24 @@ constexpr double kMaxBasketRotation = 1.2;
 
 SteadyStateResult SolveConfiguredSteadyState(const Config& config, const SteadyStateParams& params,
                                              const HoseEnvironment& configured) {
+  return SolveSteadyStateAt(config, params, configured, SteadyFlightInputs(config).tanker);
+}
+
+SteadyStateResult SolveSteadyStateAt(const Config& config, const SteadyStateParams& params,
+                                     const HoseEnvironment& configured,
+                                     const AircraftKinematics& tanker) {
   // the steady state sees the mean field: turbulence is a departure from it
   Config calm_config = config;
   calm_config.flow.turbulence.enabled = false;
   const HoseEnvironment calm_environment(calm_config);
   const HoseEnvironment& environment =
       configured.flow().turbulence_enabled ? calm_environment : configured;
-  const SimInputs level = SteadyFlightInputs(config);
+  SimInputs level;
+  level.tanker = tanker;
   const HoseFrame frame = environment.Frame(level.tanker, environment.MakeState());
   const EnvironmentState calm;
   const Vec3 free_A = frame.R_TA.transpose() *
-                      (-config.flight.true_airspeed_mps *
+                      (-tanker.true_airspeed_mps *
                        Vec3(std::cos(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad),
                             std::sin(level.tanker.beta_rad),
                             std::sin(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad)));
@@ -48,6 +56,24 @@ SteadyStateResult SolveConfiguredSteadyState(const Config& config, const SteadyS
     throw std::runtime_error("steady state of " + config.source + ": " + r.message);
   }
   return r;
+}
+
+SteadyStateParams SteadyStateParamsAt(const Config& config, const LinearisationPoint& point) {
+  SteadyStateParams p = SteadyStateParamsFromConfig(config);
+  p.length = point.hose_length_m;
+  p.airspeed = point.true_airspeed_mps;
+  p.sideslip = point.sideslip_rad;
+  p.air = {point.density_kg_per_m3, point.viscosity_Pa_s};
+  const Vec3& g = point.apparent_gravity_A;
+  if (g.x() == 0.0 && g.y() == 0.0 && g.z() > 0.0) {
+    // straight along z: exactly the scalar gravity of the configured point
+    p.gravity = g.z();
+    p.gravity_direction_A = Vec3::UnitZ();
+  } else {
+    p.gravity = g.norm();
+    p.gravity_direction_A = g / p.gravity;
+  }
+  return p;
 }
 
 const char* SimStatusName(SimStatus status) noexcept {
@@ -66,17 +92,27 @@ const char* SimStatusName(SimStatus status) noexcept {
   return "unknown";
 }
 
+/// Modal parameters at `point` (the configuration's, with the point's steady-state parameters).
+ModalModelParams ModalModelParamsAt(const Config& config, const LinearisationPoint& point) {
+  ModalModelParams p = ModalModelParamsFromConfig(config);
+  p.steady = SteadyStateParamsAt(config, point);
+  return p;
+}
+
 struct ModalSimulatorImpl {
-  explicit ModalSimulatorImpl(const Config& c)
+  ModalSimulatorImpl(const Config& c, const LinearisationPoint& p)
       : config(c),
-        params(ModalModelParamsFromConfig(c)),
+        point(p),
+        params(ModalModelParamsAt(c, p)),
         environment(c),
-        model(params, SolveConfiguredSteadyState(c, params.steady, environment)),
-        n(model.size()) {
+        model(params, SolveSteadyStateAt(c, params.steady, environment, LinearisationTanker(c, p))),
+        n(model.size()),
+        a_steady_A(Vec3(0.0, 0.0, kStandardGravity) - p.apparent_gravity_A) {
     // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
     loads = model.steady_air();
     state.y.assign(static_cast<std::size_t>(2 * n), 0.0);
     state.environment = environment.MakeState();
+    ResetFilter();
     scratch_y = state.y;
     ImexParams ip;
     ip.dt = 1.0 / c.node.rate_hz;
@@ -95,6 +131,55 @@ struct ModalSimulatorImpl {
     Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
     out.head(n).setZero();
     out.tail(n).noalias() = self->model.mass_inverse() * self->remainder.head(n);
+  }
+
+  /// The filters start at the model's own point (so that a new model is not re-linearised at once).
+  void ResetFilter() noexcept {
+    state.filter.a_A = a_steady_A;
+    state.filter.true_airspeed_mps = point.true_airspeed_mps;
+    state.filter.sideslip_rad = point.sideslip_rad;
+    state.filter.pressure_altitude_m = point.pressure_altitude_m;
+  }
+
+  /// One backward-Euler step of the filters towards the inputs of this frame.
+  void UpdateFilter(const AircraftKinematics& tanker, const HoseFrame& frame) noexcept {
+    const double dt = integrator->dt();
+    const double gain = dt / (config.hose.relinearisation.filter_time_s + dt);
+    FlightConditionFilter& f = state.filter;
+    f.a_A += gain * (frame.R_WA.transpose() * frame.a_WH - f.a_A);
+    f.true_airspeed_mps += gain * (tanker.true_airspeed_mps - f.true_airspeed_mps);
+    f.sideslip_rad += gain * (tanker.beta_rad - f.sideslip_rad);
+    f.pressure_altitude_m += gain * (tanker.pressure_altitude_m - f.pressure_altitude_m);
+  }
+
+  LinearisationPoint Measured() const noexcept {
+    const FlightConditionFilter& f = state.filter;
+    const AirProperties air =
+        Isa({config.atmosphere.temperature_offset_K, config.atmosphere.density_kg_per_m3},
+            f.pressure_altitude_m);
+    LinearisationPoint m;
+    m.true_airspeed_mps = f.true_airspeed_mps;
+    m.pressure_altitude_m = f.pressure_altitude_m;
+    m.density_kg_per_m3 = air.density;
+    m.viscosity_Pa_s = air.viscosity;
+    m.sideslip_rad = f.sideslip_rad;
+    m.apparent_gravity_A = Vec3(0.0, 0.0, kStandardGravity) - f.a_A;
+    m.hose_length_m = model.params().steady.length;
+    return m;
+  }
+
+  void Adopt(const ModalSimulatorImpl& previous) noexcept {
+    state.time_s = previous.state.time_s;
+    state.frame = previous.state.frame;
+    state.environment = previous.state.environment;  // same sizes: reuses the storage
+    state.filter = previous.state.filter;
+    last_frame = previous.last_frame;
+    const double* y_prev = previous.state.y.data();
+    double* y = state.y.data();
+    model.AdoptCoordinates(previous.model, y_prev, y_prev + previous.n, y, y + n, shape);
+    description.revision = previous.description.revision + 1;
+    UpdateOutputs(last_frame);
+    outputs.status = previous.outputs.status;
   }
 
   void BuildDescription() {
@@ -193,7 +278,8 @@ struct ModalSimulatorImpl {
       for (int i = 0; i < nq; ++i)
         loads.air_A[static_cast<std::size_t>(i)] = air_samples[static_cast<std::size_t>(i)];
       loads.air_basket_A = air_samples[static_cast<std::size_t>(nq)];
-      loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH;
+      // the steady part of the exit's acceleration is in the steady state (apparent gravity)
+      loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - a_steady_A;
       loads.w_A = frame.w_A;
       loads.dw_A = frame.dw_A;
       model.FrameAndContactForces(shape, loads, loads.frame_forces.data());
@@ -220,8 +306,10 @@ struct ModalSimulatorImpl {
       std::copy(scratch_y.begin(), scratch_y.end(), state.y.begin());
     }
     environment.Advance(frame, state.environment);
+    UpdateFilter(in.tanker, frame);
     state.time_s += integrator->dt();
     ++state.frame;
+    last_frame = frame;
     UpdateOutputs(frame);
     outputs.status = SimStatus::kOk;
     return outputs.status;
@@ -232,15 +320,19 @@ struct ModalSimulatorImpl {
     state.time_s = 0.0;
     state.frame = 0;
     state.environment = environment.MakeState();
+    ResetFilter();
+    last_frame = frame_at_rest;
     UpdateOutputs(frame_at_rest);
     outputs.status = SimStatus::kOk;
   }
 
   Config config;
+  LinearisationPoint point;
   ModalModelParams params;
   HoseEnvironment environment;
   ModalModel model;
   int n = 0;
+  Vec3 a_steady_A = Vec3::Zero();  // steady exit acceleration in the apparent gravity [m/s^2]
   std::unique_ptr<ImexIntegrator> integrator;
   ModalSimState state;
   std::vector<double> scratch_y;
@@ -250,12 +342,16 @@ struct ModalSimulatorImpl {
   std::array<Vec3, kMaxFlowPoints> points{};
   std::array<Vec3, kMaxFlowPoints> air_samples{};
   HoseFrame frame_at_rest;
+  HoseFrame last_frame;  // frame A of the last step (outputs of an adopted state)
   SimOutputs outputs;
   HoseDescriptionData description;
 };
 
 ModalSimulator::ModalSimulator(const Config& config)
-    : impl_(std::make_unique<ModalSimulatorImpl>(config)) {}
+    : ModalSimulator(config, ConfiguredLinearisationPoint(config)) {}
+
+ModalSimulator::ModalSimulator(const Config& config, const LinearisationPoint& point)
+    : impl_(std::make_unique<ModalSimulatorImpl>(config, point)) {}
 
 ModalSimulator::~ModalSimulator() = default;
 
@@ -286,6 +382,16 @@ void ModalSimulator::Snapshot(ModalSimState& state) const noexcept { state = imp
 void ModalSimulator::Restore(const ModalSimState& state) noexcept { impl_->state = state; }
 
 const ModalModel& ModalSimulator::model() const noexcept { return impl_->model; }
+
+const LinearisationPoint& ModalSimulator::point() const noexcept { return impl_->point; }
+
+LinearisationPoint ModalSimulator::MeasuredLinearisationPoint() const noexcept {
+  return impl_->Measured();
+}
+
+void ModalSimulator::AdoptState(const ModalSimulator& previous) noexcept {
+  impl_->Adopt(*previous.impl_);
+}
 
 std::vector<LinearMode> ModalSimulator::Modes() const {
   const ModalModel& m = impl_->model;
@@ -327,6 +433,9 @@ std::vector<LinearMode> ModalSimulator::Modes() const {
 std::unique_ptr<HoseSimulator> MakeHoseSimulator(const Config& config, HoseModelKind kind) {
   switch (kind) {
     case HoseModelKind::kModal:
+      if (config.hose.relinearisation.enabled) {
+        return std::make_unique<RelinearisingSimulator>(config);
+      }
       return std::make_unique<ModalSimulator>(config);
     case HoseModelKind::kReference:
       return std::make_unique<ReferenceSimulator>(config);

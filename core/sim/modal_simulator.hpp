@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/sim/hose_environment.hpp"
+#include "core/sim/linearisation_point.hpp"
 #include "core/sim/simulator.hpp"
 
 namespace aar {
@@ -24,6 +25,25 @@ struct SteadyStateResult;
 SteadyStateResult SolveConfiguredSteadyState(const Config& config, const SteadyStateParams& params,
                                              const HoseEnvironment& environment);
 
+/// The same at the flight condition of `tanker` (LinearisationTanker): the free stream at its
+/// TAS, alpha and beta, the mean field at its attitude. `params` carries the point's air, speed
+/// and apparent gravity. Throws std::runtime_error. Not real-time safe.
+SteadyStateResult SolveSteadyStateAt(const Config& config, const SteadyStateParams& params,
+                                     const HoseEnvironment& environment,
+                                     const AircraftKinematics& tanker);
+
+/// Steady-state parameters at `point`: the configuration's hose and basket with the point's
+/// airspeed, sideslip, air, apparent gravity (magnitude and direction) and hose length.
+SteadyStateParams SteadyStateParamsAt(const Config& config, const LinearisationPoint& point);
+
+/// First-order low-pass filters of the flight condition (MeasuredLinearisationPoint), a value.
+struct FlightConditionFilter {
+  Vec3 a_A = Vec3::Zero();              ///< acceleration of the exit, in A [m/s^2]
+  double true_airspeed_mps = 0.0;       ///< TAS [m/s]
+  double sideslip_rad = 0.0;            ///< beta [rad]
+  double pressure_altitude_m = 0.0;     ///< [m]
+};
+
 /// A natural mode of the linearised hose-basket system.
 struct LinearMode {
   double frequency_hz = 0.0;   ///< damped natural frequency [Hz]
@@ -39,6 +59,7 @@ struct ModalSimState {
   std::uint64_t frame = 0;       ///< steps taken [-]
   std::vector<double> y;         ///< (q, q dot), sized once at construction [m, rad, m/s, rad/s]
   EnvironmentState environment;  ///< rates of the previous frame, turbulence
+  FlightConditionFilter filter;  ///< the measured flight condition (filtered)
 };
 
 /// The modal simulator (see core/sim/simulator.hpp for the real-time contract).
@@ -48,6 +69,12 @@ class ModalSimulator final : public HoseSimulator {
   /// takes the integrator's first step (factorisation) so that none happens in real time.
   /// Throws ConfigError or std::runtime_error. Not real-time safe.
   explicit ModalSimulator(const Config& config);
+  /// The same, linearised about the steady state at `point` instead of the configured one
+  /// (ConfiguredLinearisationPoint(config) gives the one-argument constructor's model). The
+  /// forcing is then the departure from `point`: the exit's acceleration minus
+  /// g_0 z - point.apparent_gravity_A, the air minus the steady air at the point. Throws
+  /// ConfigError or std::runtime_error. Not real-time safe (~30 ms).
+  ModalSimulator(const Config& config, const LinearisationPoint& point);
   ~ModalSimulator() override;
   ModalSimulator(const ModalSimulator&) = delete;
   ModalSimulator& operator=(const ModalSimulator&) = delete;
@@ -72,6 +99,22 @@ class ModalSimulator final : public HoseSimulator {
   [[nodiscard]] std::vector<LinearMode> Modes() const;
   /// The modal model (matrices, steady state) for analysis and tests.
   [[nodiscard]] const ModalModel& model() const noexcept;
+
+  /// The point this simulator is linearised about.
+  [[nodiscard]] const LinearisationPoint& point() const noexcept;
+  /// The flight condition now, from the filtered exit acceleration in A (apparent gravity
+  /// g_0 z - a_A), TAS, sideslip and pressure altitude (ISA density, viscosity), this model's
+  /// hose length. Filter: x += dt / (tau + dt) (u - x) per step (backward Euler of
+  /// tau x' = u - x, stable for every dt; tau = hose.relinearisation.filter_time_s), started at
+  /// the model's point by construction and Reset(). Real-time safe.
+  [[nodiscard]] LinearisationPoint MeasuredLinearisationPoint() const noexcept;
+  /// Continues from the state of `previous` (a simulator of the same configuration, usually at
+  /// another point): time, frame, environment and filter states carried over, hose and basket
+  /// re-expressed in this model's coordinates (ModalModel::AdoptCoordinates: same physical
+  /// positions and velocities, projected; a different length keeps the coefficients in u), the
+  /// outputs recomputed, description().revision = previous revision + 1. Real-time safe (no
+  /// allocation: the scratch is sized at construction).
+  void AdoptState(const ModalSimulator& previous) noexcept;
 
  private:
   std::unique_ptr<ModalSimulatorImpl> impl_;

@@ -43,9 +43,10 @@ class HoseSimulator {
   [[nodiscard]] virtual const char* name() const noexcept = 0;
 };
 
-/// Builds the simulator of `kind` for a validated configuration. Throws ConfigError for a
-/// combination the models cannot run, std::runtime_error when the steady state cannot be found.
-/// Not real-time safe.
+/// Builds the simulator of `kind` for a validated configuration: kModal is a ModalSimulator, or a
+/// RelinearisingSimulator (core/sim/relinearising_simulator.hpp) when
+/// hose.relinearisation.enabled. Throws ConfigError for a combination the models cannot run,
+/// std::runtime_error when the steady state cannot be found. Not real-time safe.
 std::unique_ptr<HoseSimulator> MakeHoseSimulator(const Config& config, HoseModelKind kind);
 
 }  // namespace aar

@@ -1,6 +1,7 @@
 #include "core/config/config.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,29 @@ TEST(ConfigRejects, WrongType) {
 TEST(ConfigRejects, NegativeLength) {
   ExpectRejected("hose:\n  length_m: -3",
                  {"test.yaml:2", "hose.length_m = -3 m", "must be in (0, 200] m"});
+}
+
+TEST(ConfigRejects, RelinearisationThresholds) {
+  ExpectRejected("hose:\n  relinearisation: {airspeed_change_mps: 0}",
+                 {"test.yaml:2", "hose.relinearisation.airspeed_change_mps = 0 m/s"});
+  ExpectRejected("hose: {relinearisation: {gravity_direction_change_deg: 120}}",
+                 {"hose.relinearisation.gravity_direction_change_deg = 120 deg"});
+  ExpectRejected("hose: {relinearisation: {density_change: -0.1}}",
+                 {"hose.relinearisation.density_change = -0.1"});
+  ExpectRejected("hose: {relinearisation: {filter_time_s: -1}}",
+                 {"hose.relinearisation.filter_time_s = -1 s"});
+  ExpectRejected("hose: {relinearisation: {min_interval_s: .nan}}",
+                 {"hose.relinearisation.min_interval_s = .nan s", "must be finite"});
+  ExpectRejected("hose: {relinearisation: {enabled: sometimes}}",
+                 {"hose.relinearisation.enabled"});
+}
+
+TEST(Config, RelinearisationKeysLoad) {
+  const Config c = LoadConfigFromString(
+      "hose: {relinearisation: {enabled: false, gravity_direction_change_deg: 4.5}}", "test.yaml");
+  EXPECT_FALSE(c.hose.relinearisation.enabled);
+  EXPECT_NEAR(c.hose.relinearisation.gravity_direction_change_rad, 4.5 * kDegToRad,
+              4.0 * std::numeric_limits<double>::epsilon());
 }
 
 TEST(ConfigRejects, NotANumber) {

@@ -324,6 +324,75 @@ TEST(SteadyStateFree, ReynoldsDependenceLowersTheSkinFriction) {
   EXPECT_EQ(re.tension_drogue, constant.tension_drogue);
 }
 
+/// Gravity turned about the free-stream axis x by `angle` [rad] (a level turn's apparent gravity:
+/// a bank to the right tilts it to the left, -y).
+Vec3 TiltedGravityDirection(double angle) {
+  return Eigen::AngleAxisd(angle, Vec3::UnitX()) * Vec3::UnitZ();
+}
+
+TEST(SteadyStateTiltedGravity, CatenaryIsTheRotatedCatenary) {
+  // aerodynamics off but the basket drag along the wind (-x): turning gravity about x turns the
+  // whole problem about x, so the exact catenary turned by the same angle is the solution
+  constexpr double kTilt = 15.0 * std::numbers::pi / 180.0;  // a 15 deg level turn [rad]
+  SteadyStateParams p = CatenaryParams(1.0e6);
+  p.gravity = kStandardGravity / std::cos(kTilt);  // load factor 1/cos(bank)
+  p.gravity_direction_A = TiltedGravityDirection(kTilt);
+  const SteadyStateResult r = SolveFreeSteadyState(p);
+  ASSERT_TRUE(r.ok()) << r.message;
+  exact::ElasticCatenary c;
+  c.length = p.length;
+  c.weight_per_length = p.linear_density * p.gravity;
+  c.axial_stiffness = p.axial_stiffness;
+  c.end_horizontal = 0.5 * p.air.density * p.airspeed * p.airspeed * std::numbers::pi *
+                     p.drogue.radius * p.drogue.radius * p.drogue.drag_coefficient;
+  c.end_vertical = p.drogue.mass * p.gravity;
+  const Eigen::AngleAxisd turn(kTilt, Vec3::UnitX());
+  double worst = 0.0;
+  for (const SteadySample& s : r.samples) {
+    const exact::CatenaryPoint e = exact::Catenary(c, s.s);
+    worst = std::max(worst, (s.p_A - turn * Vec3(-e.x, 0.0, e.z)).norm());
+  }
+  std::printf("tilted catenary: max position error %.3g m\n", worst);
+  EXPECT_LT(worst, kCatenaryRelTol * p.length);
+}
+
+TEST(SteadyStateTiltedGravity, LevelTurnHangsInThePlaneOfApparentGravity) {
+  // every load is invariant under rotations about the free stream (eq. (1)-(3) depend on the
+  // relative wind and the tangent only; the basket is axisymmetric): with gravity turned about x
+  // the full default steady state is the straight-flight one turned about x
+  constexpr double kTilt = 15.0 * std::numbers::pi / 180.0;  // [rad]
+  const SteadyStateParams level = DefaultParams();
+  SteadyStateParams turn = level;
+  turn.gravity_direction_A = TiltedGravityDirection(kTilt);
+  const SteadyStateResult a = SolveFreeSteadyState(level);
+  const SteadyStateResult b = SolveFreeSteadyState(turn);
+  ASSERT_TRUE(a.ok() && b.ok());
+  const Eigen::AngleAxisd rotation(kTilt, Vec3::UnitX());
+  const Vec3 plane_normal = Vec3::UnitX().cross(turn.gravity_direction_A);
+  double worst_rotated = 0.0, worst_plane = 0.0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    worst_rotated = std::max(worst_rotated, (b.samples[i].p_A - rotation * a.samples[i].p_A).norm());
+    worst_plane = std::max(worst_plane, std::abs(b.samples[i].p_A.dot(plane_normal)));
+  }
+  std::printf("level turn: rotated-shape difference %.3g m, out of the plane %.3g m\n",
+              worst_rotated, worst_plane);
+  // round-off only: 600 RK4 steps of O(eps) relative errors on positions of O(L) = 30 m
+  constexpr double kRoundOff = 1e-10;  // [m], ~ 600 * 4 * eps * 30 m with a margin of 10
+  EXPECT_LT(worst_rotated, kRoundOff);
+  EXPECT_LT(worst_plane, kRoundOff);
+  EXPECT_NEAR(b.tension_root, a.tension_root, kRoundOff * a.tension_root);
+  // the basket swings out of the turn: to the left (-y) in a right turn
+  EXPECT_LT(b.lateral(), -0.1 * b.drop());
+}
+
+TEST(SteadyStateParams, GravityDirectionMustBeAUnitVector) {
+  SteadyStateParams p = DefaultParams();
+  p.gravity_direction_A = Vec3(0.0, 0.0, 2.0);
+  EXPECT_NE(CheckSteadyStateParams(p).find("gravity_direction_A"), std::string::npos);
+  p.gravity_direction_A = Vec3(0.0, std::nan(""), 1.0);
+  EXPECT_EQ(SolveFreeSteadyState(p).status, SteadyStatus::kBadParams);
+}
+
 TEST(SteadyStateParams, BadValuesAreReportedNotThrown) {
   SteadyStateParams p = DefaultParams();
   p.length = -1.0;

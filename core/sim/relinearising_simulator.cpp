@@ -1,0 +1,45 @@
+#include "core/sim/relinearising_simulator.hpp"
+
+#include <cmath>
+#include <exception>
+
+namespace aar {
+
+RelinearisingSimulator::RelinearisingSimulator(const Config& config)
+    : config_(config),
+      params_(config.hose.relinearisation),
+      active_(std::make_unique<ModalSimulator>(config)) {}
+
+std::uint64_t RelinearisingSimulator::MinIntervalFrames() const noexcept {
+  return static_cast<std::uint64_t>(std::llround(params_.min_interval_s / active_->dt()));
+}
+
+SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
+  const SimStatus status = active_->Step(inputs);
+  if (status != SimStatus::kOk) return status;
+  const std::uint64_t frame = active_->outputs().frame;
+  if (frame - last_swap_frame_ < MinIntervalFrames()) return status;
+  const LinearisationPoint measured = active_->MeasuredLinearisationPoint();
+  if (!NeedsRelinearisation(active_->point(), measured, params_)) return status;
+  try {
+    auto next = std::make_unique<ModalSimulator>(config_, measured);
+    next->AdoptState(*active_);
+    active_ = std::move(next);
+    ++relinearisations_;
+    last_swap_frame_ = frame;
+  } catch (const std::exception&) {
+    // no equilibrium at the measured point: keep the running model, try again after the interval
+    ++failed_rebuilds_;
+    last_swap_frame_ = frame;
+  }
+  return status;
+}
+
+void RelinearisingSimulator::Reset() {
+  active_ = std::make_unique<ModalSimulator>(config_);
+  relinearisations_ = 0;
+  failed_rebuilds_ = 0;
+  last_swap_frame_ = 0;
+}
+
+}  // namespace aar

@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// The offline re-linearising modal simulator (DESIGN §4.9): a ModalSimulator that, after each
+/// step, applies the rule of core/sim/linearisation_point.hpp —
+///   after step k (outputs().frame = k + 1 frames taken), if frame - frame_of_last_swap >=
+///   llround(min_interval_s / dt) (frame_of_last_swap = 0 at the start and after Reset()) and
+///   NeedsRelinearisation(point(), MeasuredLinearisationPoint(), hose.relinearisation), build ModalSimulator(config, measured point), call its
+///   AdoptState(running one) and step k + 1 with it —
+/// and rebuilds synchronously. aar_node reproduces the same rule with the rebuild off the
+/// real-time thread (same frames, so lock-step runs stay bit-identical); this class is for
+/// aar_sim and the tests. MakeHoseSimulator(config, kModal) returns it when
+/// hose.relinearisation.enabled.
+///
+/// Real-time contract: Step() is NOT real-time safe on a frame that rebuilds (it allocates and
+/// solves a steady state, ~30 ms); on every other frame it is that of ModalSimulator::Step().
+
+#include <cstdint>
+#include <memory>
+
+#include "core/sim/modal_simulator.hpp"
+
+namespace aar {
+
+/// A modal simulator that re-linearises itself about the measured flight condition.
+class RelinearisingSimulator final : public HoseSimulator {
+ public:
+  /// Starts linearised about the configured point. Throws like ModalSimulator. Not real-time safe.
+  explicit RelinearisingSimulator(const Config& config);
+
+  /// One step of the running model, then the rule of the file comment. A rebuild that fails
+  /// (no steady state at the measured point) keeps the running model and counts the failure.
+  SimStatus Step(const SimInputs& inputs) noexcept override;
+  [[nodiscard]] const SimOutputs& outputs() const noexcept override { return active_->outputs(); }
+  [[nodiscard]] double dt() const noexcept override { return active_->dt(); }
+  /// Back to the configured model at the steady state (the count starts again). Not real-time
+  /// safe.
+  void Reset() override;
+  void ShapeA(int count, Vec3* points_A) const override { active_->ShapeA(count, points_A); }
+  [[nodiscard]] const char* name() const noexcept override { return "modal"; }
+
+  /// The model running now.
+  [[nodiscard]] const ModalSimulator& active() const noexcept { return *active_; }
+  /// Re-linearisations since construction or Reset() [-].
+  [[nodiscard]] std::int64_t relinearisations() const noexcept { return relinearisations_; }
+  /// Rebuilds that failed and were skipped [-].
+  [[nodiscard]] std::int64_t failed_rebuilds() const noexcept { return failed_rebuilds_; }
+  /// outputs().frame at the last swap (or failed rebuild); 0 before the first [-].
+  [[nodiscard]] std::uint64_t last_swap_frame() const noexcept { return last_swap_frame_; }
+  /// llround(min_interval_s / dt): least frames between two swaps [-].
+  [[nodiscard]] std::uint64_t MinIntervalFrames() const noexcept;
+
+ private:
+  Config config_;
+  RelinearisationParams params_;
+  std::unique_ptr<ModalSimulator> active_;
+  std::int64_t relinearisations_ = 0;
+  std::int64_t failed_rebuilds_ = 0;
+  std::uint64_t last_swap_frame_ = 0;
+};
+
+}  // namespace aar
