@@ -1,13 +1,17 @@
 #include "core/sim/modal_simulator.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <vector>
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include "core/common/units.hpp"
 #include "core/config/config.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/hose_environment.hpp"
@@ -21,6 +25,7 @@ namespace {
 
 const std::string kDefaultConfig = std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml";
 const std::string kScenarios = std::string(AAR_SOURCE_DIR) + "/config/scenarios/";
+constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 /// FNV-1a over the state's doubles.
 std::uint64_t Hash(const std::vector<double>& y) {
@@ -296,6 +301,185 @@ TEST(ModalSimulator, TheTankersFieldMovesTheBasketLittleAtTheNormalPosition) {
       "(trail, lateral, drop)\n",
       TrailLateralDrop(shift).x(), TrailLateralDrop(shift).y(), TrailLateralDrop(shift).z());
   EXPECT_LT(shift.norm(), kMaximumShift);
+}
+
+/// Steps `sim` through the first `frames` frames of `scenario`.
+void FlyScenario(ModalSimulator& sim, const Scenario& scenario, const Config& config, int frames) {
+  for (int k = 0; k < frames; ++k) {
+    ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, config, k * sim.dt())), SimStatus::kOk) << k;
+  }
+}
+
+/// The configured point with the apparent gravity turned about the flight direction by `angle`
+/// [rad] and scaled by 1/cos (a level turn at that bank).
+LinearisationPoint BankedPoint(const Config& config, double angle) {
+  LinearisationPoint p = ConfiguredLinearisationPoint(config);
+  p.apparent_gravity_A = Vec3(0.0, -kStandardGravity * std::tan(angle), kStandardGravity);
+  return p;
+}
+
+/// Condition number of the normal matrix of the adoption's least squares.
+double ProjectionCondition(const ModalModel& m) {
+  const int nt = m.size() - 2;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m.mass().topLeftCorner(nt, nt));
+  return svd.singularValues()(0) / svd.singularValues()(nt - 1);
+}
+
+TEST(ModalSimulatorRelinearisation, TwoArgumentConstructorAtTheConfiguredPointIsTheSame) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator a(config);
+  ModalSimulator b(config, ConfiguredLinearisationPoint(config));
+  FlyScenario(a, scenario, config, 900);
+  FlyScenario(b, scenario, config, 900);
+  ModalSimState sa = a.MakeState(), sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  EXPECT_EQ(Hash(sa.y), Hash(sb.y));
+}
+
+TEST(ModalSimulatorRelinearisation, MeasuredPointFollowsTheTurnAndReplaysFromSnapshots) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator sim(config);
+  const LinearisationPoint start = sim.MeasuredLinearisationPoint();
+  EXPECT_EQ(start.apparent_gravity_A, sim.point().apparent_gravity_A);
+  EXPECT_EQ(start.true_airspeed_mps, sim.point().true_airspeed_mps);
+  FlyScenario(sim, scenario, config, 2000);  // 20 s: 12 s into the held bank
+  ModalSimState mid = sim.MakeState();
+  sim.Snapshot(mid);
+  const LinearisationPoint held = sim.MeasuredLinearisationPoint();
+  const double bank = 15.0 * std::numbers::pi / 180.0;
+  // the filter's lag exp(-12 s / 1 s) ~ 6e-6 of the tilt, and the exit's own centripetal
+  // acceleration w^2 r (r = 12.4 m from the turn's reference point, w = 0.024 rad/s) tilts it by
+  // 7e-3 m/s^2 / 9.8 m/s^2 = 7e-4 rad
+  constexpr double kTiltTol = 1e-3;  // [rad]
+  EXPECT_NEAR(GravityDirectionChange(Vec3::UnitZ(), held.apparent_gravity_A), bank, kTiltTol);
+  EXPECT_LT(held.apparent_gravity_A.y(), 0.0);  // right turn: tilted to the left
+  EXPECT_NEAR(held.true_airspeed_mps, 110.0, 1e-9);
+  FlyScenario(sim, scenario, config, 100);
+  sim.Restore(mid);
+  const LinearisationPoint again = sim.MeasuredLinearisationPoint();
+  EXPECT_EQ(again.apparent_gravity_A, held.apparent_gravity_A);
+  EXPECT_EQ(again.pressure_altitude_m, held.pressure_altitude_m);
+}
+
+TEST(ModalSimulatorRelinearisation, AdoptingAtTheSamePointReproducesTheState) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator a(config);
+  FlyScenario(a, scenario, config, 900);  // in the roll-in: hose and basket moving
+  ModalSimulator b(config, a.point());
+  b.AdoptState(a);
+  ModalSimState sa = a.MakeState(), sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < sa.y.size(); ++i) {
+    worst = std::max(worst, std::abs(sa.y[i] - sb.y[i]));
+    scale = std::max(scale, std::abs(sa.y[i]));
+  }
+  const double cond = ProjectionCondition(a.model());
+  // the least squares re-solves an exactly representable field: its relative error is at most
+  // cond(N) * n_quad * eps (sums of n_quad rounded products), with a margin of 10
+  const double tol = 10.0 * cond * a.model().points() * kEps * scale;
+  std::printf("[measured] same-point adoption: worst coefficient error %.3e (scale %.3e, cond %.3e, "
+              "tolerance %.3e); basket %.3e m\n",
+              worst, scale, cond, tol, (a.outputs().p_AD - b.outputs().p_AD).norm());
+  EXPECT_LT(worst, tol);
+  EXPECT_LT((a.outputs().p_AD - b.outputs().p_AD).norm(), tol * config.hose.length_m);
+  EXPECT_LT((a.outputs().v_WD - b.outputs().v_WD).norm(), tol * 1e3);
+  EXPECT_LT(a.outputs().q_WD.angularDistance(b.outputs().q_WD), tol);
+  EXPECT_EQ(b.outputs().sim_time_s, a.outputs().sim_time_s);
+  EXPECT_EQ(b.outputs().frame, a.outputs().frame);
+  EXPECT_EQ(b.description().revision, a.description().revision + 1);
+  EXPECT_EQ(b.outputs().model_revision, b.description().revision);
+  EXPECT_EQ(b.MeasuredLinearisationPoint().apparent_gravity_A,
+            a.MeasuredLinearisationPoint().apparent_gravity_A);
+}
+
+TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheTruncation) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  const double tilt = config.hose.relinearisation.gravity_direction_change_rad;
+  constexpr int kSamples = 61;
+  for (const int frames : {0, 900}) {
+    SCOPED_TRACE(frames);
+    ModalSimulator a(config);
+    FlyScenario(a, scenario, config, frames);
+    ModalSimulator b(config, BankedPoint(config, tilt));
+    b.AdoptState(a);
+    // the jump is (I - P)(r_a - r0_b): the new basis's truncation of the difference of the
+    // steady shapes (plus the old deviation seen along the new steady frame). Coefficients of a
+    // smooth field that meets neither the free-end condition nor the bending BCs decay like
+    // beta_k^-2, beta_k ~ (k - 1/2) pi, so the tail after the 6 axial functions carries
+    // (sum_{k>6} beta_k^-4 / sum beta_k^-4)^(1/2) ~ 1 % of the field; 5 % leaves a margin of 5
+    constexpr double kTruncationShare = 0.05;
+    std::array<Vec3, kSamples> shape_a{}, shape_b{};
+    a.ShapeA(kSamples, shape_a.data());
+    b.ShapeA(kSamples, shape_b.data());
+    double steady_difference = 0.0, deviation = 0.0, jump = 0.0;
+    for (int j = 0; j < kSamples; ++j) {
+      const double s = config.hose.length_m * j / (kSamples - 1);
+      steady_difference =
+          std::max(steady_difference, (b.model().SteadyPoint(s) - a.model().SteadyPoint(s)).norm());
+      deviation = std::max(deviation, (shape_a[static_cast<std::size_t>(j)] -
+                                       a.model().SteadyPoint(s)).norm());
+      jump = std::max(jump, (shape_b[static_cast<std::size_t>(j)] -
+                             shape_a[static_cast<std::size_t>(j)]).norm());
+    }
+    const double bound = kTruncationShare * (steady_difference + tilt * deviation);
+    const double basket = (b.outputs().p_AD - a.outputs().p_AD).norm();
+    const double basket_speed = (b.outputs().v_WD - a.outputs().v_WD).norm();
+    std::printf("[measured] adoption across %.1f deg after %d frames: steady shapes differ by %.3f "
+                "m, shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s, bound "
+                "%.2e m\n",
+                tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound);
+    EXPECT_GT(steady_difference, 0.1);  // the points differ for real
+    EXPECT_LT(jump, bound);
+    EXPECT_LT(basket, bound);
+  }
+}
+
+TEST(ModalSimulatorRelinearisation, AdoptStateAllocatesNothing) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario,
+                                              {"flow.turbulence.enabled=true"});
+  ModalSimulator a(config);
+  FlyScenario(a, scenario, config, 700);
+  ModalSimulator nearby(config, BankedPoint(config, 0.05));
+  LinearisationPoint shorter_point = ConfiguredLinearisationPoint(config);
+  shorter_point.hose_length_m = 28.0;
+  ModalSimulator shorter(config, shorter_point);
+  test::AllocationCounter counter;
+  nearby.AdoptState(a);
+  shorter.AdoptState(a);
+  const LinearisationPoint measured = a.MeasuredLinearisationPoint();
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(measured.true_airspeed_mps, 0.0);
+}
+
+TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator a(config);
+  FlyScenario(a, scenario, config, 700);
+  LinearisationPoint p = a.point();
+  p.hose_length_m = 28.0;
+  ModalSimulator b(config, p);
+  b.AdoptState(a);
+  for (int d = 0; d < 3; ++d) {
+    const DirectionCoefficients& ca = a.outputs().coefficients[static_cast<std::size_t>(d)];
+    const DirectionCoefficients& cb = b.outputs().coefficients[static_cast<std::size_t>(d)];
+    ASSERT_EQ(ca.n, cb.n);
+    for (int k = 0; k < ca.n; ++k) {
+      EXPECT_EQ(cb.c[static_cast<std::size_t>(k)], ca.c[static_cast<std::size_t>(k)]);
+      EXPECT_EQ(cb.c_dot[static_cast<std::size_t>(k)], ca.c_dot[static_cast<std::size_t>(k)]);
+    }
+  }
+  EXPECT_EQ(b.outputs().hose_length_m, 28.0);
+  EXPECT_EQ(b.description().length_m, 28.0);
+  EXPECT_EQ(b.description().revision, 2u);
 }
 
 }  // namespace
