@@ -40,6 +40,7 @@ hose:
     airspeed_change_mps: 2.0    # ASSUMPTION: drag ~ V^2, 2 m/s at 110 m/s is 3.6 % of the basket force (trail shift ~0.1 m)
     gravity_direction_change_deg: 3.0  # ASSUMPTION: a 3 deg swing of the hose plane moves the basket ~A^2/L = (0.05 L)^2/L = 4 cm
                                 # of second-order error (the A^2/L bound of docs/validation.md §2) before the next swap
+    load_factor_change: 0.05    # ASSUMPTION: 5 % more weight sags the hose ~0.5 m deeper; above the 4 % a gust pulse (config/scenarios/gust.yaml) leaves after the filter
     density_change: 0.02        # ASSUMPTION: 2 % of density = ~200 m of altitude, a 2 % change of every aerodynamic load
     filter_time_s: 1.0          # ASSUMPTION: below the pendulum period of the hose (~10 s), above the gust pulses (~2 s) it should ignore
     min_interval_s: 1.0         # ASSUMPTION: a rebuild costs ~30 ms off the real-time thread; at most one per second

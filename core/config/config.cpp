@@ -117,6 +117,7 @@ void Visit(V& v, Config& c) {
       m.Number("airspeed_change_mps", r.airspeed_change_mps, "m/s", {0.0, 100.0, true, false});
       m.Number("gravity_direction_change_deg", r.gravity_direction_change_rad, "deg",
                {0.0, 90.0, true, false}, kDegToRad);
+      m.Number("load_factor_change", r.load_factor_change, "(fraction)", {0.0, 1.0, true, false});
       m.Number("density_change", r.density_change, "(fraction)", {0.0, 1.0, true, false});
       m.Number("filter_time_s", r.filter_time_s, "s", Closed(0.0, 600.0));
       m.Number("min_interval_s", r.min_interval_s, "s", Closed(0.0, 3600.0));

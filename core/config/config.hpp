@@ -68,13 +68,14 @@ struct AtmosphereConfig {
 /// When and how the modal model is re-linearised about a new flight condition (DESIGN §4.9;
 /// core/sim/linearisation_point.hpp has the rule).
 struct RelinearisationConfig {
-  bool enabled = true;                  ///< re-linearise when the thresholds are crossed [-]
-  double airspeed_change_mps = 2.0;     ///< |TAS - TAS_model| that triggers [m/s]
+  bool enabled = true;               ///< re-linearise when the thresholds are crossed [-]
+  double airspeed_change_mps = 2.0;  ///< |TAS - TAS_model| that triggers [m/s]
   double gravity_direction_change_rad =
-      0.05235987755982989;              ///< apparent-gravity turn that triggers (key _deg) [rad]
-  double density_change = 0.02;         ///< |rho - rho_model| / rho_model that triggers [-]
-  double filter_time_s = 1.0;           ///< first-order filter of the measured condition [s]
-  double min_interval_s = 1.0;          ///< least time between two re-linearisations [s]
+      0.05235987755982989;           ///< apparent-gravity turn that triggers (key _deg) [rad]
+  double load_factor_change = 0.05;  ///< relative change of |g_app| that triggers [-]
+  double density_change = 0.02;      ///< |rho - rho_model| / rho_model that triggers [-]
+  double filter_time_s = 1.0;        ///< first-order filter of the measured condition [s]
+  double min_interval_s = 1.0;       ///< least time between two re-linearisations [s]
 };
 
 struct HoseConfig {

@@ -241,7 +241,7 @@ class ModalModel {
   std::array<Vec3, 2> e_rot_{};       // basket rotation axes
   Eigen::MatrixXd mass_, mass_inverse_, k_elastic_, k_aero_, stiffness_, damping_;
   Eigen::MatrixXd projection_inverse_;  // inverse of the translational block of M (n-2 x n-2)
-  CoordinateVector q_el0_, q_aero0_;  // residuals at q = 0
+  CoordinateVector q_el0_, q_aero0_;    // residuals at q = 0
   ModalLoadsInput steady_input_;
 };
 

@@ -74,10 +74,10 @@ struct SteadyStateParams {
   double gravity = kStandardGravity;  ///< magnitude g of the (apparent) gravity [m/s^2]
   /// Direction of the (apparent) gravity in A, unit [-]; +z in straight and level flight.
   Vec3 gravity_direction_A = Vec3::UnitZ();
-  int steps = 600;                    ///< Runge-Kutta steps N along s [-]
-  double max_strain = 0.05;           ///< largest accepted strain T/EA [-]
-  int max_closure_iterations = 50;    ///< free end in a non-uniform flow [-]
-  double closure_tolerance = 1e-9;    ///< |p(0)| accepted as closed [m]
+  int steps = 600;                  ///< Runge-Kutta steps N along s [-]
+  double max_strain = 0.05;         ///< largest accepted strain T/EA [-]
+  int max_closure_iterations = 50;  ///< free end in a non-uniform flow [-]
+  double closure_tolerance = 1e-9;  ///< |p(0)| accepted as closed [m]
 };
 
 /// Largest number of Runge-Kutta steps along the hose.

@@ -38,6 +38,9 @@ AircraftKinematics LinearisationTanker(const Config& config,
   const Vec3 v_W = q_level * Vec3(v * std::cos(alpha) * std::cos(beta), v * std::sin(beta),
                                   v * std::sin(alpha) * std::cos(beta));
   t.v_WB = roll != 0.0 ? Vec3(Eigen::AngleAxisd(roll, Vec3::UnitX()) * v_W) : v_W;
+  if (point.heading_rate_radps != 0.0) {
+    t.w_WB_B = t.q_WB.conjugate() * Vec3(0.0, 0.0, point.heading_rate_radps);
+  }
   t.true_airspeed_mps = v;
   t.alpha_rad = alpha;
   t.beta_rad = beta;
@@ -58,12 +61,16 @@ bool NeedsRelinearisation(const LinearisationPoint& model, const LinearisationPo
   // a length counts as changed above round-off of its arithmetic
   constexpr double kLengthRelTolerance = 1e-9;
   if (!params.enabled) return false;
-  if (std::abs(measured.true_airspeed_mps - model.true_airspeed_mps) >
-      params.airspeed_change_mps) {
+  if (std::abs(measured.true_airspeed_mps - model.true_airspeed_mps) > params.airspeed_change_mps) {
     return true;
   }
   if (GravityDirectionChange(model.apparent_gravity_A, measured.apparent_gravity_A) >
       params.gravity_direction_change_rad) {
+    return true;
+  }
+  const double g_model = model.apparent_gravity_A.norm();
+  if (std::abs(measured.apparent_gravity_A.norm() - g_model) >
+      params.load_factor_change * g_model) {
     return true;
   }
   if (std::abs(measured.density_kg_per_m3 - model.density_kg_per_m3) >

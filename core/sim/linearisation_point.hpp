@@ -19,7 +19,10 @@
 /// hose's equilibrium in A is that of gravity g_0 z - a_A (a level turn at bank phi tilts it by
 /// phi about the flight direction and scales it by 1/cos(phi); a speed change tilts it fore and
 /// aft). The model linearised about a point takes g_0 z - apparent_gravity_A as the steady part of
-/// the exit's acceleration and is forced only by the departure from it.
+/// the exit's acceleration and is forced only by the departure from it. Its steady state also
+/// turns with frame A at the point's heading rate: the air meets a point p fixed in A at the
+/// flow velocity minus psi_dot z x p (0.7 m/s across the basket in a 15 deg turn). The
+/// centrifugal acceleration psi_dot^2 |p| (2e-3 g) stays in the forcing.
 
 #include "core/common/frames.hpp"
 #include "core/common/units.hpp"
@@ -30,13 +33,14 @@ namespace aar {
 
 /// A flight condition to linearise about (a plain value).
 struct LinearisationPoint {
-  double true_airspeed_mps = 110.0;       ///< tanker true airspeed [m/s]
-  double pressure_altitude_m = 3048.0;    ///< pressure altitude [m]
-  double density_kg_per_m3 = 0.905;       ///< air density at that altitude [kg/m^3]
-  double viscosity_Pa_s = 1.69e-5;        ///< dynamic viscosity at that altitude [Pa s]
-  double sideslip_rad = 0.0;              ///< tanker sideslip beta [rad]
+  double true_airspeed_mps = 110.0;     ///< tanker true airspeed [m/s]
+  double pressure_altitude_m = 3048.0;  ///< pressure altitude [m]
+  double density_kg_per_m3 = 0.905;     ///< air density at that altitude [kg/m^3]
+  double viscosity_Pa_s = 1.69e-5;      ///< dynamic viscosity at that altitude [Pa s]
+  double sideslip_rad = 0.0;            ///< tanker sideslip beta [rad]
   Vec3 apparent_gravity_A = Vec3(0.0, 0.0, kStandardGravity);  ///< g_0 z - a_A, in A [m/s^2]
-  double hose_length_m = 30.0;            ///< deployed hose length L [m]
+  double heading_rate_radps = 0.0;  ///< rate of turn psi_dot of frame A [rad/s]
+  double hose_length_m = 30.0;      ///< deployed hose length L [m]
 };
 
 /// The thresholds and timing of the rule above: hose.relinearisation (enabled, the three
@@ -50,7 +54,8 @@ LinearisationPoint ConfiguredLinearisationPoint(const Config& config);
 
 /// The tanker attitude that goes with `point`: roll phi = atan2(-g_y, g_z) of the apparent gravity
 /// (a coordinated turn keeps it in the body's x-z plane), pitch by flight.angle_of_attack_deg,
-/// heading north; TAS, sideslip and altitude from the point, the velocity horizontal. For the
+/// heading north, turning at the point's heading rate; TAS, sideslip and altitude from the point,
+/// the velocity horizontal. For the
 /// configured point this equals SteadyFlightInputs(config). Real-time safe.
 AircraftKinematics LinearisationTanker(const Config& config,
                                        const LinearisationPoint& point) noexcept;
@@ -59,7 +64,8 @@ AircraftKinematics LinearisationTanker(const Config& config,
 double GravityDirectionChange(const Vec3& a, const Vec3& b) noexcept;
 
 /// True when `measured` departs from `model` by more than a threshold: |Delta TAS| >
-/// airspeed_change_mps, the apparent gravity turned by more than gravity_direction_change_rad,
+/// airspeed_change_mps, the apparent gravity turned by more than gravity_direction_change_rad or
+/// its magnitude changed by more than load_factor_change of the model's,
 /// |Delta rho| / rho_model > density_change, or a different hose length (by more than 1e-9 L).
 /// False when !params.enabled. The minimum interval is the caller's (see the file comment).
 /// Real-time safe.

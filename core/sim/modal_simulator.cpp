@@ -45,11 +45,24 @@ SteadyStateResult SolveSteadyStateAt(const Config& config, const SteadyStatePara
                        Vec3(std::cos(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad),
                             std::sin(level.tanker.beta_rad),
                             std::sin(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad)));
+  // the solver adds the free stream -V (cos beta, sin beta, 0); in a bank with an angle of attack
+  // frame A (the nose's levelled heading) is yawed against the flight path by
+  // atan(sin(phi) tan(alpha)) (0.78 deg at 15 deg and 3 deg), so the air has a share across A's x
+  // axis that the wind increment must carry (zero to round-off in level flight, where it is left
+  // out so that the configured steady state keeps its bits)
+  const Vec3 u_solver =
+      -params.airspeed * Vec3(std::cos(params.sideslip), std::sin(params.sideslip), 0.0);
+  constexpr double kFreeStreamShare = 1e-9;  // far above the round-off of free_A [-]
+  const Vec3 free_offset = (free_A - u_solver).norm() > kFreeStreamShare * params.airspeed
+                               ? Vec3(free_A - u_solver)
+                               : Vec3::Zero();
   const SteadyWind wind = [&](const Vec3& p_A) {
     Vec3 air = Vec3::Zero();
     environment.Air(level, frame, calm, std::span<const Vec3>(&p_A, 1), std::span<Vec3>(&air, 1),
                     false);
-    return Vec3(air - free_A);
+    // a point fixed in the turning frame A moves through the air at w_A x p
+    if (frame.w_A.z() != 0.0) air -= frame.w_A.cross(p_A);
+    return Vec3(air - free_A + free_offset);
   };
   SteadyStateResult r = SolveFreeSteadyState(params, wind);
   if (!r.ok()) {
@@ -64,6 +77,7 @@ SteadyStateParams SteadyStateParamsAt(const Config& config, const LinearisationP
   p.airspeed = point.true_airspeed_mps;
   p.sideslip = point.sideslip_rad;
   p.air = {point.density_kg_per_m3, point.viscosity_Pa_s};
+  // the steady state is free of turbulence and contact but turns with A (SolveSteadyStateAt)
   const Vec3& g = point.apparent_gravity_A;
   if (g.x() == 0.0 && g.y() == 0.0 && g.z() > 0.0) {
     // straight along z: exactly the scalar gravity of the configured point
@@ -139,6 +153,7 @@ struct ModalSimulatorImpl {
     state.filter.true_airspeed_mps = point.true_airspeed_mps;
     state.filter.sideslip_rad = point.sideslip_rad;
     state.filter.pressure_altitude_m = point.pressure_altitude_m;
+    state.filter.heading_rate_radps = point.heading_rate_radps;
   }
 
   /// One backward-Euler step of the filters towards the inputs of this frame.
@@ -146,10 +161,16 @@ struct ModalSimulatorImpl {
     const double dt = integrator->dt();
     const double gain = dt / (config.hose.relinearisation.filter_time_s + dt);
     FlightConditionFilter& f = state.filter;
-    f.a_A += gain * (frame.R_WA.transpose() * frame.a_WH - f.a_A);
+    // the exit's acceleration without w_dot x r: a rotational acceleration (a roll-in's step in
+    // roll rate: 8.7 rad/s^2 over one frame at the 12.4 m of the pod) is a transient whose
+    // integral is the change of rate, not a flight condition
+    const Vec3 r_W = tanker.q_WB * environment.exit_T();
+    const Vec3 a_quasi_W = tanker.a_WB + frame.w_WT_W.cross(frame.w_WT_W.cross(r_W));
+    f.a_A += gain * (frame.R_WA.transpose() * a_quasi_W - f.a_A);
     f.true_airspeed_mps += gain * (tanker.true_airspeed_mps - f.true_airspeed_mps);
     f.sideslip_rad += gain * (tanker.beta_rad - f.sideslip_rad);
     f.pressure_altitude_m += gain * (tanker.pressure_altitude_m - f.pressure_altitude_m);
+    f.heading_rate_radps += gain * (frame.heading_rate - f.heading_rate_radps);
   }
 
   LinearisationPoint Measured() const noexcept {
@@ -164,6 +185,7 @@ struct ModalSimulatorImpl {
     m.viscosity_Pa_s = air.viscosity;
     m.sideslip_rad = f.sideslip_rad;
     m.apparent_gravity_A = Vec3(0.0, 0.0, kStandardGravity) - f.a_A;
+    m.heading_rate_radps = f.heading_rate_radps;
     m.hose_length_m = model.params().steady.length;
     return m;
   }

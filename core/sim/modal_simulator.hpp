@@ -26,7 +26,8 @@ SteadyStateResult SolveConfiguredSteadyState(const Config& config, const SteadyS
                                              const HoseEnvironment& environment);
 
 /// The same at the flight condition of `tanker` (LinearisationTanker): the free stream at its
-/// TAS, alpha and beta, the mean field at its attitude. `params` carries the point's air, speed
+/// TAS, alpha and beta, the mean field at its attitude, the air relative to points fixed in A
+/// turning with its heading rate. `params` carries the point's air, speed
 /// and apparent gravity. Throws std::runtime_error. Not real-time safe.
 SteadyStateResult SolveSteadyStateAt(const Config& config, const SteadyStateParams& params,
                                      const HoseEnvironment& environment,
@@ -38,10 +39,11 @@ SteadyStateParams SteadyStateParamsAt(const Config& config, const LinearisationP
 
 /// First-order low-pass filters of the flight condition (MeasuredLinearisationPoint), a value.
 struct FlightConditionFilter {
-  Vec3 a_A = Vec3::Zero();              ///< acceleration of the exit, in A [m/s^2]
-  double true_airspeed_mps = 0.0;       ///< TAS [m/s]
-  double sideslip_rad = 0.0;            ///< beta [rad]
-  double pressure_altitude_m = 0.0;     ///< [m]
+  Vec3 a_A = Vec3::Zero();           ///< acceleration of the exit, in A [m/s^2]
+  double true_airspeed_mps = 0.0;    ///< TAS [m/s]
+  double sideslip_rad = 0.0;         ///< beta [rad]
+  double pressure_altitude_m = 0.0;  ///< [m]
+  double heading_rate_radps = 0.0;   ///< psi_dot of frame A [rad/s]
 };
 
 /// A natural mode of the linearised hose-basket system.
@@ -103,7 +105,8 @@ class ModalSimulator final : public HoseSimulator {
   /// The point this simulator is linearised about.
   [[nodiscard]] const LinearisationPoint& point() const noexcept;
   /// The flight condition now, from the filtered exit acceleration in A (apparent gravity
-  /// g_0 z - a_A), TAS, sideslip and pressure altitude (ISA density, viscosity), this model's
+  /// g_0 z - a_A), TAS, sideslip, heading rate and pressure altitude (ISA density, viscosity),
+  /// this model's
   /// hose length. Filter: x += dt / (tau + dt) (u - x) per step (backward Euler of
   /// tau x' = u - x, stable for every dt; tau = hose.relinearisation.filter_time_s), started at
   /// the model's point by construction and Reset(). Real-time safe.

@@ -1,6 +1,7 @@
 #include "core/sim/relinearising_simulator.hpp"
 
 #include <cmath>
+#include <ctime>
 #include <exception>
 
 namespace aar {
@@ -21,6 +22,7 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
   if (frame - last_swap_frame_ < MinIntervalFrames()) return status;
   const LinearisationPoint measured = active_->MeasuredLinearisationPoint();
   if (!NeedsRelinearisation(active_->point(), measured, params_)) return status;
+  const std::clock_t start = std::clock();
   try {
     auto next = std::make_unique<ModalSimulator>(config_, measured);
     next->AdoptState(*active_);
@@ -32,6 +34,7 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
     ++failed_rebuilds_;
     last_swap_frame_ = frame;
   }
+  rebuild_cpu_s_ += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   return status;
 }
 
@@ -40,6 +43,7 @@ void RelinearisingSimulator::Reset() {
   relinearisations_ = 0;
   failed_rebuilds_ = 0;
   last_swap_frame_ = 0;
+  rebuild_cpu_s_ = 0.0;
 }
 
 }  // namespace aar

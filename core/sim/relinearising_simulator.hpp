@@ -4,8 +4,9 @@
 /// step, applies the rule of core/sim/linearisation_point.hpp —
 ///   after step k (outputs().frame = k + 1 frames taken), if frame - frame_of_last_swap >=
 ///   llround(min_interval_s / dt) (frame_of_last_swap = 0 at the start and after Reset()) and
-///   NeedsRelinearisation(point(), MeasuredLinearisationPoint(), hose.relinearisation), build ModalSimulator(config, measured point), call its
-///   AdoptState(running one) and step k + 1 with it —
+///   NeedsRelinearisation(point(), MeasuredLinearisationPoint(), hose.relinearisation), build
+///   ModalSimulator(config, measured point), call its AdoptState(running one) and step k + 1 with
+///   it —
 /// and rebuilds synchronously. aar_node reproduces the same rule with the rebuild off the
 /// real-time thread (same frames, so lock-step runs stay bit-identical); this class is for
 /// aar_sim and the tests. MakeHoseSimulator(config, kModal) returns it when
@@ -44,6 +45,8 @@ class RelinearisingSimulator final : public HoseSimulator {
   [[nodiscard]] std::int64_t relinearisations() const noexcept { return relinearisations_; }
   /// Rebuilds that failed and were skipped [-].
   [[nodiscard]] std::int64_t failed_rebuilds() const noexcept { return failed_rebuilds_; }
+  /// Process CPU time spent building and adopting new models since construction or Reset() [s].
+  [[nodiscard]] double rebuild_cpu_s() const noexcept { return rebuild_cpu_s_; }
   /// outputs().frame at the last swap (or failed rebuild); 0 before the first [-].
   [[nodiscard]] std::uint64_t last_swap_frame() const noexcept { return last_swap_frame_; }
   /// llround(min_interval_s / dt): least frames between two swaps [-].
@@ -56,6 +59,7 @@ class RelinearisingSimulator final : public HoseSimulator {
   std::int64_t relinearisations_ = 0;
   std::int64_t failed_rebuilds_ = 0;
   std::uint64_t last_swap_frame_ = 0;
+  double rebuild_cpu_s_ = 0.0;
 };
 
 }  // namespace aar

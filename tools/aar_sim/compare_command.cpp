@@ -12,6 +12,7 @@
 #include "core/config/config.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "tools/aar_sim/commands.hpp"
@@ -184,9 +185,12 @@ Command AddCompareCommand(CLI::App& root) {
                      scenario.source.c_str(), scenario.duration_s, config.reference.segments);
 
         ReferenceSimulator reference(config);
-        ModalSimulator modal(config);
+        // the modal model as aar_sim run has it: re-linearising when hose.relinearisation.enabled
+        const std::unique_ptr<HoseSimulator> modal =
+            MakeHoseSimulator(config, HoseModelKind::kModal);
         const Track ref = Run(reference, scenario, config, shape_times);
-        const Track mod = Run(modal, scenario, config, shape_times);
+        const Track mod = Run(*modal, scenario, config, shape_times);
+        const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(modal.get());
         const Difference diff = Compare(ref, mod);
 
         std::ofstream csv(options->out + "/compare.csv");
@@ -233,8 +237,8 @@ Command AddCompareCommand(CLI::App& root) {
           Config c = config;
           c.hose.axial_modes = functions;
           c.hose.lateral_modes = functions;
-          ModalSimulator m(c);
-          const Track t = Run(m, scenario, c, {});
+          const std::unique_ptr<HoseSimulator> m = MakeHoseSimulator(c, HoseModelKind::kModal);
+          const Track t = Run(*m, scenario, c, {});
           const Difference d = Compare(ref, t);
           std::fprintf(stderr,
                        "  modal %2d functions/direction: basket rms %.4f max %.4f m, %.2e CPU "
@@ -269,6 +273,9 @@ Command AddCompareCommand(CLI::App& root) {
         j["shape_difference"] = shapes_json;
         j["reference_cpu_s_per_simulated_s"] = ref.cpu_per_simulated_s;
         j["modal_cpu_s_per_simulated_s"] = mod.cpu_per_simulated_s;
+        // included in the line above; aar_node rebuilds off its real-time thread
+        j["modal_relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
+        j["modal_rebuild_cpu_s"] = relinearising ? relinearising->rebuild_cpu_s() : 0.0;
         j["cpu_ratio_reference_over_modal"] =
             mod.cpu_per_simulated_s > 0.0 ? ref.cpu_per_simulated_s / mod.cpu_per_simulated_s : 0.0;
         j["modes_sweep"] = sweep_json;

@@ -12,6 +12,7 @@
 #include "core/config/config.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "tools/aar_sim/commands.hpp"
@@ -192,11 +193,13 @@ Command AddRunCommand(CLI::App& root) {
         history.close();
         coefficients.close();
         std::vector<double> final_y;
-        if (const auto* modal = dynamic_cast<const ModalSimulator*>(&sim)) {
+        const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(&sim);
+        const HoseSimulator* running = relinearising ? &relinearising->active() : &sim;
+        if (const auto* modal = dynamic_cast<const ModalSimulator*>(running)) {
           ModalSimState final_state = modal->MakeState();
           modal->Snapshot(final_state);
           final_y = final_state.y;
-        } else if (const auto* reference = dynamic_cast<const ReferenceSimulator*>(&sim)) {
+        } else if (const auto* reference = dynamic_cast<const ReferenceSimulator*>(running)) {
           final_y = reference->state();
         }
         const double simulated = static_cast<double>(summary.frames) * sim.dt();
@@ -217,6 +220,8 @@ Command AddRunCommand(CLI::App& root) {
         j["basket_lateral_max_m"] = lateral_max;
         j["basket_lateral_peak_to_peak_m"] = lateral_max - lateral_min;
         j["tension_root_max_N"] = tension_max;
+        j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
+        j["model_revision"] = sim.outputs().model_revision;
         char hash[32];
         std::snprintf(hash, sizeof(hash), "%016llx",
                       static_cast<unsigned long long>(Fingerprint(final_y.data(), final_y.size())));
@@ -225,9 +230,10 @@ Command AddRunCommand(CLI::App& root) {
         if (options->plot) WritePlot(options->out, scenario.description);
         std::fprintf(stderr,
                      "aar_sim run: %lld frames, %.2f us/step, %.0fx real time, basket "
-                     "lateral %.3f .. %.3f m; wrote %s\n",
+                     "lateral %.3f .. %.3f m, %lld re-linearisations; wrote %s\n",
                      static_cast<long long>(summary.frames), j["us_per_step"].get<double>(),
                      j["real_time_factor"].get<double>(), lateral_min, lateral_max,
+                     static_cast<long long>(j["relinearisations"].get<std::int64_t>()),
                      options->out.c_str());
         return summary.rejected == 0 ? 0 : 1;
       }};

@@ -119,14 +119,15 @@ TEST(ConfigRejects, RelinearisationThresholds) {
                  {"test.yaml:2", "hose.relinearisation.airspeed_change_mps = 0 m/s"});
   ExpectRejected("hose: {relinearisation: {gravity_direction_change_deg: 120}}",
                  {"hose.relinearisation.gravity_direction_change_deg = 120 deg"});
+  ExpectRejected("hose: {relinearisation: {load_factor_change: 0}}",
+                 {"hose.relinearisation.load_factor_change = 0"});
   ExpectRejected("hose: {relinearisation: {density_change: -0.1}}",
                  {"hose.relinearisation.density_change = -0.1"});
   ExpectRejected("hose: {relinearisation: {filter_time_s: -1}}",
                  {"hose.relinearisation.filter_time_s = -1 s"});
   ExpectRejected("hose: {relinearisation: {min_interval_s: .nan}}",
                  {"hose.relinearisation.min_interval_s = .nan s", "must be finite"});
-  ExpectRejected("hose: {relinearisation: {enabled: sometimes}}",
-                 {"hose.relinearisation.enabled"});
+  ExpectRejected("hose: {relinearisation: {enabled: sometimes}}", {"hose.relinearisation.enabled"});
 }
 
 TEST(Config, RelinearisationKeysLoad) {

@@ -371,7 +371,8 @@ TEST(SteadyStateTiltedGravity, LevelTurnHangsInThePlaneOfApparentGravity) {
   const Vec3 plane_normal = Vec3::UnitX().cross(turn.gravity_direction_A);
   double worst_rotated = 0.0, worst_plane = 0.0;
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
-    worst_rotated = std::max(worst_rotated, (b.samples[i].p_A - rotation * a.samples[i].p_A).norm());
+    worst_rotated =
+        std::max(worst_rotated, (b.samples[i].p_A - rotation * a.samples[i].p_A).norm());
     worst_plane = std::max(worst_plane, std::abs(b.samples[i].p_A.dot(plane_normal)));
   }
   std::printf("level turn: rotated-shape difference %.3g m, out of the plane %.3g m\n",

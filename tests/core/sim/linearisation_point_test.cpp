@@ -47,8 +47,8 @@ TEST(LinearisationPoint, TiltedGravityBanksTheTankerWithItsVelocityLevel) {
   // body z lies along the apparent gravity (a coordinated turn), body y has come down (right
   // wing low), the velocity stays horizontal: rotations of unit vectors, a few eps
   constexpr double kTol = 8.0 * kEps;
-  EXPECT_NEAR(R.col(2).dot(p.apparent_gravity_A.normalized()), std::cos(c.flight.angle_of_attack_rad),
-              kTol);
+  EXPECT_NEAR(R.col(2).dot(p.apparent_gravity_A.normalized()),
+              std::cos(c.flight.angle_of_attack_rad), kTol);
   EXPECT_GT(R.col(1).z(), 0.0);
   EXPECT_NEAR(t.v_WB.z(), 0.0, kTol * t.true_airspeed_mps);
   EXPECT_NEAR(t.v_WB.norm(), t.true_airspeed_mps, kTol * t.true_airspeed_mps);
@@ -84,10 +84,11 @@ TEST(NeedsRelinearisation, EachThresholdTriggersAndNothingBelowThem) {
     m.density_kg_per_m3 *= 1.0 - share * params.density_change;
     EXPECT_EQ(NeedsRelinearisation(model, m, params), expected) << "density " << share;
   }
-  // a load factor alone (the direction unchanged) is not a trigger
-  LinearisationPoint pull = model;
-  pull.apparent_gravity_A *= 1.3;
-  EXPECT_FALSE(NeedsRelinearisation(model, pull, params));
+  for (const double share : {below, above}) {
+    LinearisationPoint pull = model;
+    pull.apparent_gravity_A *= 1.0 + share * params.load_factor_change;
+    EXPECT_EQ(NeedsRelinearisation(model, pull, params), share > 1.0) << "load factor " << share;
+  }
   LinearisationPoint longer = model;
   longer.hose_length_m += 0.5;
   EXPECT_TRUE(NeedsRelinearisation(model, longer, params));

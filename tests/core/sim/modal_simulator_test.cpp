@@ -8,8 +8,8 @@
 #include <numbers>
 #include <vector>
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 
 #include "core/common/units.hpp"
 #include "core/config/config.hpp"
@@ -383,9 +383,10 @@ TEST(ModalSimulatorRelinearisation, AdoptingAtTheSamePointReproducesTheState) {
   // the least squares re-solves an exactly representable field: its relative error is at most
   // cond(N) * n_quad * eps (sums of n_quad rounded products), with a margin of 10
   const double tol = 10.0 * cond * a.model().points() * kEps * scale;
-  std::printf("[measured] same-point adoption: worst coefficient error %.3e (scale %.3e, cond %.3e, "
-              "tolerance %.3e); basket %.3e m\n",
-              worst, scale, cond, tol, (a.outputs().p_AD - b.outputs().p_AD).norm());
+  std::printf(
+      "[measured] same-point adoption: worst coefficient error %.3e (scale %.3e, cond %.3e, "
+      "tolerance %.3e); basket %.3e m\n",
+      worst, scale, cond, tol, (a.outputs().p_AD - b.outputs().p_AD).norm());
   EXPECT_LT(worst, tol);
   EXPECT_LT((a.outputs().p_AD - b.outputs().p_AD).norm(), tol * config.hose.length_m);
   EXPECT_LT((a.outputs().v_WD - b.outputs().v_WD).norm(), tol * 1e3);
@@ -423,18 +424,20 @@ TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheT
       const double s = config.hose.length_m * j / (kSamples - 1);
       steady_difference =
           std::max(steady_difference, (b.model().SteadyPoint(s) - a.model().SteadyPoint(s)).norm());
-      deviation = std::max(deviation, (shape_a[static_cast<std::size_t>(j)] -
-                                       a.model().SteadyPoint(s)).norm());
-      jump = std::max(jump, (shape_b[static_cast<std::size_t>(j)] -
-                             shape_a[static_cast<std::size_t>(j)]).norm());
+      deviation = std::max(
+          deviation, (shape_a[static_cast<std::size_t>(j)] - a.model().SteadyPoint(s)).norm());
+      jump = std::max(
+          jump,
+          (shape_b[static_cast<std::size_t>(j)] - shape_a[static_cast<std::size_t>(j)]).norm());
     }
     const double bound = kTruncationShare * (steady_difference + tilt * deviation);
     const double basket = (b.outputs().p_AD - a.outputs().p_AD).norm();
     const double basket_speed = (b.outputs().v_WD - a.outputs().v_WD).norm();
-    std::printf("[measured] adoption across %.1f deg after %d frames: steady shapes differ by %.3f "
-                "m, shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s, bound "
-                "%.2e m\n",
-                tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound);
+    std::printf(
+        "[measured] adoption across %.1f deg after %d frames: steady shapes differ by %.3f "
+        "m, shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s, bound "
+        "%.2e m\n",
+        tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound);
     EXPECT_GT(steady_difference, 0.1);  // the points differ for real
     EXPECT_LT(jump, bound);
     EXPECT_LT(basket, bound);
@@ -443,8 +446,8 @@ TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheT
 
 TEST(ModalSimulatorRelinearisation, AdoptStateAllocatesNothing) {
   const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
-  const Config config = LoadConfigForScenario(kDefaultConfig, scenario,
-                                              {"flow.turbulence.enabled=true"});
+  const Config config =
+      LoadConfigForScenario(kDefaultConfig, scenario, {"flow.turbulence.enabled=true"});
   ModalSimulator a(config);
   FlyScenario(a, scenario, config, 700);
   ModalSimulator nearby(config, BankedPoint(config, 0.05));

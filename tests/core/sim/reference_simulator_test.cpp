@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "core/hose/reference_model.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "core/sim/scenario.hpp"
 
 namespace aar {
@@ -85,11 +87,12 @@ TEST(ReferenceSimulator, ProjectedCoefficientsVanishAtRest) {
 /// Differences between the modal and the reference model over the first `window_s` of a
 /// scenario.
 struct PairResult {
-  double rms = 0.0;          ///< RMS basket position difference [m]
-  double max = 0.0;          ///< largest basket position difference [m]
-  double excursion = 0.0;    ///< largest basket excursion of the reference from rest [m]
-  double tension_rms = 0.0;  ///< RMS root tension difference [N]
-  int steps = 0;             ///< frames run [-]
+  double rms = 0.0;                   ///< RMS basket position difference [m]
+  double max = 0.0;                   ///< largest basket position difference [m]
+  double excursion = 0.0;             ///< largest basket excursion of the reference from rest [m]
+  std::int64_t relinearisations = 0;  ///< swaps of the modal model [-]
+  double tension_rms = 0.0;           ///< RMS root tension difference [N]
+  int steps = 0;                      ///< frames run [-]
 };
 
 PairResult RunPair(const std::string& name, double window_s) {
@@ -97,8 +100,11 @@ PairResult RunPair(const std::string& name, double window_s) {
       LoadScenario(std::string(AAR_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
   const Config config = ConfigWithSegments(kTestSegments, sc.config_overrides);
   ReferenceSimulator ref(config);
-  ModalSimulator modal(config);
+  // the modal model as aar_sim has it (re-linearising when hose.relinearisation.enabled)
+  const std::unique_ptr<HoseSimulator> modal_ptr = MakeHoseSimulator(config, HoseModelKind::kModal);
+  HoseSimulator& modal = *modal_ptr;
   const Vec3 rest = ref.outputs().p_AD;
+  const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(&modal);
   PairResult r;
   double sum2 = 0.0, tension2 = 0.0;
   const int frames = static_cast<int>(std::lround(window_s / ref.dt()));
@@ -115,20 +121,22 @@ PairResult RunPair(const std::string& name, double window_s) {
     tension2 += dt * dt;
     ++r.steps;
   }
+  r.relinearisations = relinearising ? relinearising->relinearisations() : 0;
   r.rms = std::sqrt(sum2 / std::max(r.steps, 1));
   r.tension_rms = std::sqrt(tension2 / std::max(r.steps, 1));
   std::printf(
       "[measured] %s %.0f s: basket diff rms %.4f max %.4f m, excursion %.3f m, "
-      "root tension diff rms %.1f N\n",
-      name.c_str(), window_s, r.rms, r.max, r.excursion, r.tension_rms);
+      "%lld re-linearisations, root tension diff rms %.1f N\n",
+      name.c_str(), window_s, r.rms, r.max, r.excursion, static_cast<long long>(r.relinearisations),
+      r.tension_rms);
   return r;
 }
 
 /// The tolerance on the RMS basket difference for a reference excursion A [m]: the modal model
-/// drops the terms of second order in the displacement, whose effect is of the order A^2 / L
-/// (the geometric nonlinearity of a hose of length L turned by an angle A / L), and it differs at
-/// first order by its truncated basis, its quadrature and the reference's O(l0^2) lumping, a
-/// share kLinearShare of A.
+/// drops the terms of second order in the displacement from its steady state, whose effect is of
+/// the order A^2 / L (the geometric nonlinearity of a hose of length L turned by an angle A / L),
+/// and it differs at first order by its truncated basis, its quadrature and the reference's O(l0^2)
+/// lumping, a share kLinearShare of A.
 double RmsTolerance(double excursion) {
   constexpr double kLength = 30.0;       // hose.length_m of the default configuration [m]
   constexpr double kLinearShare = 0.05;  // basis/quadrature/lumping at first order [-]
@@ -145,6 +153,10 @@ class ModalVersusReference : public ::testing::TestWithParam<ScenarioCase> {};
 TEST_P(ModalVersusReference, RmsBasketDifferenceWithinTheNonlinearBound) {
   const PairResult r = RunPair(GetParam().name, GetParam().window_s);
   ASSERT_GT(r.steps, 0);
+  // not tightened for re-linearisation: in the turn the reference's own axial ringing (root
+  // tension -4 ... 12 kN, docs/validation.md §4) shifts its mean basket by ~2 m, which no
+  // linearisation point follows; the re-linearised model is checked against the nonlinear
+  // equilibrium of the bank instead (relinearising_simulator_test.cpp)
   EXPECT_LT(r.rms, RmsTolerance(r.excursion)) << GetParam().name;
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/hose/modal_model.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 
@@ -97,8 +98,7 @@ TEST(RelinearisingSimulator, TheRuleWrittenOutReproducesItBitForBit) {
     ASSERT_EQ(running->Step(in), SimStatus::kOk);
     const std::uint64_t frame = running->outputs().frame;
     const LinearisationPoint measured = running->MeasuredLinearisationPoint();
-    if (frame - last_swap >= min_frames &&
-        NeedsRelinearisation(running->point(), measured, rule)) {
+    if (frame - last_swap >= min_frames && NeedsRelinearisation(running->point(), measured, rule)) {
       auto next = std::make_unique<ModalSimulator>(config, measured);
       next->AdoptState(*running);
       running = std::move(next);
@@ -109,6 +109,88 @@ TEST(RelinearisingSimulator, TheRuleWrittenOutReproducesItBitForBit) {
   EXPECT_GT(swaps, 0);
   EXPECT_EQ(swaps, wrapped.relinearisations());
   EXPECT_EQ(StateOf(*running), StateOf(wrapped.active()));
+}
+
+/// The basket's mean over the held bank of turn15 [m], in A, and the flight condition measured
+/// at its end.
+struct HeldBank {
+  Vec3 mean = Vec3::Zero();
+  LinearisationPoint measured;
+  std::int64_t swaps = 0;
+};
+
+HeldBank FlyTheHeldBank(HoseSimulator& sim, const Scenario& scenario, const Config& config) {
+  // one pendulum period (2 pi / 0.64 rad/s = 9.8 s, the lowest mode of aar_sim modes) late in
+  // the held bank (8 s to 47 s): the mean removes most of the decaying swing of the roll-in
+  constexpr double kWindowStart = 35.2;  // [s]
+  constexpr double kWindowEnd = 45.0;    // [s]
+  HeldBank out;
+  int count = 0;
+  for (int k = 0; k < static_cast<int>(std::lround(kWindowEnd / sim.dt())); ++k) {
+    EXPECT_EQ(sim.Step(ScenarioInputsAt(scenario, config, k * sim.dt())), SimStatus::kOk);
+    if (sim.outputs().sim_time_s > kWindowStart) {
+      out.mean += sim.outputs().p_AD;
+      ++count;
+    }
+  }
+  out.mean /= count;
+  const auto* relin = dynamic_cast<const RelinearisingSimulator*>(&sim);
+  const ModalSimulator& modal =
+      relin != nullptr ? relin->active() : dynamic_cast<const ModalSimulator&>(sim);
+  out.measured = modal.MeasuredLinearisationPoint();
+  out.swaps = relin != nullptr ? relin->relinearisations() : 0;
+  return out;
+}
+
+TEST(RelinearisingSimulator, InTheHeldBankTheBasketSitsAtTheTurningEquilibrium) {
+  // the yardstick is nonlinear and independent of both dynamic models: the steady state of the
+  // measured apparent gravity, turning with A (SolveSteadyStateAt via the two-argument
+  // constructor). A model linearised at a point within the thresholds of it errs by the second
+  // order of the remaining steady-shape difference, (0.46 m per 3 deg)^2 / 30 m = 0.7 cm; the
+  // centrifugal acceleration psi_dot^2 |p| (0.2 % of g) is left out of the steady state, ~2 cm
+  // of a 10 m drop and 28 m trail; the mean of a decaying swing over one period adds ~1 cm
+  constexpr double kEquilibriumTol = 0.04;  // [m]
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  RelinearisingSimulator relin(config);
+  const HeldBank with = FlyTheHeldBank(relin, scenario, config);
+  ModalSimulator fixed(config);
+  const HeldBank without = FlyTheHeldBank(fixed, scenario, config);
+  const ModalSimulator at_bank(config, with.measured);
+  const Vec3 equilibrium = at_bank.model().steady().p_drogue_A;
+  const Vec3 straight = fixed.model().steady().p_drogue_A;
+  const double error_with = (with.mean - equilibrium).norm();
+  const double error_without = (without.mean - equilibrium).norm();
+  std::printf(
+      "[measured] held bank: equilibrium (%.3f, %.3f, %.3f) m (straight (%.3f, %.3f, "
+      "%.3f)); re-linearised mean off by %.3f m after %lld swaps, fixed linearisation off "
+      "by %.3f m\n",
+      equilibrium.x(), equilibrium.y(), equilibrium.z(), straight.x(), straight.y(), straight.z(),
+      error_with, static_cast<long long>(with.swaps), error_without);
+  EXPECT_LT(error_with, kEquilibriumTol);
+  EXPECT_LT(error_with, error_without);
+  EXPECT_GT((equilibrium - straight).norm(), 1.0);  // the bank moved it
+}
+
+TEST(RelinearisingSimulator, AModelLinearisedInTheHeldBankStaysAtItsSteadyState) {
+  // the forcing of a model linearised in the turn is the departure from its point: none in the
+  // held bank, so it stays at its steady state up to the centrifugal load (0.2 % of g)
+  constexpr double kDriftTol = 0.02;  // [m] over 10 s
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator probe(config);
+  constexpr double kBankStart = 30.0;  // [s], 22 s into the held bank: filters settled
+  const int start = static_cast<int>(std::lround(kBankStart / probe.dt()));
+  for (int k = 0; k < start; ++k) probe.Step(ScenarioInputsAt(scenario, config, k * probe.dt()));
+  ModalSimulator sim(config, probe.MeasuredLinearisationPoint());
+  const Vec3 steady = sim.outputs().p_AD;
+  double drift = 0.0;
+  for (int k = start; k < start + 1000; ++k) {
+    ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, config, k * sim.dt())), SimStatus::kOk);
+    drift = std::max(drift, (sim.outputs().p_AD - steady).norm());
+  }
+  std::printf("[measured] linearised in the held bank: drift over 10 s %.3e m\n", drift);
+  EXPECT_LT(drift, kDriftTol);
 }
 
 }  // namespace
