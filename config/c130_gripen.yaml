@@ -35,11 +35,11 @@ hose:
   integrator:                   # ARKODE Butcher tables by name (implicit part, explicit part)
     implicit_table: ARKODE_ARK324L2SA_DIRK_4_2_3   # L-stable, order 3 (Kennedy & Carpenter 2003)
     explicit_table: ARKODE_ARK324L2SA_ERK_4_2_3    # its explicit partner; ARKODE_ERK_NONE = DIRK only
-  relinearisation:              # DESIGN §4.9: re-linearise about the measured flight condition (docs/validation.md §4)
-    enabled: true               # on: halves the turn's modal-vs-reference basket difference (docs/validation.md §4)
+  relinearisation:              # DESIGN §4.9: re-linearise about the measured flight condition (docs/validation.md §5)
+    enabled: true               # on: halves the speed change's modal-vs-reference difference and removes the 8 cm linearisation error of a 15 deg bank (docs/validation.md §5)
     airspeed_change_mps: 2.0    # ASSUMPTION: drag ~ V^2, 2 m/s at 110 m/s is 3.6 % of the basket force (trail shift ~0.1 m)
-    gravity_direction_change_deg: 3.0  # ASSUMPTION: a 3 deg swing of the hose plane moves the basket ~A^2/L = (0.05 L)^2/L = 4 cm
-                                # of second-order error (the A^2/L bound of docs/validation.md §2) before the next swap
+    gravity_direction_change_deg: 3.0  # ASSUMPTION: 3 deg moves the steady shape 0.46 m; the linear model's second-order error on that
+                                # is (0.46 m)^2 / 30 m = 0.7 cm (the A^2/L of docs/validation.md §2) before the next swap
     load_factor_change: 0.05    # ASSUMPTION: 5 % more weight sags the hose ~0.5 m deeper; above the 4 % a gust pulse (config/scenarios/gust.yaml) leaves after the filter
     density_change: 0.02        # ASSUMPTION: 2 % of density = ~200 m of altitude, a 2 % change of every aerodynamic load
     filter_time_s: 1.0          # ASSUMPTION: below the pendulum period of the hose (~10 s), above the gust pulses (~2 s) it should ignore

@@ -154,7 +154,7 @@ TEST_P(ModalVersusReference, RmsBasketDifferenceWithinTheNonlinearBound) {
   const PairResult r = RunPair(GetParam().name, GetParam().window_s);
   ASSERT_GT(r.steps, 0);
   // not tightened for re-linearisation: in the turn the reference's own axial ringing (root
-  // tension -4 ... 12 kN, docs/validation.md §4) shifts its mean basket by ~2 m, which no
+  // tension -4 ... 12 kN, docs/validation.md §5) shifts its mean basket by ~2 m, which no
   // linearisation point follows; the re-linearised model is checked against the nonlinear
   // equilibrium of the bank instead (relinearising_simulator_test.cpp)
   EXPECT_LT(r.rms, RmsTolerance(r.excursion)) << GetParam().name;
