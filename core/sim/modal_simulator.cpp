@@ -9,6 +9,7 @@
 #include "core/atmosphere/isa.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/reference_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "core/solver/imex_integrator.hpp"
 
 namespace aar {
@@ -23,31 +24,70 @@ constexpr double kMaxBasketRotation = 1.2;
 
 SteadyStateResult SolveConfiguredSteadyState(const Config& config, const SteadyStateParams& params,
                                              const HoseEnvironment& configured) {
+  return SolveSteadyStateAt(config, params, configured, SteadyFlightInputs(config).tanker);
+}
+
+SteadyStateResult SolveSteadyStateAt(const Config& config, const SteadyStateParams& params,
+                                     const HoseEnvironment& configured,
+                                     const AircraftKinematics& tanker) {
   // the steady state sees the mean field: turbulence is a departure from it
   Config calm_config = config;
   calm_config.flow.turbulence.enabled = false;
   const HoseEnvironment calm_environment(calm_config);
   const HoseEnvironment& environment =
       configured.flow().turbulence_enabled ? calm_environment : configured;
-  const SimInputs level = SteadyFlightInputs(config);
+  SimInputs level;
+  level.tanker = tanker;
   const HoseFrame frame = environment.Frame(level.tanker, environment.MakeState());
   const EnvironmentState calm;
   const Vec3 free_A = frame.R_TA.transpose() *
-                      (-config.flight.true_airspeed_mps *
+                      (-tanker.true_airspeed_mps *
                        Vec3(std::cos(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad),
                             std::sin(level.tanker.beta_rad),
                             std::sin(level.tanker.alpha_rad) * std::cos(level.tanker.beta_rad)));
+  // the solver adds the free stream -V (cos beta, sin beta, 0); in a bank with an angle of attack
+  // frame A (the nose's levelled heading) is yawed against the flight path by
+  // atan(sin(phi) tan(alpha)) (0.78 deg at 15 deg and 3 deg), so the air has a share across A's x
+  // axis that the wind increment must carry (zero to round-off in level flight, where it is left
+  // out so that the configured steady state keeps its bits)
+  const Vec3 u_solver =
+      -params.airspeed * Vec3(std::cos(params.sideslip), std::sin(params.sideslip), 0.0);
+  constexpr double kFreeStreamShare = 1e-9;  // far above the round-off of free_A [-]
+  const Vec3 free_offset = (free_A - u_solver).norm() > kFreeStreamShare * params.airspeed
+                               ? Vec3(free_A - u_solver)
+                               : Vec3::Zero();
   const SteadyWind wind = [&](const Vec3& p_A) {
     Vec3 air = Vec3::Zero();
     environment.Air(level, frame, calm, std::span<const Vec3>(&p_A, 1), std::span<Vec3>(&air, 1),
                     false);
-    return Vec3(air - free_A);
+    // a point fixed in the turning frame A moves through the air at w_A x p
+    if (frame.w_A.z() != 0.0) air -= frame.w_A.cross(p_A);
+    return Vec3(air - free_A + free_offset);
   };
   SteadyStateResult r = SolveFreeSteadyState(params, wind);
   if (!r.ok()) {
     throw std::runtime_error("steady state of " + config.source + ": " + r.message);
   }
   return r;
+}
+
+SteadyStateParams SteadyStateParamsAt(const Config& config, const LinearisationPoint& point) {
+  SteadyStateParams p = SteadyStateParamsFromConfig(config);
+  p.length = point.hose_length_m;
+  p.airspeed = point.true_airspeed_mps;
+  p.sideslip = point.sideslip_rad;
+  p.air = {point.density_kg_per_m3, point.viscosity_Pa_s};
+  // the steady state is free of turbulence and contact but turns with A (SolveSteadyStateAt)
+  const Vec3& g = point.apparent_gravity_A;
+  if (g.x() == 0.0 && g.y() == 0.0 && g.z() > 0.0) {
+    // straight along z: exactly the scalar gravity of the configured point
+    p.gravity = g.z();
+    p.gravity_direction_A = Vec3::UnitZ();
+  } else {
+    p.gravity = g.norm();
+    p.gravity_direction_A = g / p.gravity;
+  }
+  return p;
 }
 
 const char* SimStatusName(SimStatus status) noexcept {
@@ -66,17 +106,27 @@ const char* SimStatusName(SimStatus status) noexcept {
   return "unknown";
 }
 
+/// Modal parameters at `point` (the configuration's, with the point's steady-state parameters).
+ModalModelParams ModalModelParamsAt(const Config& config, const LinearisationPoint& point) {
+  ModalModelParams p = ModalModelParamsFromConfig(config);
+  p.steady = SteadyStateParamsAt(config, point);
+  return p;
+}
+
 struct ModalSimulatorImpl {
-  explicit ModalSimulatorImpl(const Config& c)
+  ModalSimulatorImpl(const Config& c, const LinearisationPoint& p)
       : config(c),
-        params(ModalModelParamsFromConfig(c)),
+        point(p),
+        params(ModalModelParamsAt(c, p)),
         environment(c),
-        model(params, SolveConfiguredSteadyState(c, params.steady, environment)),
-        n(model.size()) {
+        model(params, SolveSteadyStateAt(c, params.steady, environment, LinearisationTanker(c, p))),
+        n(model.size()),
+        a_steady_A(Vec3(0.0, 0.0, kStandardGravity) - p.apparent_gravity_A) {
     // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
     loads = model.steady_air();
     state.y.assign(static_cast<std::size_t>(2 * n), 0.0);
     state.environment = environment.MakeState();
+    ResetFilter();
     scratch_y = state.y;
     ImexParams ip;
     ip.dt = 1.0 / c.node.rate_hz;
@@ -95,6 +145,63 @@ struct ModalSimulatorImpl {
     Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
     out.head(n).setZero();
     out.tail(n).noalias() = self->model.mass_inverse() * self->remainder.head(n);
+  }
+
+  /// The filters start at the model's own point (so that a new model is not re-linearised at once).
+  void ResetFilter() noexcept {
+    state.filter.a_A = a_steady_A;
+    state.filter.true_airspeed_mps = point.true_airspeed_mps;
+    state.filter.sideslip_rad = point.sideslip_rad;
+    state.filter.pressure_altitude_m = point.pressure_altitude_m;
+    state.filter.heading_rate_radps = point.heading_rate_radps;
+  }
+
+  /// One backward-Euler step of the filters towards the inputs of this frame.
+  void UpdateFilter(const AircraftKinematics& tanker, const HoseFrame& frame) noexcept {
+    const double dt = integrator->dt();
+    const double gain = dt / (config.hose.relinearisation.filter_time_s + dt);
+    FlightConditionFilter& f = state.filter;
+    // the exit's acceleration without w_dot x r: a rotational acceleration (a roll-in's step in
+    // roll rate: 8.7 rad/s^2 over one frame at the 12.4 m of the pod) is a transient whose
+    // integral is the change of rate, not a flight condition
+    const Vec3 r_W = tanker.q_WB * environment.exit_T();
+    const Vec3 a_quasi_W = tanker.a_WB + frame.w_WT_W.cross(frame.w_WT_W.cross(r_W));
+    f.a_A += gain * (frame.R_WA.transpose() * a_quasi_W - f.a_A);
+    f.true_airspeed_mps += gain * (tanker.true_airspeed_mps - f.true_airspeed_mps);
+    f.sideslip_rad += gain * (tanker.beta_rad - f.sideslip_rad);
+    f.pressure_altitude_m += gain * (tanker.pressure_altitude_m - f.pressure_altitude_m);
+    f.heading_rate_radps += gain * (frame.heading_rate - f.heading_rate_radps);
+  }
+
+  LinearisationPoint Measured() const noexcept {
+    const FlightConditionFilter& f = state.filter;
+    const AirProperties air =
+        Isa({config.atmosphere.temperature_offset_K, config.atmosphere.density_kg_per_m3},
+            f.pressure_altitude_m);
+    LinearisationPoint m;
+    m.true_airspeed_mps = f.true_airspeed_mps;
+    m.pressure_altitude_m = f.pressure_altitude_m;
+    m.density_kg_per_m3 = air.density;
+    m.viscosity_Pa_s = air.viscosity;
+    m.sideslip_rad = f.sideslip_rad;
+    m.apparent_gravity_A = Vec3(0.0, 0.0, kStandardGravity) - f.a_A;
+    m.heading_rate_radps = f.heading_rate_radps;
+    m.hose_length_m = model.params().steady.length;
+    return m;
+  }
+
+  void Adopt(const ModalSimulatorImpl& previous) noexcept {
+    state.time_s = previous.state.time_s;
+    state.frame = previous.state.frame;
+    state.environment = previous.state.environment;  // same sizes: reuses the storage
+    state.filter = previous.state.filter;
+    last_frame = previous.last_frame;
+    const double* y_prev = previous.state.y.data();
+    double* y = state.y.data();
+    model.AdoptCoordinates(previous.model, y_prev, y_prev + previous.n, y, y + n, shape);
+    description.revision = previous.description.revision + 1;
+    UpdateOutputs(last_frame);
+    outputs.status = previous.outputs.status;
   }
 
   void BuildDescription() {
@@ -193,7 +300,8 @@ struct ModalSimulatorImpl {
       for (int i = 0; i < nq; ++i)
         loads.air_A[static_cast<std::size_t>(i)] = air_samples[static_cast<std::size_t>(i)];
       loads.air_basket_A = air_samples[static_cast<std::size_t>(nq)];
-      loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH;
+      // the steady part of the exit's acceleration is in the steady state (apparent gravity)
+      loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - a_steady_A;
       loads.w_A = frame.w_A;
       loads.dw_A = frame.dw_A;
       model.FrameAndContactForces(shape, loads, loads.frame_forces.data());
@@ -220,8 +328,10 @@ struct ModalSimulatorImpl {
       std::copy(scratch_y.begin(), scratch_y.end(), state.y.begin());
     }
     environment.Advance(frame, state.environment);
+    UpdateFilter(in.tanker, frame);
     state.time_s += integrator->dt();
     ++state.frame;
+    last_frame = frame;
     UpdateOutputs(frame);
     outputs.status = SimStatus::kOk;
     return outputs.status;
@@ -232,15 +342,19 @@ struct ModalSimulatorImpl {
     state.time_s = 0.0;
     state.frame = 0;
     state.environment = environment.MakeState();
+    ResetFilter();
+    last_frame = frame_at_rest;
     UpdateOutputs(frame_at_rest);
     outputs.status = SimStatus::kOk;
   }
 
   Config config;
+  LinearisationPoint point;
   ModalModelParams params;
   HoseEnvironment environment;
   ModalModel model;
   int n = 0;
+  Vec3 a_steady_A = Vec3::Zero();  // steady exit acceleration in the apparent gravity [m/s^2]
   std::unique_ptr<ImexIntegrator> integrator;
   ModalSimState state;
   std::vector<double> scratch_y;
@@ -250,12 +364,16 @@ struct ModalSimulatorImpl {
   std::array<Vec3, kMaxFlowPoints> points{};
   std::array<Vec3, kMaxFlowPoints> air_samples{};
   HoseFrame frame_at_rest;
+  HoseFrame last_frame;  // frame A of the last step (outputs of an adopted state)
   SimOutputs outputs;
   HoseDescriptionData description;
 };
 
 ModalSimulator::ModalSimulator(const Config& config)
-    : impl_(std::make_unique<ModalSimulatorImpl>(config)) {}
+    : ModalSimulator(config, ConfiguredLinearisationPoint(config)) {}
+
+ModalSimulator::ModalSimulator(const Config& config, const LinearisationPoint& point)
+    : impl_(std::make_unique<ModalSimulatorImpl>(config, point)) {}
 
 ModalSimulator::~ModalSimulator() = default;
 
@@ -286,6 +404,16 @@ void ModalSimulator::Snapshot(ModalSimState& state) const noexcept { state = imp
 void ModalSimulator::Restore(const ModalSimState& state) noexcept { impl_->state = state; }
 
 const ModalModel& ModalSimulator::model() const noexcept { return impl_->model; }
+
+const LinearisationPoint& ModalSimulator::point() const noexcept { return impl_->point; }
+
+LinearisationPoint ModalSimulator::MeasuredLinearisationPoint() const noexcept {
+  return impl_->Measured();
+}
+
+void ModalSimulator::AdoptState(const ModalSimulator& previous) noexcept {
+  impl_->Adopt(*previous.impl_);
+}
 
 std::vector<LinearMode> ModalSimulator::Modes() const {
   const ModalModel& m = impl_->model;
@@ -327,6 +455,9 @@ std::vector<LinearMode> ModalSimulator::Modes() const {
 std::unique_ptr<HoseSimulator> MakeHoseSimulator(const Config& config, HoseModelKind kind) {
   switch (kind) {
     case HoseModelKind::kModal:
+      if (config.hose.relinearisation.enabled) {
+        return std::make_unique<RelinearisingSimulator>(config);
+      }
       return std::make_unique<ModalSimulator>(config);
     case HoseModelKind::kReference:
       return std::make_unique<ReferenceSimulator>(config);
