@@ -11,17 +11,29 @@ RelinearisingSimulator::RelinearisingSimulator(const Config& config)
       params_(config.hose.relinearisation),
       active_(std::make_unique<ModalSimulator>(config)) {}
 
+std::uint64_t RelinearisationIntervalFrames(const RelinearisationParams& params,
+                                            double dt_s) noexcept {
+  return static_cast<std::uint64_t>(std::llround(params.min_interval_s / dt_s));
+}
+
+bool RelinearisationDue(const ModalSimulator& sim, std::uint64_t last_swap_frame,
+                        const RelinearisationParams& params) noexcept {
+  if (sim.outputs().frame - last_swap_frame < RelinearisationIntervalFrames(params, sim.dt())) {
+    return false;
+  }
+  return NeedsRelinearisation(sim.point(), sim.MeasuredLinearisationPoint(), params);
+}
+
 std::uint64_t RelinearisingSimulator::MinIntervalFrames() const noexcept {
-  return static_cast<std::uint64_t>(std::llround(params_.min_interval_s / active_->dt()));
+  return RelinearisationIntervalFrames(params_, active_->dt());
 }
 
 SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
   const SimStatus status = active_->Step(inputs);
   if (status != SimStatus::kOk) return status;
+  if (!RelinearisationDue(*active_, last_swap_frame_, params_)) return status;
   const std::uint64_t frame = active_->outputs().frame;
-  if (frame - last_swap_frame_ < MinIntervalFrames()) return status;
   const LinearisationPoint measured = active_->MeasuredLinearisationPoint();
-  if (!NeedsRelinearisation(active_->point(), measured, params_)) return status;
   const std::clock_t start = std::clock();
   try {
     auto next = std::make_unique<ModalSimulator>(config_, measured);

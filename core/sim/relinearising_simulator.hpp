@@ -22,6 +22,16 @@
 
 namespace aar {
 
+/// Frames that must pass between two swaps: llround(min_interval_s / dt) [-]. Real-time safe.
+std::uint64_t RelinearisationIntervalFrames(const RelinearisationParams& params,
+                                            double dt_s) noexcept;
+
+/// The rule of the file comment after a step of `sim` that succeeded: at least
+/// RelinearisationIntervalFrames() frames since `last_swap_frame` (0 at the start) and
+/// NeedsRelinearisation(point, measured point). Real-time safe.
+bool RelinearisationDue(const ModalSimulator& sim, std::uint64_t last_swap_frame,
+                        const RelinearisationParams& params) noexcept;
+
 /// A modal simulator that re-linearises itself about the measured flight condition.
 class RelinearisingSimulator final : public HoseSimulator {
  public:

@@ -47,7 +47,16 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   auto queues = std::make_unique<LoopQueues>();
   Participant participant(config.node.qos_profile, config.node.domain_id);
   NodeIo io(participant, config, *queues);
-  io.PublishModel(host.simulator().description(), Vec3(-config.drogue.cg_offset_m, 0.0, 0.0));
+  const Vec3 p_DC_D(-config.drogue.cg_offset_m, 0.0, 0.0);
+  io.PublishModel(host.simulator().description(), p_DC_D);
+  // every new linearisation's HoseModel, written by the host's worker before the swap
+  host.SetModelPublisher([&io, p_DC_D](const HoseDescriptionData& d) {
+    try {
+      io.PublishModel(d, p_DC_D);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "aar_node: %s\n", e.what());
+    }
+  });
   auto loop = std::make_unique<NodeLoop>(config, host, *queues);
   io.Start();
 
@@ -104,6 +113,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   if (player_thread.joinable()) player_thread.join();
   loop_stop.store(true);
   loop_thread.join();
+  host.StopWorker();
   io.Stop();
   if (options.status_line) {
     const PublishedView v = io.View();
@@ -124,6 +134,10 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
                  static_cast<unsigned long long>(c.faults.load()),
                  static_cast<unsigned long long>(v.health.samples_accepted),
                  static_cast<unsigned long long>(v.health_written));
+    std::fprintf(stderr, "aar_node: %llu re-linearisations (%llu refused), HoseModel revision %u\n",
+                 static_cast<unsigned long long>(host.relinearisations()),
+                 static_cast<unsigned long long>(host.failed_builds()),
+                 static_cast<unsigned>(host.simulator().description().revision));
     if (options.demo) {
       std::fprintf(stderr, "aar_node: demo played %llu frames%s\n",
                    static_cast<unsigned long long>(player_report.frames),

@@ -283,7 +283,7 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
 
   // step (the host may swap in a re-linearised simulator after it)
   const SimStatus step = host_.active().Step(in);
-  host_.AfterStep();
+  host_.AfterStep(step);
   const std::int64_t t1 = MonotonicNowNs();
   compute_.Record(t1 - t0);
   ++frame_;

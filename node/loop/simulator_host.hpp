@@ -25,9 +25,9 @@ class SimulatorHost {
   virtual ~SimulatorHost() = default;
   /// The simulator to step this frame. Real-time safe.
   virtual HoseSimulator& active() noexcept = 0;
-  /// Called after every step, before the outputs are queued: the host may swap in a
-  /// re-linearised simulator here. Real-time safe.
-  virtual void AfterStep() noexcept = 0;
+  /// Called after every step (`status`: how it went), before the outputs are queued: the host
+  /// may swap in a re-linearised simulator here. Real-time safe.
+  virtual void AfterStep(SimStatus status) noexcept = 0;
   /// Back to the steady state (time and frame go on). Real-time safe.
   virtual CommandOutcome ResetToSteady() noexcept = 0;
   /// Reel the hose to `length_m` [m]. Real-time safe.
@@ -44,7 +44,7 @@ class FixedSimulatorHost final : public SimulatorHost {
   /// Steps `sim` (not owned; must outlive the host).
   explicit FixedSimulatorHost(HoseSimulator& sim) noexcept : sim_(sim) {}
   HoseSimulator& active() noexcept override { return sim_; }
-  void AfterStep() noexcept override {}
+  void AfterStep(SimStatus) noexcept override {}
   CommandOutcome ResetToSteady() noexcept override { return CommandOutcome::kUnsupported; }
   CommandOutcome SetHoseLength(double) noexcept override { return CommandOutcome::kUnsupported; }
   CommandOutcome LoadParameters(const char*, std::size_t) noexcept override {

@@ -55,11 +55,14 @@ double CoefficientNorm(const Csv& states, std::size_t r) {
   return std::sqrt(sum);
 }
 
-TEST(SimControl, FreezeHoldsTheHoseResetReturnsItToSteadyAndRunResumes) {
+TEST(SimControl, FreezeHoldsResetReturnsToSteadyRunResumesTheReelAndParametersReLinearise) {
   constexpr int kDomain = 47;
   const auto dir = ScratchDir("control");
   ChildProcess recorder(RecorderCommand(kDomain, dir), (dir / "recorder.log").string());
-  ChildProcess node(NodeCommand(kDomain, {}), (dir / "node.log").string());
+  // re-linearisation on the flight condition is off, so that every new revision comes from a
+  // command and can be counted exactly
+  ChildProcess node(NodeCommand(kDomain, {"hose.relinearisation.enabled=false"}),
+                    (dir / "node.log").string());
   std::atomic<bool> flying{true};
   std::thread host_thread([&] {
     Host host(kDomain);
@@ -77,7 +80,14 @@ TEST(SimControl, FreezeHoldsTheHoseResetReturnsItToSteadyAndRunResumes) {
   EXPECT_EQ(SendCommand(kDomain, {"--reset"}, dir / "reset.log"), 0);
   pause(1.0);
   EXPECT_EQ(SendCommand(kDomain, {"--run"}, dir / "run.log"), 0);
+  pause(1.0);
+  // the reel: 0.5 m in steps of node.reel_step_m at node.reel_speed_mps, each a new HoseModel
+  EXPECT_EQ(SendCommand(kDomain, {"--hose-length", "29.5"}, dir / "reel.log"), 0);
   pause(2.0);
+  EXPECT_EQ(SendCommand(kDomain, {"--parameters", "hose.normal_drag_coefficient=1.1"},
+                        dir / "parameters.log"),
+            0);
+  pause(1.0);
   // a command for another hose is not this node's: neither taken nor refused
   EXPECT_EQ(SendCommand(kDomain, {"--reset", "--set", "node.hose_id=9"}, dir / "other.log"), 0);
   pause(1.5);
@@ -120,6 +130,14 @@ TEST(SimControl, FreezeHoldsTheHoseResetReturnsItToSteadyAndRunResumes) {
   }
   // running again: the heave moves the hose away from the steady state
   EXPECT_GT(CoefficientNorm(states, states.rows.size() - 1), 0.0);
+  // reeled to 29.5 m, one revision per 0.1 m step and one for the parameters
+  const std::size_t end = states.rows.size() - 1;
+  EXPECT_EQ(states.D(end, "hose_length_m"), 29.5);
+  constexpr unsigned long long kRevisions = 1 + 5 + 1;
+  EXPECT_EQ(states.U(end, "model_revision"), kRevisions);
+  for (std::size_t r = 1; r < states.rows.size(); ++r) {
+    ASSERT_GE(states.U(r, "model_revision"), states.U(r - 1, "model_revision")) << r;
+  }
   // frame numbers go on across freeze and reset
   for (std::size_t r = 1; r < states.rows.size(); ++r) {
     ASSERT_EQ(states.U(r, "frame"), states.U(r - 1, "frame") + 1) << r;
@@ -127,7 +145,7 @@ TEST(SimControl, FreezeHoldsTheHoseResetReturnsItToSteadyAndRunResumes) {
   const Csv health = ReadCsv(dir / "health.csv");
   ASSERT_GT(health.rows.size(), 0u);
   const std::size_t last = health.rows.size() - 1;
-  EXPECT_EQ(health.U(last, "commands_accepted"), 3u);
+  EXPECT_EQ(health.U(last, "commands_accepted"), 5u);
   EXPECT_EQ(health.U(last, "commands_rejected"), 0u);
 }
 

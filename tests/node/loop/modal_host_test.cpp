@@ -1,0 +1,177 @@
+#include "node/loop/modal_host.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/sim/relinearising_simulator.hpp"
+#include "core/sim/scenario.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace aar::node {
+namespace {
+
+std::string Source(const std::string& relative) {
+  return std::string(AAR_SOURCE_DIR) + "/" + relative;
+}
+
+Config DefaultConfig(const std::vector<std::string>& sets = {}) {
+  return LoadConfig(Source("config/c130_gripen.yaml"), sets);
+}
+
+// Steps `host` as the loop does (Step, then AfterStep) through the scenario from t0 for `frames`.
+void Fly(ModalHost& host, const Scenario& scenario, const Config& config, double t0,
+         std::uint64_t frames, std::vector<SimOutputs>* outputs = nullptr) {
+  const double dt = host.active().dt();
+  for (std::uint64_t k = 0; k < frames; ++k) {
+    const double t = t0 + static_cast<double>(k) * dt;
+    ASSERT_EQ(host.active().Step(ScenarioInputsAt(scenario, config, t)), SimStatus::kOk) << t;
+    host.AfterStep(SimStatus::kOk);
+    if (outputs != nullptr) outputs->push_back(host.active().outputs());
+  }
+}
+
+// Free-running, the worker's build takes a few frames: step until it has been swapped in.
+void FlyUntilSwapped(ModalHost& host, const Scenario& scenario, const Config& config, double& t,
+                     std::uint64_t swaps) {
+  constexpr int kMaxFrames = 2000;  // bounds a failing run only (a build takes ~30 ms)
+  const double dt = host.active().dt();
+  for (int i = 0; i < kMaxFrames && host.relinearisations() < swaps; ++i) {
+    Fly(host, scenario, config, t, 1);
+    t += dt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+TEST(ModalHost, ResetReturnsToTheSteadyStateWithoutAllocatingAndTimeGoesOn) {
+  const Config config = DefaultConfig();
+  ModalHost host(config);
+  const Scenario gust = LoadScenario(Source("config/scenarios/gust.yaml"));
+  Fly(host, gust, config, 0.0, 300);
+  const SimOutputs before = host.active().outputs();
+  ASSERT_GT(std::abs(before.coefficients[1].c[0]), 0.0);
+  CommandOutcome outcome{};
+  {
+    const test::AllocationCounter allocations;
+    outcome = host.ResetToSteady();
+    EXPECT_EQ(allocations.count(), 0u);
+  }
+  EXPECT_EQ(outcome, CommandOutcome::kDone);
+  SimInputs steady = SteadyFlightInputs(config);
+  steady.freeze = true;  // the first frame after the reset shows the restored state as it is
+  ASSERT_EQ(host.active().Step(steady), SimStatus::kOk);
+  const SimOutputs& after = host.active().outputs();
+  for (const DirectionCoefficients& d : after.coefficients) {
+    for (int k = 0; k < d.n; ++k) EXPECT_EQ(d.c[static_cast<std::size_t>(k)], 0.0) << k;
+  }
+  EXPECT_GT(after.sim_time_s, before.sim_time_s);
+  EXPECT_GT(after.frame, before.frame);
+}
+
+TEST(ModalHost, ReLinearisesInATurnOffTheLoopThreadAndPublishesEachNewModelFirst) {
+  const Config config = DefaultConfig();
+  ModalHost host(config);
+  std::vector<std::uint32_t> published;
+  host.SetModelPublisher([&](const HoseDescriptionData& d) { published.push_back(d.revision); });
+  const Scenario turn = LoadScenario(Source("config/scenarios/turn15.yaml"));
+  double t = 0.0;
+  FlyUntilSwapped(host, turn, config, t, 1);
+  ASSERT_GE(host.relinearisations(), 1u) << "no re-linearisation within the turn entry";
+  EXPECT_EQ(host.failed_builds(), 0u);
+  ASSERT_FALSE(published.empty());
+  EXPECT_EQ(published.front(), 2u);  // the start-up model is revision 1
+  EXPECT_EQ(host.simulator().description().revision, published.back());
+  EXPECT_EQ(host.active().outputs().model_revision, published.back());
+}
+
+TEST(ModalHost, LockstepSwapsOnTheSameFramesAsTheOfflineSimulatorBitForBit) {
+  const Config config = DefaultConfig({"node.timing=lockstep"});
+  ModalHost host(config);
+  RelinearisingSimulator offline(config);
+  const Scenario turn = LoadScenario(Source("config/scenarios/turn15.yaml"));
+  constexpr std::uint64_t kFrames = 1500;  // 15 s of the turn entry at 100 Hz
+  const double dt = offline.dt();
+  for (std::uint64_t k = 0; k < kFrames; ++k) {
+    const SimInputs in = ScenarioInputsAt(turn, config, static_cast<double>(k) * dt);
+    ASSERT_EQ(host.active().Step(in), SimStatus::kOk);
+    host.AfterStep(SimStatus::kOk);
+    ASSERT_EQ(offline.Step(in), SimStatus::kOk);
+    const SimOutputs& a = host.active().outputs();
+    const SimOutputs& b = offline.outputs();
+    ASSERT_EQ(a.model_revision, b.model_revision) << k;
+    ASSERT_EQ(a.p_WD, b.p_WD) << k;
+    for (std::size_t d = 0; d < 3; ++d) {
+      for (int i = 0; i < a.coefficients[d].n; ++i) {
+        ASSERT_EQ(a.coefficients[d].c[static_cast<std::size_t>(i)],
+                  b.coefficients[d].c[static_cast<std::size_t>(i)])
+            << k;
+      }
+    }
+  }
+  EXPECT_GE(offline.relinearisations(), 1);
+  EXPECT_EQ(static_cast<std::int64_t>(host.relinearisations()), offline.relinearisations());
+}
+
+TEST(ModalHost, TheReelMovesTheHoseToANewLengthInStepsAtItsSpeed) {
+  const Config config = DefaultConfig();
+  ModalHost host(config);
+  EXPECT_EQ(host.SetHoseLength(config.hose.length_m + 1.0), CommandOutcome::kRejected);
+  EXPECT_EQ(host.SetHoseLength(kMinHoseLength_m / 2.0), CommandOutcome::kRejected);
+  EXPECT_EQ(host.SetHoseLength(std::nan("")), CommandOutcome::kRejected);
+  const double target = config.hose.length_m - 1.0;
+  ASSERT_EQ(host.SetHoseLength(target), CommandOutcome::kQueued);
+  const SimInputs steady = SteadyFlightInputs(config);
+  const double dt = host.active().dt();
+  // 1 m at node.reel_speed_mps, plus a build time per step: bounded generously
+  const auto max_frames = static_cast<int>(10.0 * (1.0 / config.node.reel_speed_mps + 1.0) / dt);
+  double largest_jump = 0.0;
+  Vec3 previous = host.active().outputs().p_AD;
+  int frames = 0;
+  for (; frames < max_frames && host.active().outputs().hose_length_m != target; ++frames) {
+    ASSERT_EQ(host.active().Step(steady), SimStatus::kOk);
+    host.AfterStep(SimStatus::kOk);
+    const Vec3 p = host.active().outputs().p_AD;
+    if (frames > 0) largest_jump = std::max(largest_jump, (p - previous).norm());
+    previous = p;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  EXPECT_EQ(host.active().outputs().hose_length_m, target);
+  const auto steps = static_cast<std::uint64_t>(std::ceil(1.0 / config.node.reel_step_m - 1e-9));
+  EXPECT_EQ(host.relinearisations(), steps);
+  // each step moves the basket about as much as the hose end moves along the trail (~ the
+  // step), never more than twice that
+  EXPECT_LE(largest_jump, 2.0 * config.node.reel_step_m);
+  RecordProperty("largest_basket_step_m", std::to_string(largest_jump));
+}
+
+TEST(ModalHost, LoadsParametersOffTheLoopAndRefusesWhatItCannotChangeWhileRunning) {
+  const Config config = DefaultConfig();
+  ModalHost host(config);
+  const Scenario level = LoadScenario(Source("config/scenarios/straight.yaml"));
+  double t = 0.0;
+  const char good[] = "hose.normal_drag_coefficient=1.2";
+  ASSERT_EQ(host.LoadParameters(good, sizeof good), CommandOutcome::kQueued);
+  FlyUntilSwapped(host, level, config, t, 1);
+  EXPECT_EQ(host.relinearisations(), 1u);
+  EXPECT_EQ(host.failed_builds(), 0u);
+  for (const char* bad : {"node.rate_hz=50", "flow.turbulence.enabled=true", "hose.length_m=20",
+                          "no.such.key=1", "hose.normal_drag_coefficient=-3", ";;"}) {
+    const std::uint64_t failed = host.failed_builds();
+    ASSERT_EQ(host.LoadParameters(bad, std::string(bad).size() + 1), CommandOutcome::kQueued);
+    constexpr int kMaxFrames = 2000;  // bounds a failing run only
+    for (int i = 0; i < kMaxFrames && host.failed_builds() == failed; ++i) {
+      Fly(host, level, config, t, 1);
+      t += host.active().dt();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_EQ(host.failed_builds(), failed + 1) << bad;
+    EXPECT_EQ(host.relinearisations(), 1u) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace aar::node
