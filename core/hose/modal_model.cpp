@@ -280,7 +280,7 @@ void ModalModel::Shape(const double* q, const double* q_dot, ModalShape& out,
     av.noalias() = b_[dd].leftCols(nd) * vd;
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      const Vec3& e = Direction(d, k);
       // e' along s: t' = kappa; n' = -(kappa . n) t; b' = -(kappa . b) t (parallel transport)
       const Vec3 de = d == 0 ? kappa_[k] : Vec3(-kappa_[k].dot(e) * e_t_[k]);
       out.r[k] += a(i) * e;
@@ -314,7 +314,7 @@ void ModalModel::ElasticForces(const ModalShape& shape, double* q_out) const noe
     const int nd = n_dir_[dd];
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      const Vec3& e = Direction(d, k);
       const Vec3 de = d == 0 ? kappa_[k] : Vec3(-kappa_[k].dot(e) * e_t_[k]);
       along(i) = -w_ds_(i) * e.dot(force[k]);
       across(i) = w_ds_(i) * (-de.dot(force[k]) + sp.linear_density * e.dot(g_A));
@@ -357,7 +357,7 @@ void ModalModel::AeroForces(const ModalShape& shape, const ModalLoadsInput& in,
     const int nd = n_dir_[dd];
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      const Vec3& e = Direction(d, k);
       load(i) = w_ds_(i) * e.dot(f[k]);
     }
     Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
@@ -387,7 +387,7 @@ void ModalModel::FrameAndContactForces(const ModalShape& shape, const ModalLoads
     const int nd = n_dir_[dd];
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      const Vec3& e = Direction(d, k);
       load(i) = -w_ds_(i) * mu * e.dot(frame_acceleration(shape.r[k], shape.r_dot[k]));
     }
     Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
@@ -422,7 +422,7 @@ void ModalModel::ProjectTranslation(const Vec3* field_A, const Vec3& end_A,
     const int nd = n_dir_[dd];
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+      const Vec3& e = Direction(d, k);
       load(i) = w_ds_(i) * sp.linear_density * e.dot(field_A[k]);
     }
     Eigen::Map<Eigen::VectorXd> segment(rhs.data() + offset_[dd], nd);

@@ -233,6 +233,10 @@ class ModalModel {
   // quadrature data (n_quad)
   PointVector s_, w_ds_, stretch0_, tension0_;
   std::array<Vec3, kMaxQuadraturePoints> r0_{}, e_t_{}, e_n_{}, e_b_{}, kappa_{};
+  // the steady frame's unit vector of direction d (0 t, 1 n, 2 b) at quadrature point k
+  const Vec3& Direction(int d, std::size_t k) const noexcept {
+    return d == 0 ? e_t_[k] : (d == 1 ? e_n_[k] : e_b_[k]);
+  }
   // basis values at the quadrature points per direction: B, B'/L, B''/L^2 (n_quad x n_d)
   std::array<SampleMatrix, 3> b_, db_, ddb_;
   std::array<ModalVector, 3> b_end_;  // B_{d,k}(1)

@@ -181,17 +181,23 @@ double RampHeadingChange(const TankerSegment& s, double airspeed, bool roll_in, 
   return kStandardGravity / airspeed * sum;
 }
 
-/// Cubic Hermite interpolation of a ramped roll table's heading change at u [s] into the phase.
-double RollTableHeading(const TankerPlan::RollTable& table, double u) {
-  const auto intervals = static_cast<long>(table.psi.size()) - 1;
-  const long k = std::clamp(static_cast<long>(std::floor(u / table.step_s)), 0L, intervals - 1);
-  const double h = table.step_s;
+/// Cubic Hermite interpolation at u [s] of values `y` with rates `dy` on the uniform nodes of
+/// step `h` [s] (clamped to the table).
+template <class T>
+T Hermite(const std::vector<T>& y, const std::vector<T>& dy, double h, double u) {
+  const auto intervals = static_cast<long>(y.size()) - 1;
+  const long k = std::clamp(static_cast<long>(std::floor(u / h)), 0L, intervals - 1);
   const double x = u / h - static_cast<double>(k);
   const double x2 = x * x;
   const double x3 = x2 * x;
   const auto i = static_cast<std::size_t>(k);
-  return (2.0 * x3 - 3.0 * x2 + 1.0) * table.psi[i] + (x3 - 2.0 * x2 + x) * h * table.psi_rate[i] +
-         (-2.0 * x3 + 3.0 * x2) * table.psi[i + 1] + (x3 - x2) * h * table.psi_rate[i + 1];
+  return (2.0 * x3 - 3.0 * x2 + 1.0) * y[i] + (x3 - 2.0 * x2 + x) * h * dy[i] +
+         (-2.0 * x3 + 3.0 * x2) * y[i + 1] + (x3 - x2) * h * dy[i + 1];
+}
+
+/// A ramped roll table's heading change at u [s] into the phase.
+double RollTableHeading(const TankerPlan::RollTable& table, double u) {
+  return Hermite(table.psi, table.psi_rate, table.step_s, u);
 }
 
 /// Position (and, for a ramped turn, heading) table of a roll phase starting at heading
@@ -248,17 +254,9 @@ double RollPhaseHeadingChange(const TankerSegment& s, double airspeed, bool roll
   return RollHeadingChange(s, airspeed, roll_in, RollTime(s));
 }
 
-/// Cubic Hermite interpolation of a roll table at u [s] into the phase.
+/// A roll table's horizontal position at u [s] into the phase.
 Eigen::Vector2d RollTablePosition(const TankerPlan::RollTable& table, double u) {
-  const auto intervals = static_cast<long>(table.p_NE.size()) - 1;
-  const long k = std::clamp(static_cast<long>(std::floor(u / table.step_s)), 0L, intervals - 1);
-  const double h = table.step_s;
-  const double x = u / h - static_cast<double>(k);
-  const double x2 = x * x;
-  const double x3 = x2 * x;
-  const auto i = static_cast<std::size_t>(k);
-  return (2.0 * x3 - 3.0 * x2 + 1.0) * table.p_NE[i] + (x3 - 2.0 * x2 + x) * h * table.v_NE[i] +
-         (-2.0 * x3 + 3.0 * x2) * table.p_NE[i + 1] + (x3 - x2) * h * table.v_NE[i + 1];
+  return Hermite(table.p_NE, table.v_NE, table.step_s, u);
 }
 
 /// Flight straight and level at constant speed, tau [s] after `start`.

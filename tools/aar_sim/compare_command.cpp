@@ -87,70 +87,54 @@ Difference Compare(const Track& a, const Track& b) {
   return d;
 }
 
-std::vector<int> ParseList(const std::string& text) {
-  std::vector<int> out;
+/// The numbers of a comma-separated option `option` (empty items skipped), each parsed by
+/// `parse` (std::stoi, std::stod) and accepted when `ok`; anything else is bad input that names
+/// the item and `what` (e.g. "a function count in [1, 32]").
+template <class T, class Parse, class Ok>
+std::vector<T> ParseNumberList(const std::string& text, const char* option, const std::string& what,
+                               Parse parse, Ok ok) {
+  std::vector<T> out;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     std::size_t used = 0;
-    int v = 0;
+    T v{};
     try {
-      v = std::stoi(item, &used);
+      v = parse(item, &used);
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != item.size() || v < 1 || v > kMaxModesPerDirection) {
-      throw InputError("--modes: '" + item + "' is not a function count in [1, " +
-                       std::to_string(kMaxModesPerDirection) + "]");
+    if (used != item.size() || !ok(v)) {
+      throw InputError(std::string(option) + ": '" + item + "' is not " + what);
     }
     out.push_back(v);
   }
   return out;
 }
 
-/// Relative tolerances of a reference convergence sweep, each in (0, 1e-2] (the config rule).
+/// Functions per direction of a mode-count sweep, each in [1, kMaxModesPerDirection].
+std::vector<int> ParseModes(const std::string& text) {
+  return ParseNumberList<int>(
+      text, "--modes", "a function count in [1, " + std::to_string(kMaxModesPerDirection) + "]",
+      [](const std::string& t, std::size_t* used) { return std::stoi(t, used); },
+      [](int v) { return v >= 1 && v <= kMaxModesPerDirection; });
+}
+
+/// Relative tolerances of a reference convergence sweep, each in [1e-12, 1e-2] (the config rule).
 std::vector<double> ParseTolerances(const std::string& text) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !(v >= 1e-12 && v <= 1e-2)) {
-      throw InputError("--reference-rtol: '" + item + "' is not a tolerance in [1e-12, 1e-2]");
-    }
-    out.push_back(v);
-  }
-  return out;
+  return ParseNumberList<double>(
+      text, "--reference-rtol", "a tolerance in [1e-12, 1e-2]",
+      [](const std::string& t, std::size_t* used) { return std::stod(t, used); },
+      [](double v) { return v >= 1e-12 && v <= 1e-2; });
 }
 
 /// Segment counts of a reference convergence sweep, each in [4, 255] (the config rule).
 std::vector<int> ParseSegments(const std::string& text) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    std::size_t used = 0;
-    int v = 0;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || v < 4 || v > 255) {
-      throw InputError("--reference-segments: '" + item + "' is not a segment count in [4, 255]");
-    }
-    out.push_back(v);
-  }
-  return out;
+  return ParseNumberList<int>(
+      text, "--reference-segments", "a segment count in [4, 255]",
+      [](const std::string& t, std::size_t* used) { return std::stoi(t, used); },
+      [](int v) { return v >= 4 && v <= 255; });
 }
 
 /// One reference run of a convergence sweep.
@@ -268,7 +252,7 @@ Command AddCompareCommand(CLI::App& root) {
         const Scenario scenario = LoadScenario(options->scenario);
         const Config config =
             LoadConfigForScenario(options->config.path, scenario, options->config.sets);
-        const std::vector<int> sweep = ParseList(options->modes);
+        const std::vector<int> sweep = ParseModes(options->modes);
         std::vector<int> segment_sweep = ParseSegments(options->reference_segments);
         std::vector<double> rtol_sweep = ParseTolerances(options->reference_rtol);
         std::sort(segment_sweep.begin(), segment_sweep.end());

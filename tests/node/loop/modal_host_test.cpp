@@ -142,9 +142,12 @@ TEST(ModalHost, TheReelMovesTheHoseToANewLengthInStepsAtItsSpeed) {
   EXPECT_EQ(host.active().outputs().hose_length_m, target);
   const auto steps = static_cast<std::uint64_t>(std::ceil(1.0 / config.node.reel_step_m - 1e-9));
   EXPECT_EQ(host.relinearisations(), steps);
-  // each step moves the basket about as much as the hose end moves along the trail (~ the
-  // step), never more than twice that
-  EXPECT_LE(largest_jump, 2.0 * config.node.reel_step_m);
+  // a step of dL moves the coupling point by the change of the steady end position, at most
+  // (1 + T/EA) dL (T/EA < 0.5 %), plus the deviation carried in u = s/L, scaled by dL/L (< 1 %
+  // of a deviation below a metre): at most 1.1 dL, and at least half of it (the hose end trails)
+  constexpr double kStepBound = 1.1;
+  EXPECT_LE(largest_jump, kStepBound * config.node.reel_step_m);
+  EXPECT_GE(largest_jump, 0.5 * config.node.reel_step_m);
   RecordProperty("largest_basket_step_m", std::to_string(largest_jump));
 }
 
