@@ -95,6 +95,10 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- heartbeat every 100 ms, as hose_model_writer -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
       </topic>
@@ -117,6 +121,10 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- heartbeat every 100 ms, as hose_model_writer -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="sim_control_reader">
@@ -135,6 +143,12 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- a reliable writer announces what it has every 100 ms (Fast DDS default: 3 s), so that a
+           reader whose first heartbeat was lost in discovery, or a late joiner, is served within
+           about that: the late-joiner HoseModel bound of 0.5 s rests on it -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="hose_model_reader">
@@ -189,6 +203,10 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- heartbeat every 100 ms, as hose_model_writer -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>

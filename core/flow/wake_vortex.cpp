@@ -77,7 +77,7 @@ Vec3 WakeVortexVelocity(const WakeVortexParams& params, const Vec3& p_T, const V
     const double r_c = VortexCoreRadius(params, age);
     const double speed = VortexTangentialVelocity(params.core_model, params.circulation, hn, r_c);
     const double end_factor = 0.5 * (1.0 + d / std::sqrt(d * d + hn * hn));
-    // right vortex: vorticity along +x_A; left vortex: along -x_A
+    // right vortex: vorticity along +x_S; left vortex: along -x_S
     v += side * speed * end_factor / hn * x_S_T.cross(h);
   }
   return v;

@@ -42,25 +42,26 @@ double VortexTangentialVelocity(VortexCoreModel model, double gamma, double r, d
 double VortexCoreRadius(const WakeVortexParams& params, double age) noexcept;
 
 /// Centre of the right (`side` = +1) or left (-1) line at distance `d` [m] aft of its start
-/// along x_A, in T [m] (the start itself for d <= 0). Real-time safe.
+/// along x_S, in T [m] (the start itself for d <= 0). Real-time safe.
 Vec3 WakeVortexCentre(const WakeVortexParams& params, double side, double d, const Vec3& x_S_T,
                       const Vec3& z_S_T) noexcept;
 
 /// Velocity increment [m/s] of the vortex pair at `p_T` [m] (tanker body frame T, from the
 /// tanker reference point), expressed in T. `x_S_T` and `z_S_T` are the unit axes of the
-/// air-relative frame A in T (x aft along the free stream, z down along gravity).
+/// free-stream frame S in T (FreeStreamAxes of core/flow/flow_field.hpp: x aft along the free
+/// stream, z toward gravity); S is not the hose frame A, whose x points forward.
 ///
 /// Model. Two semi-infinite straight line vortices start at
-/// \f$ o_\pm = (x_0, \pm b_0/2, z_0)_T \f$ and trail aft along \f$ \hat x_A \f$; at distance
-/// \f$ d = (p - o)\cdot\hat x_A \f$ aft (wake age \f$ t = d/V \f$) the line has drifted
+/// \f$ o_\pm = (x_0, \pm b_0/2, z_0)_T \f$ and trail aft along \f$ \hat x_S \f$; at distance
+/// \f$ d = (p - o)\cdot\hat x_S \f$ aft (wake age \f$ t = d/V \f$) the line has drifted
 /// \f$ w t \f$ along \f$ \hat z_A \f$ and its core has grown to \f$ r_c(t) \f$. With \f$ h \f$
-/// the distance of the point from the line in the plane normal to \f$ \hat x_A \f$,
+/// the distance of the point from the line in the plane normal to \f$ \hat x_S \f$,
 /// \f[ \mathbf v = \pm\frac{\Gamma_0}{2\pi}\, \frac{f(h)}{h^2}\,
-///     \frac{1}{2}\Big(1 + \frac{d}{\sqrt{d^2 + h^2}}\Big)\, \hat x_A \times \mathbf h \f]
+///     \frac{1}{2}\Big(1 + \frac{d}{\sqrt{d^2 + h^2}}\Big)\, \hat x_S \times \mathbf h \f]
 /// where \f$ f \f$ is the core factor (Burnham-Hallock \f$ h^2/(h^2 + r_c^2) \f$, Lamb-Oseen
 /// \f$ 1 - e^{-k h^2/r_c^2} \f$) and the last factor is the Biot-Savart end effect of a
 /// semi-infinite line (1 far aft, 1/2 at the wing, 0 far ahead). The right (+y_T) vortex turns
-/// with its vorticity along +x_A: downwash between the lines, upwash outboard. Γ0 = L/(ρ V b0)
+/// with its vorticity along +x_S: downwash between the lines, upwash outboard. Γ0 = L/(ρ V b0)
 /// (Kutta-Joukowski on the rolled-up pair, b0 = π b / 4 for elliptic loading). Sources: seed §2.1;
 /// Burnham & Hallock, "Chicago monostatic acoustic vortex sensing system, Vol. IV: wake vortex
 /// decay", US DOT Transportation Systems Center report (1982); Lamb, Hydrodynamics (1932)

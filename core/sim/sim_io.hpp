@@ -17,7 +17,7 @@ struct AircraftKinematics {
   Vec3 p_WB = Vec3::Zero();          ///< body reference point in W (NED) [m]
   Vec3 v_WB = Vec3::Zero();          ///< its velocity in W [m/s]
   Vec3 a_WB = Vec3::Zero();          ///< its acceleration in W [m/s^2]
-  Quat q_WB = Quat::Identity();      ///< attitude, B -> W
+  Quat q_WB = Quat::Identity();      ///< attitude, B -> W [-]
   Vec3 w_WB_B = Vec3::Zero();        ///< angular rate, in B [rad/s]
   double true_airspeed_mps = 0.0;    ///< TAS [m/s]
   double alpha_rad = 0.0;            ///< angle of attack [rad]
@@ -67,18 +67,18 @@ struct SimOutputs {
   std::uint32_t model_revision = 1;   ///< revision of the hose description in use [-]
   SimStatus status = SimStatus::kOk;  ///< outcome of the last step
   Vec3 p_WH = Vec3::Zero();           ///< hose root (exit) in W [m]
-  Quat q_WA = Quat::Identity();       ///< hose frame A -> W
+  Quat q_WA = Quat::Identity();       ///< hose frame A -> W [-]
   Vec3 v_WH = Vec3::Zero();           ///< root velocity in W [m/s]
   /// Coefficients along the steady tangent, in-plane normal and binormal.
   std::array<DirectionCoefficients, 3> coefficients{};
   Vec3 p_WD = Vec3::Zero();                       ///< basket coupling point in W [m]
-  Quat q_WD = Quat::Identity();                   ///< basket attitude, D -> W
+  Quat q_WD = Quat::Identity();                   ///< basket attitude, D -> W [-]
   Vec3 v_WD = Vec3::Zero();                       ///< coupling point velocity in W [m/s]
   Vec3 w_WD_D = Vec3::Zero();                     ///< basket angular rate, in D [rad/s]
   Vec3 p_AD = Vec3::Zero();                       ///< coupling point in A, from the exit [m]
   double hose_length_m = 0.0;                     ///< deployed length [m]
   double tension_root_N = 0.0;                    ///< tension at the root [N]
-  CouplingState coupling = CouplingState::kFree;  ///< docking state
+  CouplingState coupling = CouplingState::kFree;  ///< docking state [-]
 };
 
 /// Largest number of samples of the hose description along s.
@@ -87,16 +87,16 @@ inline constexpr int kMaxDescriptionSamples = 129;
 /// The once-published description an image generator needs to turn coefficients into a curve
 /// (the contents of the DDS HoseModel; see tools/ig/aar_hose_ig.h for the reconstruction).
 struct HoseDescriptionData {
-  std::uint32_t revision = 1;      ///< increases on every re-linearisation
+  std::uint32_t revision = 1;      ///< increases on every re-linearisation [-]
   double length_m = 0.0;           ///< hose length L [m]
-  bool normal_mode_basis = false;  ///< basis kind: eigenfunctions or normal modes
-  RootCondition root_condition = RootCondition::kPinned;  ///< root boundary condition
-  std::array<int, 3> n_modes{};                           ///< functions per direction (t, n, b)
-  std::array<std::array<double, kMaxModesPerDirection>, 3> beta{};  ///< characteristic roots
-  int n_samples = 0;                                                ///< samples in use
+  bool normal_mode_basis = false;  ///< basis kind: eigenfunctions or normal modes [-]
+  RootCondition root_condition = RootCondition::kPinned;  ///< root boundary condition [-]
+  std::array<int, 3> n_modes{};                           ///< functions per direction (t, n, b) [-]
+  std::array<std::array<double, kMaxModesPerDirection>, 3> beta{};  ///< characteristic roots [-]
+  int n_samples = 0;                                                ///< samples in use [-]
   std::array<double, kMaxDescriptionSamples> s_m{};    ///< arc length of each sample [m]
   std::array<Vec3, kMaxDescriptionSamples> p_ref_A{};  ///< steady shape in A [m]
-  /// Unit tangent, in-plane normal and binormal of the steady shape at each sample, in A.
+  /// Unit tangent, in-plane normal and binormal of the steady shape at each sample, in A [-].
   std::array<std::array<Vec3, kMaxDescriptionSamples>, 3> frame_A{};
   /// Basis functions B_{d,k}(s_j) per direction d (t, n, b) [-].
   std::array<std::array<std::array<float, kMaxDescriptionSamples>, kMaxModesPerDirection>, 3>

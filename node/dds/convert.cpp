@@ -33,6 +33,8 @@ void ToIdl(const Quat& q, ::aar::Quaternion& out) noexcept {
       return ::aar::MODEL_FROZEN;
     case NodeStatus::kFault:
       return ::aar::MODEL_FAULT;
+    case NodeStatus::kWaiting:
+      return ::aar::MODEL_WAITING;
   }
   return ::aar::MODEL_FAULT;
 }
@@ -47,6 +49,8 @@ NodeStatus FromIdl(::aar::ModelStatus s) noexcept {
       return NodeStatus::kFrozen;
     case ::aar::MODEL_FAULT:
       return NodeStatus::kFault;
+    case ::aar::MODEL_WAITING:
+      return NodeStatus::kWaiting;
   }
   return NodeStatus::kFault;
 }
@@ -160,6 +164,8 @@ const char* NodeStatusName(NodeStatus status) noexcept {
       return "frozen";
     case NodeStatus::kFault:
       return "fault";
+    case NodeStatus::kWaiting:
+      return "waiting";
   }
   return "fault";
 }

@@ -22,8 +22,8 @@ enum class AircraftRole { kTanker, kReceiver };
 /// An aircraft state as received: the simulator's kinematics (core/sim/sim_io.hpp, SI and the
 /// frames of DESIGN.md §3) plus the stamps that identify and order the sample.
 struct AircraftSample : AircraftKinematics {
-  std::uint32_t id = 0;                       ///< aircraft id (DDS key)
-  AircraftRole role = AircraftRole::kTanker;  ///< claimed role
+  std::uint32_t id = 0;                       ///< aircraft id (DDS key) [-]
+  AircraftRole role = AircraftRole::kTanker;  ///< claimed role [-]
   double sim_time_s = 0.0;                    ///< host simulation time of the state [s]
   std::uint64_t sequence = 0;                 ///< per-aircraft sample counter [-]
   std::int64_t source_time_ns = 0;            ///< DDS source timestamp [ns since epoch]

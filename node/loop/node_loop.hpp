@@ -147,8 +147,8 @@ class NodeLoop {
   bool have_held_ = false;
   InputStamp held_tanker_;
   InputStamp held_receiver_;
-  NodeStatus status_ = NodeStatus::kRunning;
-  bool operator_freeze_ = false;  // CMD_FREEZE until CMD_RUN
+  NodeStatus status_ = NodeStatus::kWaiting;  // until the first tanker sample
+  bool operator_freeze_ = false;              // CMD_FREEZE until CMD_RUN
   double last_frame_time_s_ = 0.0;
   double previous_tick_s_ = -std::numeric_limits<double>::infinity();  // lock-step [s]
   std::int64_t last_frame_mono_ns_ = 0;

@@ -18,9 +18,10 @@ enum class NodeStatus : int {
   kHold,         ///< tanker input stale: stepping with the inputs held at their last value
   kFrozen,       ///< stale longer than node.freeze_after_s: hose frozen
   kFault,        ///< the simulator rejected the step (non-finite, out of range, solver)
+  kWaiting,      ///< no tanker sample received yet: not stepping
 };
 
-/// Name of a status ("running", "hold", "frozen", "fault").
+/// Name of a status ("running", "hold", "frozen", "fault", "waiting").
 const char* NodeStatusName(NodeStatus status) noexcept;
 
 /// Which input sample an output was computed from (DESIGN.md §6: for latency measurement).
@@ -34,9 +35,9 @@ struct InputStamp {
 struct HoseStateRecord {
   std::uint64_t frame = 0;                   ///< node frame number (1 = first step) [-]
   SimOutputs outputs;                        ///< the simulator's outputs after the step
-  NodeStatus status = NodeStatus::kRunning;  ///< input state of the frame
+  NodeStatus status = NodeStatus::kRunning;  ///< input state of the frame [-]
   InputStamp tanker;                         ///< the tanker sample used
-  std::uint32_t receiver_id = 0;             ///< receiver used (0 = none)
+  std::uint32_t receiver_id = 0;             ///< receiver used (0 = none) [-]
   InputStamp receiver;                       ///< its sample
   std::int64_t step_done_time_ns = 0;        ///< wall clock when the step ended [ns since epoch]
 };
@@ -59,9 +60,9 @@ struct HealthRecord {
   std::array<std::uint64_t, kRejectReasonCount> rejected_by_reason{};  ///< by RejectReason [-]
   double tanker_input_age_s = 0.0;  ///< age of the newest tanker sample (-1: none) [s]
   int n_receivers = 0;              ///< receivers tracked [-]
-  std::array<std::uint32_t, kMaxNodeReceivers> receiver_ids{};   ///< their ids
+  std::array<std::uint32_t, kMaxNodeReceivers> receiver_ids{};   ///< their ids [-]
   std::array<double, kMaxNodeReceivers> receiver_input_age_s{};  ///< ages (-1: none) [s]
-  NodeStatus status = NodeStatus::kRunning;                      ///< input state now
+  NodeStatus status = NodeStatus::kWaiting;                      ///< input state now [-]
   std::uint64_t hose_states_dropped = 0;  ///< outputs lost because the ring was full [-]
   /// Frames whose own work (wake-up to done) took longer than a period [-]; the other overruns
   /// woke up late (the machine did not run the loop in time).
@@ -88,9 +89,9 @@ inline constexpr std::size_t kParameterSetSize = 128;
 /// One SimControl sample for the loop.
 struct ControlRecord {
   std::uint64_t sequence = 0;                        ///< SimControl.sequence_number [-]
-  ControlCommand command = ControlCommand::kRun;     ///< what to do
+  ControlCommand command = ControlCommand::kRun;     ///< what to do [-]
   double hose_length_m = 0.0;                        ///< kSetHoseExtension target [m]
-  std::array<char, kParameterSetSize> parameters{};  ///< kLoadParameters text, NUL-terminated
+  std::array<char, kParameterSetSize> parameters{};  ///< kLoadParameters text, NUL-terminated [-]
 };
 
 /// Kind of a coupling event (aar::CouplingEventKind, same order).
@@ -106,8 +107,8 @@ enum class CouplingEventKind : int {
 struct EventRecord {
   std::uint64_t event_sequence = 0;                      ///< increases per event [-]
   double sim_time_s = 0.0;                               ///< [s]
-  CouplingEventKind kind = CouplingEventKind::kContact;  ///< what happened
-  std::uint32_t receiver_id = 0;                         ///< receiver involved
+  CouplingEventKind kind = CouplingEventKind::kContact;  ///< what happened [-]
+  std::uint32_t receiver_id = 0;                         ///< receiver involved [-]
   double closure_speed_mps = 0.0;  ///< probe speed toward the basket along its axis [m/s]
   Vec3 p_WD = Vec3::Zero();        ///< basket coupling point in W [m]
   double force_N = 0.0;            ///< contact or pull-out force [N] (0: not modelled)

@@ -1,16 +1,26 @@
 // Serialise/deserialise round trips of every type of idl/aar.idl through the generated
 // PubSubTypes (the CDR path DDS uses), with every field set to a distinct value.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
 #include <tuple>
 #include <type_traits>
+#include <vector>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
 #include "aar/idl/aar.h"
 #include "aar/idl/aarPubSubTypes.h"
+#include "core/sim/modal_simulator.hpp"
+#include "node/dds/convert.hpp"
 
 namespace aar {
 namespace {
@@ -211,6 +221,306 @@ TEST(Idl, HoseStateFitsOneUdpDatagram) {
   constexpr uint32_t kMaxUnfragmentedBytes = 65000;
   EXPECT_LT(HoseStatePubSubType().m_typeSize, kMaxUnfragmentedBytes);
   EXPECT_LT(AircraftStatePubSubType().m_typeSize, kMaxUnfragmentedBytes);
+}
+
+// --- the comments of the contract ------------------------------------------------------------
+
+/// One member of a struct of idl/aar.idl with its comment (trailing and continuation lines).
+struct IdlField {
+  std::string type_name;  // the struct
+  std::string name;
+  std::string comment;
+};
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<IdlField> IdlFields() {
+  std::vector<IdlField> fields;
+  std::istringstream in(ReadText(std::string(AAR_SOURCE_DIR) + "/idl/aar.idl"));
+  const std::regex struct_begin(R"(^\s*struct\s+(\w+)\s*\{)");
+  const std::regex member(R"(^\s*(@key\s+)?[\w ]+?\s+(\w+)(\[\d+\])*\s*;\s*(//(.*))?$)");
+  const std::regex continuation(R"(^\s*//(.*)$)");
+  std::string current;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, struct_begin)) {
+      current = m[1];
+    } else if (line.find("};") != std::string::npos) {
+      current.clear();
+    } else if (!current.empty() && std::regex_match(line, m, member)) {
+      fields.push_back({current, m[2], m[5]});
+    } else if (!current.empty() && !fields.empty() && std::regex_match(line, m, continuation)) {
+      fields.back().comment += " " + std::string(m[1]);
+    }
+  }
+  return fields;
+}
+
+/// The unit a name's suffix states (DESIGN.md §3), "-" for a name without one.
+std::string UnitOfName(const std::string& name) {
+  static const std::vector<std::pair<std::string, std::string>> suffixes = {
+      {"_mps2", "m/s^2"}, {"_mps", "m/s"}, {"_radps", "rad/s"}, {"_rad", "rad"}, {"_ns", "ns"},
+      {"_us", "us"},      {"_m", "m"},     {"_s", "s"},         {"_N", "N"}};
+  for (const auto& [suffix, unit] : suffixes) {
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      return unit;
+    }
+  }
+  return "-";
+}
+
+TEST(Idl, EveryFieldStatesTheUnitItsNameCarries) {
+  const std::vector<IdlField> fields = IdlFields();
+  // the seven topic types have 105 fields, their two helper structs 7: a parse that found fewer
+  // than 100 is wrong
+  constexpr std::size_t kMinFields = 100;
+  ASSERT_GT(fields.size(), kMinFields);
+  const std::regex bracket(R"(\[([^\]]+)\]\s*$)");
+  for (const IdlField& f : fields) {
+    if (f.type_name == "Vector3" || f.type_name == "Quaternion") continue;  // components
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(f.comment, m, bracket))
+        << f.type_name << "." << f.name << ": no [unit] at the end of its comment";
+    const std::string unit = m[1];
+    const std::string expected = UnitOfName(f.name);
+    // a time stamp may say what it counts from ("[ns since epoch]")
+    EXPECT_EQ(unit.substr(0, expected.size()), expected) << f.type_name << "." << f.name;
+    if (expected != "ns") {
+      EXPECT_EQ(unit, expected) << f.type_name << "." << f.name;
+    }
+  }
+}
+
+/// Where the code declares what an IDL field carries: the header, the struct ("" for a name in
+/// backquotes in the header's prose) and the member.
+struct CodeMember {
+  std::string file;
+  std::string type_name;
+  std::string member;
+};
+
+/// The unit in brackets and the frame letters the code states for `m` ("" when not found).
+std::pair<std::string, std::string> CodeUnit(const CodeMember& m) {
+  const std::string text = ReadText(std::string(AAR_SOURCE_DIR) + "/" + m.file);
+  const std::regex last_bracket(R"(\[([^\]]+)\][^\[]*$)");
+  std::smatch found;
+  if (m.type_name.empty()) {  // prose: the first bracket after the name
+    const std::size_t at = text.find("`" + m.member + "`");
+    if (at == std::string::npos) return {};
+    const std::size_t open = text.find('[', at);
+    const std::size_t close = text.find(']', open);
+    return {text.substr(open + 1, close - open - 1), m.member};
+  }
+  const std::regex begin("struct " + m.type_name + R"(\b[^;{]*\{)");
+  if (!std::regex_search(text, found, begin)) return {};
+  const std::size_t start = static_cast<std::size_t>(found.position(0));
+  const std::string block = text.substr(start, text.find("\n};", start) - start);
+  std::vector<std::string> lines;
+  std::istringstream in(block);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::regex declaration("\\b" + m.member + R"(\s*(=|\{|;))");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::size_t text_start = lines[i].find_first_not_of(' ');
+    if (!std::regex_search(lines[i], declaration) || text_start == std::string::npos ||
+        lines[i].compare(text_start, 3, "///") == 0) {
+      continue;
+    }
+    std::string comment;
+    const std::size_t trailing = lines[i].find("///<");
+    if (trailing != std::string::npos) {
+      comment = lines[i].substr(trailing);
+    } else {  // the /// lines above (above the type's own line when it wraps)
+      std::size_t j = i;
+      auto is_doc = [&](std::size_t k) {
+        return lines[k].find_first_not_of(' ') != std::string::npos &&
+               lines[k].compare(lines[k].find_first_not_of(' '), 3, "///") == 0;
+      };
+      if (j > 0 && !is_doc(j - 1)) --j;
+      while (j > 0 && is_doc(j - 1)) comment = lines[--j] + " " + comment;
+    }
+    if (std::regex_search(comment, found, last_bracket)) return {found[1], m.member};
+    return {"", m.member};
+  }
+  return {};
+}
+
+/// The frame letters of a name: its upper-case parts before the unit (p_WD_m: "WD D").
+std::string FrameLetters(std::string name) {
+  if (UnitOfName(name) != "-") name.erase(name.rfind('_'));
+  std::string letters;
+  std::istringstream parts(name);
+  for (std::string token; std::getline(parts, token, '_');) {
+    if (!token.empty() &&
+        std::all_of(token.begin(), token.end(), [](char c) { return c >= 'A' && c <= 'Z'; })) {
+      letters += (letters.empty() ? "" : " ") + token;
+    }
+  }
+  return letters;
+}
+
+TEST(Idl, EveryFieldHasTheUnitAndFramesOfTheCodeItIsConvertedFrom) {
+  // node/dds/convert.cpp copies each field from or to these members; a field's code member is
+  // found by its name (with or without the unit suffix) in the structs listed for its type,
+  // or named below where the two names differ
+  const std::map<std::string, std::vector<std::pair<std::string, std::string>>> structs = {
+      {"AircraftState",
+       {{"node/input/aircraft_input.hpp", "AircraftSample"},
+        {"core/sim/sim_io.hpp", "AircraftKinematics"}}},
+      {"FrameTick", {{"node/loop/node_loop.hpp", "TickRecord"}}},
+      {"SimControl", {{"node/loop/records.hpp", "ControlRecord"}}},
+      {"HoseModel", {{"core/sim/sim_io.hpp", "HoseDescriptionData"}}},
+      {"HoseState",
+       {{"node/loop/records.hpp", "HoseStateRecord"}, {"core/sim/sim_io.hpp", "SimOutputs"}}},
+      {"CouplingEvent", {{"node/loop/records.hpp", "EventRecord"}}},
+      {"NodeHealth", {{"node/loop/records.hpp", "HealthRecord"}}},
+  };
+  const std::string sim_io = "core/sim/sim_io.hpp";
+  const std::string records = "node/loop/records.hpp";
+  const std::string config = "core/config/config.hpp";
+  const CodeMember hose_key{config, "NodeConfig", "hose_id"};
+  const CodeMember stamp_sequence{records, "InputStamp", "sequence"};
+  const CodeMember stamp_time{records, "InputStamp", "sim_time_s"};
+  const CodeMember count{sim_io, "DirectionCoefficients", "n"};
+  const CodeMember coefficient{sim_io, "DirectionCoefficients", "c"};
+  const CodeMember rate{sim_io, "DirectionCoefficients", "c_dot"};
+  const CodeMember frame_vector{sim_io, "HoseDescriptionData", "frame_A"};
+  const CodeMember basis{sim_io, "HoseDescriptionData", "basis"};
+  const std::map<std::string, CodeMember> named = {
+      {"AircraftState.aircraft_id", {"node/input/aircraft_input.hpp", "AircraftSample", "id"}},
+      {"AircraftState.sequence_number",
+       {"node/input/aircraft_input.hpp", "AircraftSample", "sequence"}},
+      {"SimControl.hose_id", hose_key},
+      {"SimControl.sequence_number", {records, "ControlRecord", "sequence"}},
+      {"SimControl.parameter_set", {records, "ControlRecord", "parameters"}},
+      {"HoseModel.hose_id", hose_key},
+      {"HoseModel.basis_kind", {sim_io, "HoseDescriptionData", "normal_mode_basis"}},
+      {"HoseModel.n_tangent", {sim_io, "HoseDescriptionData", "n_modes"}},
+      {"HoseModel.n_normal", {sim_io, "HoseDescriptionData", "n_modes"}},
+      {"HoseModel.n_binormal", {sim_io, "HoseDescriptionData", "n_modes"}},
+      {"HoseModel.beta_tangent", {sim_io, "HoseDescriptionData", "beta"}},
+      {"HoseModel.beta_bending", {sim_io, "HoseDescriptionData", "beta"}},
+      {"HoseModel.tangent_A", frame_vector},
+      {"HoseModel.normal_A", frame_vector},
+      {"HoseModel.binormal_A", frame_vector},
+      {"HoseModel.basis_tangent", basis},
+      {"HoseModel.basis_normal", basis},
+      {"HoseModel.basis_binormal", basis},
+      {"HoseModel.p_DC_D_m", {"node/dds/convert.hpp", "", "p_DC_D"}},
+      {"HoseState.hose_id", hose_key},
+      {"HoseState.tanker_sequence", stamp_sequence},
+      {"HoseState.tanker_sim_time_s", stamp_time},
+      {"HoseState.tanker_source_time_ns", {records, "InputStamp", "source_time_ns"}},
+      {"HoseState.receiver_sequence", stamp_sequence},
+      {"HoseState.receiver_sim_time_s", stamp_time},
+      {"HoseState.n_tangent", count},
+      {"HoseState.n_normal", count},
+      {"HoseState.n_binormal", count},
+      {"HoseState.c_tangent_m", coefficient},
+      {"HoseState.c_normal_m", coefficient},
+      {"HoseState.c_binormal_m", coefficient},
+      {"HoseState.c_dot_tangent_mps", rate},
+      {"HoseState.c_dot_normal_mps", rate},
+      {"HoseState.c_dot_binormal_mps", rate},
+      {"CouplingEvent.hose_id", hose_key},
+      {"NodeHealth.node_id", {config, "NodeConfig", "node_id"}},
+  };
+  const std::regex bracket(R"(\[([^\]]+)\]\s*$)");
+  int checked = 0;
+  for (const IdlField& f : IdlFields()) {
+    if (f.type_name == "Vector3" || f.type_name == "Quaternion") continue;
+    const std::string id = f.type_name + "." + f.name;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(f.comment, m, bracket)) << id;
+    const std::string idl_unit = m[1];
+    std::pair<std::string, std::string> code;
+    if (const auto it = named.find(id); it != named.end()) {
+      code = CodeUnit(it->second);
+    } else {
+      ASSERT_EQ(structs.count(f.type_name), 1u) << id << ": a type the test does not know";
+      std::string stripped = f.name;
+      if (UnitOfName(stripped) != "-") stripped.erase(stripped.rfind('_'));
+      for (const auto& [file, type] : structs.at(f.type_name)) {
+        for (const std::string& member : {f.name, stripped}) {
+          if (code.second.empty()) code = CodeUnit({file, type, member});
+        }
+      }
+    }
+    ASSERT_FALSE(code.second.empty())
+        << id << ": no code member found; name it in this test's table";
+    EXPECT_EQ(idl_unit, code.first) << id << " against " << code.second;
+    // the frames: what the code's name says is what the IDL's name says
+    const std::string code_frames = FrameLetters(code.second);
+    if (!code_frames.empty()) {
+      EXPECT_EQ(FrameLetters(f.name), code_frames) << id;
+    }
+    ++checked;
+  }
+  constexpr int kMinChecked = 100;  // the seven topic types have 105 fields
+  EXPECT_GT(checked, kMinChecked);
+}
+
+TEST(Idl, EveryFrameOfAFieldNameIsDefinedAsTheCodeDefinesIt) {
+  const std::string idl = ReadText(std::string(AAR_SOURCE_DIR) + "/idl/aar.idl");
+  const std::string frames = ReadText(std::string(AAR_SOURCE_DIR) + "/core/common/frames.hpp");
+  // the frame letters in names (p_WB_m: W and B; w_WD_D_radps: W, D), each defined in the IDL's
+  // header and in core/common/frames.hpp
+  std::map<char, int> used;
+  for (const IdlField& f : IdlFields()) {
+    std::string name = f.name;
+    const std::string unit = UnitOfName(name);
+    if (unit != "-") name.erase(name.rfind('_'));
+    std::istringstream parts(name);
+    for (std::string token; std::getline(parts, token, '_');) {
+      const bool frame_token =
+          !token.empty() && token.size() <= 2 &&
+          std::all_of(token.begin(), token.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+      if (frame_token) {
+        for (char c : token) ++used[c];
+      }
+    }
+  }
+  ASSERT_GE(used.size(), 4u);  // at least W, B, H, A, D
+  for (const auto& [letter, count] : used) {
+    if (letter == 'C') continue;  // C: the coupling point as a point, not a frame (p_DC_D)
+    const std::string entry = std::string("//   ") + letter + "  ";
+    EXPECT_NE(idl.find(entry), std::string::npos)
+        << "frame " << letter << " (used " << count << " times) not defined in the IDL's header";
+  }
+  // frame A: x forward, y right, z down, in both (the hose trails aft: x < 0)
+  const std::string a_idl = idl.substr(idl.find("//   A  "), 260);
+  const std::string a_code = frames.substr(frames.find("///  - A "), 400);
+  for (const std::string& words : {std::string("x forward"), std::string("z down")}) {
+    EXPECT_NE(a_idl.find(words), std::string::npos) << "IDL frame A: " << words;
+    EXPECT_NE(a_code.find(words), std::string::npos) << "frames.hpp frame A: " << words;
+  }
+  EXPECT_EQ(a_idl.find("aft along"), std::string::npos);
+  EXPECT_NE(a_idl.find("y right"), std::string::npos);
+  // one interpolation rule: the IDL names the header's
+  EXPECT_NE(idl.find("Catmull-Rom"), std::string::npos);
+  EXPECT_EQ(idl.find("interpolated linearly"), std::string::npos);
+  const std::string header = ReadText(std::string(AAR_SOURCE_DIR) + "/tools/ig/aar_hose_ig.h");
+  EXPECT_NE(header.find("Catmull-Rom"), std::string::npos);
+}
+
+TEST(Idl, TheHoseModelOfTheDefaultHoseTrailsAftInFrameA) {
+  // frame A has x forward (the IDL's header): the hose trails aft, x < 0 along it, ending about
+  // 28 m behind the exit; a mirrored A would put it ahead of the tanker
+  const Config config = LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml");
+  ModalSimulator sim(config);
+  auto model = std::make_unique<HoseModel>();
+  node::ToHoseModel(sim.description(), 1, Vec3::Zero(), *model);
+  const std::size_t end = model->n_samples() - 1u;
+  // the trail is 93 % to 97 % of the 30 m hose (the steady state's sag and lateral drift)
+  constexpr double kMinTrail_m = 25.0;
+  for (std::size_t j = 1; j <= end; ++j) EXPECT_LT(model->p_ref_A_m()[j].x(), 0.0) << j;
+  EXPECT_LT(model->p_ref_A_m()[end].x(), -kMinTrail_m);
+  EXPECT_GT(model->p_ref_A_m()[end].z(), 0.0);  // z down: the basket hangs below the exit
 }
 
 }  // namespace

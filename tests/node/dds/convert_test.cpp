@@ -126,8 +126,8 @@ TEST(Convert, HoseStateRoundTripKeepsEveryField) {
 }
 
 TEST(Convert, EveryStatusMapsToItsOwnIdlValueAndBack) {
-  for (NodeStatus s :
-       {NodeStatus::kRunning, NodeStatus::kHold, NodeStatus::kFrozen, NodeStatus::kFault}) {
+  for (NodeStatus s : {NodeStatus::kRunning, NodeStatus::kHold, NodeStatus::kFrozen,
+                       NodeStatus::kFault, NodeStatus::kWaiting}) {
     HoseStateRecord r;
     r.status = s;
     ::aar::HoseState state;

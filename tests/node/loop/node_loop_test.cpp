@@ -1,6 +1,7 @@
 #include "node/loop/node_loop.hpp"
 
 #include <chrono>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -220,6 +221,38 @@ TEST(NodeLoop, RejectsUnknownAndBadSamplesWithoutUsingThem) {
     EXPECT_EQ(run.inputs[k].tanker.p_WB, Tanker(ticks[k]).p_WB) << k;
     EXPECT_TRUE(run.inputs[k].tanker.p_WB.allFinite());
   }
+}
+
+TEST(NodeLoop, ReportsWaitingUntilTheFirstTankerSampleThenRunning) {
+  const Config config = LockstepConfig();
+  InputRecordingSimulator sim(kDt);
+  auto queues = std::make_unique<LoopQueues>();
+  FixedSimulatorHost host(sim);
+  NodeLoop loop(config, host, *queues);
+  std::atomic<bool> stop{false};
+  std::thread thread([&] { loop.Run(stop); });
+  // NodeHealth comes at 1 Hz whether or not the host ticks
+  auto next_health = [&] {
+    const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
+    HealthRecord h;
+    h.frames = std::numeric_limits<std::uint64_t>::max();
+    while (!queues->health.TryPop(h) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return h;
+  };
+  const HealthRecord before = next_health();
+  EXPECT_EQ(before.status, NodeStatus::kWaiting);
+  EXPECT_EQ(before.frames, 0u);
+  EXPECT_LT(before.tanker_input_age_s, 0.0);  // no tanker sample: age -1
+  EXPECT_TRUE(queues->inputs.TryPush(Tanker(0.0)));
+  EXPECT_TRUE(queues->ticks.TryPush(TickRecord{0, 0.0}));
+  sem_post(&queues->tick_posted);
+  const HealthRecord after = next_health();
+  stop.store(true);
+  thread.join();
+  EXPECT_EQ(after.status, NodeStatus::kRunning);
+  EXPECT_EQ(after.frames, 1u);
 }
 
 }  // namespace

@@ -1,9 +1,16 @@
 #include "tools/ig/aar_hose_ig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "core/sim/modal_simulator.hpp"
+#include "core/sim/scenario.hpp"
+#include "core/sim/scenario_run.hpp"
 
 namespace aar_ig {
 namespace {
@@ -113,6 +120,100 @@ TEST(AarHoseIg, RefusesAStateOfAnotherRevisionOrABadDescription) {
   d->n_modes[0] = 0;
   d->n_samples = 2;
   EXPECT_FALSE(Reconstruct(*d, c, 2, out));
+}
+
+/// The header's description of the simulator's own (what a HoseModel carries).
+std::unique_ptr<HoseDescription> FromSimulator(const aar::HoseDescriptionData& in) {
+  auto d = std::make_unique<HoseDescription>();
+  d->revision = in.revision;
+  d->length_m = in.length_m;
+  d->n_samples = in.n_samples;
+  for (int dir = 0; dir < 3; ++dir) d->n_modes[dir] = in.n_modes[static_cast<std::size_t>(dir)];
+  for (std::size_t j = 0; j < static_cast<std::size_t>(in.n_samples); ++j) {
+    d->s_m[j] = in.s_m[j];
+    for (int a = 0; a < 3; ++a) {
+      d->p_ref_A_m[j][a] = in.p_ref_A[j][a];
+      for (std::size_t dir = 0; dir < 3; ++dir) d->frame_A[dir][j][a] = in.frame_A[dir][j][a];
+    }
+    for (std::size_t dir = 0; dir < 3; ++dir) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxModes); ++k) {
+        d->basis[dir][k][j] = in.basis[dir][k][j];
+      }
+    }
+  }
+  return d;
+}
+
+/// The same sum with every sampled quantity interpolated linearly in s (for comparison).
+void LinearPointA(const HoseDescription& d, const HoseCoefficients& c, double s, double out[3]) {
+  const double h = (d.s_m[d.n_samples - 1] - d.s_m[0]) / (d.n_samples - 1);
+  const int j = std::min(static_cast<int>((s - d.s_m[0]) / h), d.n_samples - 2);
+  const double f = (s - d.s_m[j]) / h;
+  for (int a = 0; a < 3; ++a) out[a] = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const int jj = j + i;
+    const double w = i == 0 ? 1.0 - f : f;
+    double p[3] = {d.p_ref_A_m[jj][0], d.p_ref_A_m[jj][1], d.p_ref_A_m[jj][2]};
+    for (int dir = 0; dir < 3; ++dir) {
+      double amplitude = 0.0;
+      for (int k = 0; k < d.n_modes[dir]; ++k) amplitude += c.c_m[dir][k] * d.basis[dir][k][jj];
+      for (int a = 0; a < 3; ++a) p[a] += amplitude * d.frame_A[dir][jj][a];
+    }
+    for (int a = 0; a < 3; ++a) out[a] += w * p[a];
+  }
+}
+
+TEST(AarHoseIg, RebuildsTheSimulatorsContinuousHoseToTheAccuracyTheContractStates) {
+  // the approach scenario (a receiver closing in with its bow wave, the basket displaced): the
+  // hose rebuilt from the description's samples and the coefficients, at the midpoints between
+  // samples (where interpolation errs most), against the simulator's own continuous shape
+  const std::string source = AAR_SOURCE_DIR;
+  const aar::Scenario scenario = aar::LoadScenario(source + "/config/scenarios/approach.yaml");
+  const aar::Config config =
+      aar::LoadConfigForScenario(source + "/config/c130_gripen.yaml", scenario, {});
+  aar::ModalSimulator sim(config);
+  const auto d = FromSimulator(sim.description());
+  ASSERT_EQ(d->n_samples, kMaxSamples);
+  const int count = 2 * (d->n_samples - 1) + 1;  // every sample and every midpoint
+  std::vector<aar::Vec3> exact(static_cast<std::size_t>(count));
+  constexpr double kSecondsBetweenChecks = 1.0;
+  constexpr double kScenarioSeconds = 20.0;
+  const double dt = sim.dt();
+  const auto steps_between = static_cast<int>(std::lround(kSecondsBetweenChecks / dt));
+  double cubic_error = 0.0;
+  double linear_error = 0.0;
+  for (int k = 0; k * dt < kScenarioSeconds; ++k) {
+    ASSERT_EQ(sim.Step(aar::ScenarioInputsAt(scenario, config, k * dt)), aar::SimStatus::kOk);
+    if ((k + 1) % steps_between != 0) continue;
+    const aar::SimOutputs& o = sim.outputs();
+    HoseCoefficients c;
+    c.model_revision = o.model_revision;
+    for (std::size_t dir = 0; dir < 3; ++dir) {
+      for (std::size_t m = 0; m < static_cast<std::size_t>(kMaxModes); ++m) {
+        c.c_m[dir][m] = o.coefficients[dir].c[m];
+      }
+    }
+    sim.ShapeA(count, exact.data());
+    for (int i = 1; i < count; i += 2) {
+      const double s = d->length_m * i / (count - 1);
+      double cubic[3];
+      double linear[3];
+      PointA(*d, c, s, cubic);
+      LinearPointA(*d, c, s, linear);
+      const aar::Vec3& e = exact[static_cast<std::size_t>(i)];
+      cubic_error = std::max(cubic_error, (aar::Vec3(cubic[0], cubic[1], cubic[2]) - e).norm());
+      linear_error =
+          std::max(linear_error, (aar::Vec3(linear[0], linear[1], linear[2]) - e).norm());
+    }
+  }
+  // idl/aar.idl (HoseModel) states this bound for the default hose: measured 0.87e-6 m (the
+  // cubic's O(h^3) error at h = L/128 = 0.23 m and the float rounding of the basis, 6e-8 of
+  // each term), with a factor 2 for other flight conditions; linear interpolation errs 2.3e-5 m
+  constexpr double kStatedCubicAccuracy_m = 2e-6;
+  EXPECT_LT(cubic_error, kStatedCubicAccuracy_m);
+  EXPECT_LT(cubic_error, linear_error);
+  RecordProperty("catmull_rom_max_error_m", std::to_string(cubic_error));
+  RecordProperty("linear_max_error_m", std::to_string(linear_error));
 }
 
 }  // namespace
