@@ -63,6 +63,11 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
                                   TIMEOUT 120)
 endif()
 
+# a second DDS vendor against the node (label interop; tests/interop/)
+if(AAR_BUILD_NODE)
+  add_subdirectory(interop)
+endif()
+
 # formatting is part of the test run: .clang-format is the single source of truth
 find_program(AAR_CLANG_FORMAT NAMES clang-format clang-format-14)
 if(AAR_CLANG_FORMAT)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages aar needs to build, test and plot, and only those that are missing.
+# Installs the Debian 12 packages aar needs to build, test, package and plot, and only those that
+# are missing.
 # Idempotent and non-interactive; run as root (or with sudo). Exit code 0 when everything is present.
 set -euo pipefail
 
@@ -10,6 +11,8 @@ packages=(
   libeigen3-dev libsundials-dev
   # DDS (Fast DDS 2.9, the IDL compiler and its Java runtime, the fastdds CLI)
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
+  # a second DDS vendor for the interoperability tests (Cyclone DDS 0.10 and its idlc)
+  cyclonedds-dev cyclonedds-tools
   # configuration, command lines, JSON
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
