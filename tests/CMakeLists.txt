@@ -21,6 +21,7 @@ gtest_discover_tests(aar_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)
+list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS and X: tools/aar_ig/
 add_executable(aar_tools_tests ${aar_tools_test_sources})
 target_link_libraries(aar_tools_tests PRIVATE aar_core aar_cli aar_flowgen_lib aar_test_support
                                               GTest::gtest_main aar_warnings)
@@ -63,9 +64,11 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
                                   TIMEOUT 120)
 endif()
 
-# a second DDS vendor against the node (label interop; tests/interop/)
+# a second DDS vendor against the node (label interop; tests/interop/), the image generator
+# headless (label ig; tests/tools/aar_ig/)
 if(AAR_BUILD_NODE)
   add_subdirectory(interop)
+  add_subdirectory(tools/aar_ig)
 endif()
 
 # formatting is part of the test run: .clang-format is the single source of truth

@@ -32,6 +32,8 @@ if(AAR_BUILD_NODE)
   target_link_libraries(aar_control PRIVATE aar_node_lib aar_cli aar_warnings)
   add_executable(aar_recorder aar_recorder/main.cpp)
   target_link_libraries(aar_recorder PRIVATE aar_node_lib aar_cli aar_warnings)
+  # the reference image generator (OpenSceneGraph)
+  add_subdirectory(aar_ig)
 endif()
 
 # aar_bench: loop wake-up latency, step compute time and DDS latency (DESIGN §9)

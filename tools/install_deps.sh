@@ -13,6 +13,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
   # a second DDS vendor for the interoperability tests (Cyclone DDS 0.10 and its idlc)
   cyclonedds-dev cyclonedds-tools
+  # the reference image generator (OpenSceneGraph) and its headless runs (Xvfb, Mesa llvmpipe)
+  libopenscenegraph-dev xvfb xauth libgl1-mesa-dri
   # configuration, command lines, JSON
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
