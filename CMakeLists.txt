@@ -57,3 +57,6 @@ if(AAR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# installation, the CMake package find_package(aar) and the Debian packages
+include(cmake/AarInstall.cmake)

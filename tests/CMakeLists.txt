@@ -70,6 +70,8 @@ if(AAR_BUILD_NODE)
   add_subdirectory(interop)
   add_subdirectory(tools/aar_ig)
 endif()
+# the installed tree, a vendor's project against it, the Debian packages (label install)
+add_subdirectory(install)
 
 # formatting is part of the test run: .clang-format is the single source of truth
 find_program(AAR_CLANG_FORMAT NAMES clang-format clang-format-14)

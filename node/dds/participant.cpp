@@ -1,8 +1,10 @@
 #include "node/dds/participant.hpp"
 
+#include <filesystem>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
@@ -25,7 +27,17 @@ void LoadProfilesOnce(const std::string& file) {
 
 }  // namespace
 
-std::string DefaultQosProfileFile() { return AAR_DEFAULT_QOS_PROFILE; }
+std::string DefaultQosProfileFile() {
+  // an installed program (bin/) finds the profile it was installed with in share/aar/
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share/aar/config/dds/aar_loopback.xml";
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return AAR_DEFAULT_QOS_PROFILE;
+}
 
 Participant::Participant(const std::string& profile_file, int domain_id)
     : profile_file_(profile_file.empty() ? DefaultQosProfileFile() : profile_file) {

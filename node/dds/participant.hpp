@@ -27,7 +27,9 @@ inline constexpr const char* kTopicHoseState = "aar/HoseState";          ///< pe
 inline constexpr const char* kTopicCouplingEvent = "aar/CouplingEvent";  ///< docking events
 inline constexpr const char* kTopicNodeHealth = "aar/NodeHealth";        ///< 1 Hz statistics
 
-/// The shipped loopback-only profile file (shared memory + UDP on 127.0.0.1, unicast discovery).
+/// The shipped loopback-only profile file (shared memory + UDP on 127.0.0.1, unicast discovery):
+/// share/aar/config/dds/aar_loopback.xml beside an installed program's bin/, else the source
+/// tree's config/dds/aar_loopback.xml.
 std::string DefaultQosProfileFile();
 
 /// One DomainParticipant with one Publisher and one Subscriber; owns every entity it creates and

@@ -414,6 +414,15 @@ int Latency(double seconds, int domain, const std::string& config_path, const st
   return aar::kExitOk;
 }
 
+/// aar_node beside this program when installed (bin/), else the build tree's.
+std::string NodeExecutable() {
+  std::error_code ec;
+  const std::filesystem::path beside =
+      std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / "aar_node";
+  if (!ec && std::filesystem::exists(beside, ec)) return beside.string();
+  return AAR_NODE_EXE;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -433,7 +442,7 @@ int main(int argc, char** argv) {
   wakeup->add_option("--cpu", cpu, "pin to this CPU (-1 = no)")->check(CLI::Range(-1, 1023));
   wakeup->add_option("--config", config, "also step this configuration's simulator");
   std::string profile;
-  std::string node_exe = AAR_NODE_EXE;
+  std::string node_exe = NodeExecutable();
   CLI::App* pingpong =
       app.add_subcommand("pingpong", "bare Fast DDS ping-pong of the node's sizes");
   pingpong->add_option("--seconds", seconds, "duration")->check(CLI::Range(1.0, 3600.0));
