@@ -27,7 +27,6 @@
 #include <mutex>
 #include <numbers>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -81,21 +80,25 @@ Vec ToVec(const aar::Vec3& v) { return Vec(v.x(), v.y(), v.z()); }
 
 osg::Quat ToOsg(const aar::Quat& q) { return osg::Quat(q.x(), q.y(), q.z(), q.w()); }
 
-/// The newest samples, written by the DDS listener threads, read by the drawing thread.
+/// The newest samples, written by the DDS listener threads, read by the drawing thread; every
+/// member behind `mutex`.
 struct Latest {
   std::mutex mutex;
+  /// the newest HoseModel, as the header takes it
   std::unique_ptr<aar_ig::HoseDescription> model = std::make_unique<aar_ig::HoseDescription>();
   bool have_model = false;
-  aar::node::HoseStateRecord state;
-  aar_ig::HoseCoefficients coefficients;
+  aar::node::HoseStateRecord state;       // the newest HoseState
+  aar_ig::HoseCoefficients coefficients;  // its coefficients, as the header takes them
   bool have_state = false;
   std::int64_t first_drawable_ns = -1;  // CLOCK_MONOTONIC of the first state matching the model
-  aar::node::AircraftSample tanker;
+  aar::node::AircraftSample tanker;     // the newest tanker AircraftState
   bool have_tanker = false;
-  aar::node::AircraftSample receiver;
+  aar::node::AircraftSample receiver;  // the newest state of a tracked receiver
   bool have_receiver = false;
 };
 
+/// Takes the samples of the three readers into Latest. Fast DDS may call it from several
+/// receive threads at once (one per transport): the whole call holds Latest's mutex.
 class Listener : public fdds::DataReaderListener {
  public:
   Listener(Latest& latest, std::uint32_t hose_id, std::uint32_t tanker_id,
@@ -113,18 +116,17 @@ class Listener : public fdds::DataReaderListener {
   }
 
   void on_data_available(fdds::DataReader* reader) override {
+    const std::lock_guard<std::mutex> lock(latest_.mutex);
     fdds::SampleInfo info;
     if (reader == model_reader_) {
       while (reader->take_next_sample(model_.get(), &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || model_->hose_id() != hose_id_) continue;
-        const std::lock_guard<std::mutex> lock(latest_.mutex);
         aar::node::ToIgDescription(*model_, *latest_.model);
         latest_.have_model = true;
       }
     } else if (reader == state_reader_) {
       while (reader->take_next_sample(&state_, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || state_.hose_id() != hose_id_) continue;
-        const std::lock_guard<std::mutex> lock(latest_.mutex);
         latest_.state = aar::node::FromHoseState(state_);
         aar::node::ToIgCoefficients(state_, latest_.coefficients);
         latest_.have_state = true;
@@ -137,7 +139,6 @@ class Listener : public fdds::DataReaderListener {
       while (reader->take_next_sample(&aircraft_, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         const aar::node::AircraftSample s = aar::node::FromAircraftState(aircraft_, 0, 0);
-        const std::lock_guard<std::mutex> lock(latest_.mutex);
         if (s.id == tanker_id_) {
           latest_.tanker = s;
           latest_.have_tanker = true;
