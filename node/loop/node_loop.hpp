@@ -170,11 +170,11 @@ class NodeLoop {
   bool have_held_ = false;
   InputStamp held_tanker_;
   InputStamp held_receiver_;
-  NodeStatus status_ = NodeStatus::kRunning;
-  bool operator_freeze_ = false;             // CMD_FREEZE until CMD_RUN
-  bool faulted_ = false;                     // the last step was rejected
-  std::uint64_t faulted_fresh_frames_ = 0;   // consecutive faulted frames with fresh inputs
-  std::uint64_t fault_recovery_frames_ = 1;  // kFaultRecovery_s in frames
+  NodeStatus status_ = NodeStatus::kWaiting;  // until the first tanker sample
+  bool operator_freeze_ = false;              // CMD_FREEZE until CMD_RUN
+  bool faulted_ = false;                      // the last step was rejected
+  std::uint64_t faulted_fresh_frames_ = 0;    // consecutive faulted frames with fresh inputs
+  std::uint64_t fault_recovery_frames_ = 1;   // kFaultRecovery_s in frames
   std::uint64_t last_command_sequence_ = 0;
   CommandResult last_command_result_ = CommandResult::kNone;
   double last_frame_time_s_ = 0.0;
