@@ -22,6 +22,7 @@ gtest_discover_tests(aar_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)
 list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS and X: tools/aar_ig/
+list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/ig/ig_convert_test\\.cpp$")  # DDS
 add_executable(aar_tools_tests ${aar_tools_test_sources})
 target_link_libraries(aar_tools_tests PRIVATE aar_core aar_flowgen_lib aar_test_support
                                               GTest::gtest_main aar_warnings)
@@ -38,10 +39,11 @@ if(AAR_BUILD_NODE)
     set_tests_properties(dds_shm_clean PROPERTIES FIXTURES_SETUP dds LABELS node)
   endif()
   file(GLOB_RECURSE aar_node_test_sources CONFIGURE_DEPENDS
-       ${CMAKE_CURRENT_SOURCE_DIR}/node/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/idl/*_test.cpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/node/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/idl/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/tools/ig/ig_convert_test.cpp)
   list(FILTER aar_node_test_sources EXCLUDE REGEX ".*/node/e2e/.*")
   add_executable(aar_node_tests ${aar_node_test_sources})
-  target_link_libraries(aar_node_tests PRIVATE aar_node_lib aar_test_support GTest::gtest_main
+  target_link_libraries(aar_node_tests PRIVATE aar_ig_convert aar_node_lib aar_test_support GTest::gtest_main
                                                aar_warnings)
   gtest_discover_tests(aar_node_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS node FIXTURES_REQUIRED dds RUN_SERIAL TRUE)
@@ -72,6 +74,19 @@ if(AAR_BUILD_NODE)
 endif()
 # the installed tree, a vendor's project against it, the Debian packages (label install)
 add_subdirectory(install)
+
+# the layers of docs/DESIGN.md §2: no source includes a layer above its own; the second test
+# shows the check rejects a physics header that reaches into the simulation layer
+add_test(NAME include_layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+add_test(NAME include_layers_reject_an_upward_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/layer_violation
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(include_layers include_layers_reject_an_upward_include
+                     PROPERTIES LABELS format)
+set_tests_properties(include_layers_reject_an_upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "core/hose/reaches_up.hpp includes core/sim/sim_io.hpp")
 
 # formatting is part of the test run: .clang-format is the single source of truth
 find_program(AAR_CLANG_FORMAT NAMES clang-format clang-format-14)

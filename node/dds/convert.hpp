@@ -10,7 +10,6 @@
 #include "core/sim/sim_io.hpp"
 #include "node/input/aircraft_input.hpp"
 #include "node/loop/records.hpp"
-#include "tools/ig/aar_hose_ig.h"
 
 namespace aar::node {
 
@@ -55,11 +54,5 @@ bool FromSimControl(const ::aar::SimControl& in, ControlRecord& out) noexcept;
 
 /// The SimControl of hose `hose_id` that carries `in`.
 void ToSimControl(const ControlRecord& in, std::uint32_t hose_id, ::aar::SimControl& out) noexcept;
-
-/// The image-generator description (tools/ig/aar_hose_ig.h) of a HoseModel.
-void ToIgDescription(const ::aar::HoseModel& in, aar_ig::HoseDescription& out) noexcept;
-
-/// The image-generator coefficients of a HoseState.
-void ToIgCoefficients(const ::aar::HoseState& in, aar_ig::HoseCoefficients& out) noexcept;
 
 }  // namespace aar::node

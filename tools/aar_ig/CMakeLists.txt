@@ -7,5 +7,5 @@ if(NOT OpenSceneGraph_FOUND)
 endif()
 add_executable(aar_ig main.cpp)
 target_include_directories(aar_ig SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(aar_ig PRIVATE aar_node_lib ${OPENSCENEGRAPH_LIBRARIES}
+target_link_libraries(aar_ig PRIVATE aar_ig_convert aar_node_lib ${OPENSCENEGRAPH_LIBRARIES}
                                      aar_warnings)

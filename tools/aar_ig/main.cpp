@@ -51,6 +51,7 @@
 #include "node/dds/participant.hpp"
 #include "node/rt/periodic_schedule.hpp"
 #include "tools/ig/aar_hose_ig.h"
+#include "tools/ig/ig_convert.hpp"
 
 namespace {
 namespace fdds = eprosima::fastdds::dds;
@@ -121,14 +122,14 @@ class Listener : public fdds::DataReaderListener {
     if (reader == model_reader_) {
       while (reader->take_next_sample(model_.get(), &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || model_->hose_id() != hose_id_) continue;
-        aar::node::ToIgDescription(*model_, *latest_.model);
+        aar::tools::ToIgDescription(*model_, *latest_.model);
         latest_.have_model = true;
       }
     } else if (reader == state_reader_) {
       while (reader->take_next_sample(&state_, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || state_.hose_id() != hose_id_) continue;
         latest_.state = aar::node::FromHoseState(state_);
-        aar::node::ToIgCoefficients(state_, latest_.coefficients);
+        aar::tools::ToIgCoefficients(state_, latest_.coefficients);
         latest_.have_state = true;
         if (latest_.first_drawable_ns < 0 && latest_.have_model &&
             latest_.model->revision == state_.model_revision()) {

@@ -27,6 +27,7 @@
 #include "node/dds/participant.hpp"
 #include "node/rt/periodic_schedule.hpp"
 #include "tools/ig/aar_hose_ig.h"
+#include "tools/ig/ig_convert.hpp"
 
 namespace {
 namespace fdds = eprosima::fastdds::dds;
@@ -112,7 +113,7 @@ class Recorder : public fdds::DataReaderListener {
     } else if (reader == model_reader_) {
       while (reader->take_next_sample(model_sample_.get(), &info_) == ReturnCode_t::RETCODE_OK) {
         if (!info_.valid_data) continue;
-        aar::node::ToIgDescription(*model_sample_, *model_);
+        aar::tools::ToIgDescription(*model_sample_, *model_);
         have_model_ = true;
         ++models_;
       }
@@ -177,7 +178,7 @@ class Recorder : public fdds::DataReaderListener {
     ++n_states_;
     if (points_file_ && have_model_) {
       aar_ig::HoseCoefficients coefficients;
-      aar::node::ToIgCoefficients(s, coefficients);
+      aar::tools::ToIgCoefficients(s, coefficients);
       if (aar_ig::Reconstruct(*model_, coefficients, points_, buffer_.get())) {
         for (int i = 0; i < points_; ++i) {
           const double* p = buffer_[static_cast<std::size_t>(i)];

@@ -306,33 +306,6 @@ TEST(Convert, CouplingEventRoundTripKeepsEveryField) {
   }
 }
 
-TEST(Convert, ImageGeneratorViewRebuildsTheReferenceShapeWithZeroCoefficients) {
-  // zero coefficients: the rebuilt hose is the reference shape moved to the root; the shape is
-  // linear in s, which the IG's cubic interpolation reproduces to rounding (k eps |p|)
-  const auto d = MakeDescription();
-  auto model = std::make_unique<::aar::HoseModel>();
-  ToHoseModel(*d, 1, Vec3::Zero(), *model);
-  HoseStateRecord r = MakeRecord();
-  r.outputs.model_revision = d->revision;
-  for (auto& c : r.outputs.coefficients) c.c.fill(0.0);
-  r.outputs.q_WA = Quat::Identity();
-  auto state = std::make_unique<::aar::HoseState>();
-  ToHoseState(r, 1, *state);
-  auto ig = std::make_unique<aar_ig::HoseDescription>();
-  ToIgDescription(*model, *ig);
-  aar_ig::HoseCoefficients c;
-  ToIgCoefficients(*state, c);
-  constexpr int kPoints = 11;
-  double points[kPoints][3];
-  ASSERT_TRUE(aar_ig::Reconstruct(*ig, c, kPoints, points));
-  constexpr double kRounding = 64.0 * 3100.0 * std::numeric_limits<double>::epsilon();
-  for (int i = 0; i < kPoints; ++i) {
-    const double s = 30.0 * i / (kPoints - 1);
-    const Vec3 expected = r.outputs.p_WH + Vec3(-s, 0.01 * s, 0.2 * s);
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(points[i][a], expected[a], kRounding) << i;
-  }
-}
-
 TEST(Convert, SimControlRoundTripKeepsEveryCommandAndCutsAnOverlongText) {
   for (ControlCommand c : {ControlCommand::kReset, ControlCommand::kFreeze, ControlCommand::kRun,
                            ControlCommand::kSetHoseExtension, ControlCommand::kLoadParameters}) {
