@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The total air velocity around the tanker (DESIGN §4.1, issue 3 item 6): the free stream plus
+/// The total air velocity around the tanker (DESIGN §4.1): the free stream plus
 /// every enabled contribution, at N points in one call.
 ///
 /// \f[ \mathbf v(\mathbf p) = V \hat x_S + \sum_{k\ \mathrm{enabled}} \Delta\mathbf v_k(\mathbf p)

@@ -30,7 +30,7 @@
 /// k <= kMaxModesPerDirection. Characteristic roots are found to machine precision by safeguarded
 /// Newton iteration inside a sign-change bracket around the asymptotic root.
 ///
-/// Normal-mode basis (issue 5, the second selectable basis): orthonormal combinations
+/// Normal-mode basis (the second selectable basis): orthonormal combinations
 /// \Psi_k = \sum_a C_{ak} \psi_a of an inner polynomial set \psi_a (x = 2u - 1, P_m Legendre)
 /// that satisfies the root condition:
 ///  - pinned, \psi(0) = 0: \psi_0 = u, \psi_a = (P_{a+1} - P_{a-1})/\nu_a, a >= 1;

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The normal-mode basis: the lowest natural modes of a finely discretised transverse hose
-/// operator, orthonormalised on [0, 1] (issue 5's second, selectable basis; DESIGN §4.9).
+/// operator, orthonormalised on [0, 1] (the second, selectable basis; DESIGN §4.9).
 ///
 /// Operator: \mu \ddot w = (T w')' - (EI w'')'' on 0 < s < L with the root condition of the basis
 /// and an end mass m_tip at s = L (m_tip \ddot w = -T w' + (EI w'')' there, EI w'' = 0). It is

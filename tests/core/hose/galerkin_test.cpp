@@ -132,7 +132,7 @@ ChainErrors HangingChainErrors(RootCondition root, int n) {
   return e;
 }
 
-// issue 5: the lowest three transverse frequencies within 0.5 % at the default mode count
+// The lowest three transverse frequencies within 0.5 % at the default mode count
 constexpr double kChainRelTol = 5e-3;
 // the clamped basis forces y'(0) = 0 on a chain whose root slope is free: the Ritz error falls
 // like C/n (measured n * error = 0.066, 0.089, 0.10 for modes 1..3 from n = 8 on); C = 0.12

@@ -66,7 +66,7 @@ exact::HangingChain Chain(const ModalModelParams& p) {
 }
 
 TEST(ModalModel, HangingChainWithTheBasketHasItsBesselFrequencies) {
-  // issue 5: the lowest three transverse frequencies within 0.5 % with the default count (12),
+  // the lowest three transverse frequencies within 0.5 % with the default count (12),
   // and the error falling as functions are added. The pinned basis of seed eq. (7) converges
   // like the Galerkin projection of core/hose/galerkin.hpp (1e-6, 2e-5, 1.4e-4 at 12); the
   // extensibility EA = 1e9 N moves the exact frequencies by T/EA ~ 1e-6.

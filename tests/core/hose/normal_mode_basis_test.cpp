@@ -22,7 +22,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // cancel by ~1e2 (sum |C_a psi_a| ~ 1e2 |Psi|, measured Gram error 3e-12): 1e-11
 constexpr double kOrthonormalTol = 1e-12;
 constexpr double kClampedOrthonormalTol = 1e-11;
-// issue 5: the lowest three transverse frequencies within 0.5 %
+// The lowest three transverse frequencies within 0.5 %
 constexpr double kChainRelTol = 5e-3;
 // normal modes of the chain itself (pinned, EI = 0): the inner polynomials resolve the entire
 // functions J0(c sqrt(xi)) to rounding; eigenvalues of a 96 x 96 pencil to cond * eps: 1e-9

@@ -35,7 +35,7 @@ SteadyStateParams CatenaryParams(double axial_stiffness) {
 /// Rotates a vector about z (down) by `angle` [rad].
 Vec3 RotateZ(const Vec3& v, double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitZ()) * v; }
 
-// Issue 4 acceptance: the exact catenary to 1e-5 of the hose length and of the tension. RK4 at
+// The exact catenary to 1e-5 of the hose length and of the tension. RK4 at
 // h = L/600 = 0.05 m errs by C h^4 with C ~ L (w/T)^4 ~ 1e-4: about 1e-9 m, far inside.
 constexpr double kCatenaryRelTol = 1e-5;
 
