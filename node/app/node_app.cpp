@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stop_token>
 #include <thread>
 
 #include "core/app/program.hpp"
@@ -63,7 +64,9 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
 
   std::atomic<bool> loop_stop{false};
   host.WatchStop(&loop_stop);  // a lock-step wait for a build ends with the run
-  std::thread loop_thread([&] {
+  // a jthread: however this function is left, its destructor asks the loop to stop and joins it
+  std::jthread loop_thread([&](const std::stop_token& token) {
+    const std::stop_callback on_stop(token, [&] { loop_stop.store(true); });
     // the scheduler is raised on this thread only, after every DDS entity exists
     const RealtimeReport rt = ApplyRealtime(config.node.realtime);
     if (!rt.warnings.empty()) std::fprintf(stderr, "aar_node: %s\n", rt.warnings.c_str());
@@ -74,7 +77,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   std::unique_ptr<Participant> player_participant;
   std::unique_ptr<ScenarioPlayer> player;
   std::atomic<bool> player_done{false};
-  std::thread player_thread;
+  std::jthread player_thread;
   PlayerReport player_report;
   if (options.demo) {
     player_participant =
@@ -84,7 +87,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
     po.lockstep = config.node.timing == TimingMode::kLockstep;
     if (options.duration_s > 0.0) po.duration_s = options.duration_s;
     player = std::make_unique<ScenarioPlayer>(*player_participant, config, *scenario, po);
-    player_thread = std::thread([&] {
+    player_thread = std::jthread([&] {
       player_report = player->Run(stop);
       player_done.store(true);
     });
@@ -113,7 +116,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
 
   // shutdown in reverse order
   if (player_thread.joinable()) player_thread.join();
-  loop_stop.store(true);
+  loop_thread.request_stop();
   loop_thread.join();
   host.StopWorker();
   io.Stop();

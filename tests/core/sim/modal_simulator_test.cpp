@@ -21,6 +21,7 @@
 #include "core/sim/scenario_run.hpp"
 #include "core/solver/imex_integrator.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/test_config.hpp"
 
 namespace aar {
@@ -150,8 +151,13 @@ TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
   a.Snapshot(sa);
   b.Snapshot(sb);
   EXPECT_EQ(Hash(sa.y), Hash(sb.y));
-  std::printf("final state hash of approach.yaml with turbulence: %016llx\n",
-              static_cast<unsigned long long>(Hash(sa.y)));
+  // and the same bits as the stored run: a change of the numerics shows here first
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(Hash(sa.y)));
+  EXPECT_EQ(hash, test::StoredGolden("modal.approach.turbulence.final_state"))
+      << "the final state of approach.yaml with turbulence changed: if the numerics changed on "
+         "purpose, store the new hash in "
+      << test::GoldenPath() << " and give the reason in the commit";
   // replay from a snapshot is bit-identical too
   ModalSimulator c(HoseSimParamsFromConfig(config));
   ModalSimState mid = c.MakeState();

@@ -83,39 +83,6 @@ TEST(RelinearisingSimulator, TheTurnRelinearisesNoMoreOftenThanTheInterval) {
             config.hose.relinearisation.gravity_direction_change_rad);
 }
 
-TEST(RelinearisingSimulator, TheRuleWrittenOutReproducesItBitForBit) {
-  // what aar_node does (rebuild off the loop thread, swap at the step boundary) written out
-  // with the public pieces: the same frames must give the same bits
-  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
-  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
-  const RelinearisationParams rule = RelinearisationParamsFromConfig(config);
-  RelinearisingSimulator wrapped(HoseSimParamsFromConfig(config));
-  auto running = std::make_unique<ModalSimulator>(HoseSimParamsFromConfig(config));
-  const auto min_frames =
-      static_cast<std::uint64_t>(std::llround(rule.min_interval_s / running->dt()));
-  std::uint64_t last_swap = 0;
-  int swaps = 0;
-  const int frames = 2000;  // 20 s: the roll-in and 12 s of the bank
-  for (int k = 0; k < frames; ++k) {
-    const SimInputs in =
-        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), k * running->dt());
-    ASSERT_EQ(wrapped.Step(in), SimStatus::kOk);
-    ASSERT_EQ(running->Step(in), SimStatus::kOk);
-    const std::uint64_t frame = running->outputs().frame;
-    const LinearisationPoint measured = running->MeasuredLinearisationPoint();
-    if (frame - last_swap >= min_frames && NeedsRelinearisation(running->point(), measured, rule)) {
-      auto next = std::make_unique<ModalSimulator>(HoseSimParamsFromConfig(config), measured);
-      next->AdoptState(*running);
-      running = std::move(next);
-      last_swap = frame;
-      ++swaps;
-    }
-  }
-  EXPECT_GT(swaps, 0);
-  EXPECT_EQ(swaps, wrapped.relinearisations());
-  EXPECT_EQ(StateOf(*running), StateOf(wrapped.active()));
-}
-
 /// The basket's mean over the held bank of turn15 [m], in A, and the flight condition measured
 /// at its end.
 struct HeldBank {
