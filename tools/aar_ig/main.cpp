@@ -353,6 +353,188 @@ struct Options {
   std::vector<double> eye_R_m = {4.4, 0.0, -1.1};
 };
 
+/// What the IG draws: the hose, the basket, the exit, the probe and the text line.
+struct Scene {
+  osg::ref_ptr<osg::Group> root = new osg::Group;
+  Tube hose{kHosePoints};
+  osg::ref_ptr<osg::MatrixTransform> basket = new osg::MatrixTransform;
+  osg::ref_ptr<osg::MatrixTransform> hose_exit = new osg::MatrixTransform;
+  osg::ref_ptr<osg::MatrixTransform> probe = new osg::MatrixTransform;
+  osg::ref_ptr<osgText::Text> text = new osgText::Text;
+};
+
+/// Lights, hose, basket of rim radius `drogue_radius_m` [m], exit, probe and a text overlay of
+/// a `width` x `height` [px] view.
+std::unique_ptr<Scene> BuildScene(double drogue_radius_m, int width, int height) {
+  auto scene = std::make_unique<Scene>();
+  osg::Group* root = scene->root.get();
+  osg::ref_ptr<osg::LightModel> light_model = new osg::LightModel;
+  light_model->setTwoSided(true);  // the canopy is seen from inside and outside
+  light_model->setAmbientIntensity(osg::Vec4(0.45f, 0.45f, 0.45f, 1.0f));
+  root->getOrCreateStateSet()->setAttributeAndModes(light_model.get());
+  // the sun: above the tanker, a little aft and to the right (a direction in W: up is -z)
+  osg::ref_ptr<osg::Light> light = new osg::Light(0);
+  light->setPosition(osg::Vec4(-0.4f, 0.3f, -1.0f, 0.0f));
+  light->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
+  light->setAmbient(osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
+  osg::ref_ptr<osg::LightSource> sun = new osg::LightSource;
+  sun->setLight(light.get());
+  root->addChild(sun.get());
+  root->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::ON);
+  root->getOrCreateStateSet()->setMode(GL_LIGHT0, osg::StateAttribute::ON);
+  osg::ref_ptr<osg::Geode> hose_geode = new osg::Geode;
+  hose_geode->addDrawable(scene->hose.geometry());
+  Paint(hose_geode.get(), kHoseColour);
+  root->addChild(hose_geode.get());
+  scene->basket->addChild(Basket(drogue_radius_m).get());
+  root->addChild(scene->basket.get());
+  scene->hose_exit->addChild(
+      AxialSurface(0.0, kExitLength_m, kExitRadius_m, kExitRadius_m, kMetalColour));
+  root->addChild(scene->hose_exit.get());
+  scene->probe->addChild(
+      AxialSurface(-kProbeLength_m, 0.0, kProbeRadius_m, kProbeRadius_m, kMetalColour));
+  scene->probe->setNodeMask(0);
+  root->addChild(scene->probe.get());
+
+  // text overlay
+  osg::ref_ptr<osg::Camera> hud = new osg::Camera;
+  hud->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+  hud->setProjectionMatrixAsOrtho2D(0, width, 0, height);
+  hud->setViewMatrix(osg::Matrix::identity());
+  hud->setClearMask(GL_DEPTH_BUFFER_BIT);
+  hud->setRenderOrder(osg::Camera::POST_RENDER);
+  hud->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  osgText::Text* text = scene->text.get();
+  text->setCharacterSize(18.0f);
+  text->setPosition(osg::Vec3(10.0f, static_cast<float>(height) - 28.0f, 0.0f));
+  text->setColor(osg::Vec4(1.0f, 1.0f, 1.0f, 1.0f));
+  text->setDataVariance(osg::Object::DYNAMIC);
+  text->setText("waiting for aar/HoseModel and aar/HoseState");
+  osg::ref_ptr<osg::Geode> text_geode = new osg::Geode;
+  text_geode->addDrawable(text);
+  hud->addChild(text_geode.get());
+  root->addChild(hud.get());
+  return scene;
+}
+
+/// The OpenGL context of the view: a window, or an off-screen pbuffer (falling back to an
+/// undecorated window) when `offscreen`; null when there is none.
+osg::ref_ptr<osg::GraphicsContext> OpenContext(const Options& o, bool offscreen,
+                                               std::string& display) {
+  osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
+  traits->readDISPLAY();
+  traits->setUndefinedScreenDetailsToDefaultScreen();
+  traits->x = 0;
+  traits->y = 0;
+  traits->width = o.width;
+  traits->height = o.height;
+  traits->red = traits->green = traits->blue = 8;
+  traits->depth = 24;
+  traits->doubleBuffer = !offscreen;
+  traits->pbuffer = offscreen;
+  traits->windowDecoration = !offscreen;
+  traits->windowName = "aar_ig";
+  display = traits->displayName();
+  osg::ref_ptr<osg::GraphicsContext> gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+  if (!gc && offscreen) {  // no pbuffer: an undecorated window of the same size
+    traits->pbuffer = false;
+    traits->windowDecoration = false;
+    gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+  }
+  return gc;
+}
+
+/// What one frame of the IG has to draw, copied from the listener under its lock.
+struct Drawable {
+  aar::node::HoseStateRecord state;
+  aar_ig::HoseCoefficients c;
+  aar::node::AircraftSample tanker;
+  aar::node::AircraftSample receiver;
+  bool have_tanker = false;
+  bool have_receiver = false;
+  bool matching = false;  // a HoseModel and a HoseState of its revision
+  std::int64_t first_drawable_ns = -1;
+};
+
+/// Copies the listener's latest samples (and the model, when a state matches it) into `d`.
+void TakeLatest(Latest& latest, aar_ig::HoseDescription& model, Drawable& d) {
+  const std::lock_guard<std::mutex> lock(latest.mutex);
+  d.matching = false;
+  if (latest.have_model && latest.have_state) {
+    model = *latest.model;
+    d.state = latest.state;
+    d.c = latest.coefficients;
+    d.matching = model.revision == d.c.model_revision;
+  }
+  d.first_drawable_ns = latest.first_drawable_ns;
+  d.tanker = latest.tanker;
+  d.have_tanker = latest.have_tanker;
+  d.receiver = latest.receiver;
+  d.have_receiver = latest.have_receiver;
+}
+
+/// Moves the scene's models and the camera to frame `d` with the rebuilt hose `points` (in W
+/// moved to `origin`); returns what the frame shows.
+FrameInfo PlaceScene(const aar::Config& config, const Options& o, const Drawable& d,
+                     const Vec& origin, const std::vector<Vec>& points, double hose_radius,
+                     Scene& scene, osg::Camera& camera) {
+  const aar::SimOutputs& out = d.state.outputs;
+  const bool pilot = o.camera == "pilot";
+  scene.hose.Update(points, hose_radius);
+  scene.basket->setMatrix(osg::Matrixd::rotate(ToOsg(out.q_WD)) *
+                          osg::Matrixd::translate(ToVec(out.p_WD) - origin));
+  // the hose exit along the tanker's body x (frame A's heading before the first tanker state)
+  const aar::Quat q_WT = d.have_tanker ? d.tanker.q_WB : out.q_WA;
+  scene.hose_exit->setMatrix(osg::Matrixd::rotate(ToOsg(q_WT)));
+  if (d.have_receiver) {
+    const aar::Vec3 tip_R(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
+                          config.receiver.probe_tip_m[2]);
+    scene.probe->setMatrix(
+        osg::Matrixd::rotate(ToOsg(d.receiver.q_WB)) *
+        osg::Matrixd::translate(ToVec(d.receiver.p_WB + d.receiver.q_WB * tip_R) - origin));
+    scene.probe->setNodeMask(~0u);
+  }
+  // cameras: chase behind, right of and above the basket in A, looking at the hose a quarter
+  // of its length ahead of the basket;
+  // the pilot's eye in the receiver (or, with no receiver, 6 m behind the basket)
+  const aar::Mat3 R_WA = out.q_WA.toRotationMatrix();
+  const Vec up_W(0.0, 0.0, -1.0);
+  Vec eye;
+  Vec centre;
+  Vec up = up_W;
+  if (pilot && d.have_receiver) {
+    const aar::Vec3 eye_R(o.eye_R_m[0], o.eye_R_m[1], o.eye_R_m[2]);
+    eye = ToVec(d.receiver.p_WB + d.receiver.q_WB * eye_R) - origin;
+    centre = eye + ToVec(d.receiver.q_WB * aar::Vec3::UnitX());
+    up = ToVec(d.receiver.q_WB * aar::Vec3(0.0, 0.0, -1.0));
+  } else if (pilot) {
+    eye = ToVec(out.p_WD + R_WA * aar::Vec3(-6.0, 0.0, -1.0)) - origin;
+    centre = ToVec(out.p_WD) - origin;
+  } else {
+    eye = ToVec(out.p_WD + R_WA * aar::Vec3(-14.0, 9.0, -4.0)) - origin;
+    centre = points[static_cast<std::size_t>(kHosePoints * 3 / 4)];
+  }
+  camera.setViewMatrixAsLookAt(eye, centre, up);
+  FrameInfo shown;
+  shown.frame = d.state.frame;
+  shown.sim_time_s = out.sim_time_s;
+  shown.origin_W = origin;
+  shown.view = camera.getViewMatrix();
+  shown.projection = camera.getProjectionMatrix();
+  const double latency_ms =
+      1e-6 * static_cast<double>(aar::node::WallClockNowNs() - d.state.tanker.source_time_ns);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "frame %llu   t %.2f s   HoseModel rev %u   coupling %s   %s   latency %.1f ms"
+                "   %s camera",
+                static_cast<unsigned long long>(d.state.frame), out.sim_time_s,
+                static_cast<unsigned>(d.c.model_revision), CouplingName(out.coupling),
+                aar::node::NodeStatusName(d.state.status), latency_ms,
+                pilot ? "pilot's-eye" : "chase");
+  scene.text->setText(line);
+  return shown;
+}
+
 int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& stop) {
   Latest latest;
   Listener listener(latest, static_cast<std::uint32_t>(config.node.hose_id),
@@ -375,97 +557,28 @@ int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& st
     r->set_listener(&listener);
   }
 
-  // the scene
   const double hose_radius = 0.5 * config.hose.outer_diameter_m;
-  osg::ref_ptr<osg::Group> root = new osg::Group;
-  osg::ref_ptr<osg::LightModel> light_model = new osg::LightModel;
-  light_model->setTwoSided(true);  // the canopy is seen from inside and outside
-  light_model->setAmbientIntensity(osg::Vec4(0.45f, 0.45f, 0.45f, 1.0f));
-  root->getOrCreateStateSet()->setAttributeAndModes(light_model.get());
-  // the sun: above the tanker, a little aft and to the right (a direction in W: up is -z)
-  osg::ref_ptr<osg::Light> light = new osg::Light(0);
-  light->setPosition(osg::Vec4(-0.4f, 0.3f, -1.0f, 0.0f));
-  light->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
-  light->setAmbient(osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
-  osg::ref_ptr<osg::LightSource> sun = new osg::LightSource;
-  sun->setLight(light.get());
-  root->addChild(sun.get());
-  root->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::ON);
-  root->getOrCreateStateSet()->setMode(GL_LIGHT0, osg::StateAttribute::ON);
-  Tube hose(kHosePoints);
-  osg::ref_ptr<osg::Geode> hose_geode = new osg::Geode;
-  hose_geode->addDrawable(hose.geometry());
-  Paint(hose_geode.get(), kHoseColour);
-  root->addChild(hose_geode.get());
-  osg::ref_ptr<osg::MatrixTransform> basket = new osg::MatrixTransform;
-  basket->addChild(Basket(config.drogue.radius_m).get());
-  root->addChild(basket.get());
-  osg::ref_ptr<osg::MatrixTransform> hose_exit = new osg::MatrixTransform;
-  hose_exit->addChild(AxialSurface(0.0, kExitLength_m, kExitRadius_m, kExitRadius_m, kMetalColour));
-  root->addChild(hose_exit.get());
-  osg::ref_ptr<osg::MatrixTransform> probe = new osg::MatrixTransform;
-  probe->addChild(AxialSurface(-kProbeLength_m, 0.0, kProbeRadius_m, kProbeRadius_m, kMetalColour));
-  probe->setNodeMask(0);
-  root->addChild(probe.get());
-
-  // text overlay
-  osg::ref_ptr<osg::Camera> hud = new osg::Camera;
-  hud->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-  hud->setProjectionMatrixAsOrtho2D(0, o.width, 0, o.height);
-  hud->setViewMatrix(osg::Matrix::identity());
-  hud->setClearMask(GL_DEPTH_BUFFER_BIT);
-  hud->setRenderOrder(osg::Camera::POST_RENDER);
-  hud->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
-  osg::ref_ptr<osgText::Text> text = new osgText::Text;
-  text->setCharacterSize(18.0f);
-  text->setPosition(osg::Vec3(10.0f, static_cast<float>(o.height) - 28.0f, 0.0f));
-  text->setColor(osg::Vec4(1.0f, 1.0f, 1.0f, 1.0f));
-  text->setDataVariance(osg::Object::DYNAMIC);
-  text->setText("waiting for aar/HoseModel and aar/HoseState");
-  osg::ref_ptr<osg::Geode> text_geode = new osg::Geode;
-  text_geode->addDrawable(text.get());
-  hud->addChild(text_geode.get());
-  root->addChild(hud.get());
-
-  // the window, or an off-screen pbuffer for a snapshot
+  const std::unique_ptr<Scene> scene = BuildScene(config.drogue.radius_m, o.width, o.height);
   const bool offscreen = !o.snapshot.empty();
-  osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
-  traits->readDISPLAY();
-  traits->setUndefinedScreenDetailsToDefaultScreen();
-  traits->x = 0;
-  traits->y = 0;
-  traits->width = o.width;
-  traits->height = o.height;
-  traits->red = traits->green = traits->blue = 8;
-  traits->depth = 24;
-  traits->doubleBuffer = !offscreen;
-  traits->pbuffer = offscreen;
-  traits->windowDecoration = !offscreen;
-  traits->windowName = "aar_ig";
-  osg::ref_ptr<osg::GraphicsContext> gc = osg::GraphicsContext::createGraphicsContext(traits.get());
-  if (!gc && offscreen) {  // no pbuffer: an undecorated window of the same size
-    traits->pbuffer = false;
-    traits->windowDecoration = false;
-    gc = osg::GraphicsContext::createGraphicsContext(traits.get());
-  }
+  std::string display;
+  const osg::ref_ptr<osg::GraphicsContext> gc = OpenContext(o, offscreen, display);
   if (!gc) {
     std::fprintf(stderr, "aar_ig: no OpenGL context on display '%s' (is an X server running?)\n",
-                 traits->displayName().c_str());
+                 display.c_str());
     return static_cast<int>(aar::kExitFailure);
   }
   osgViewer::Viewer viewer;
   viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
-  viewer.setSceneData(root.get());
+  viewer.setSceneData(scene->root.get());
   viewer.setLightingMode(osg::View::NO_LIGHT);  // the scene's own sun above
   osg::Camera* camera = viewer.getCamera();
   camera->setGraphicsContext(gc.get());
   camera->setViewport(new osg::Viewport(0, 0, o.width, o.height));
-  const GLenum draw_buffer = traits->doubleBuffer ? GL_BACK : GL_FRONT;
+  const GLenum draw_buffer = offscreen ? GL_FRONT : GL_BACK;  // single-buffered off screen
   camera->setDrawBuffer(draw_buffer);
   camera->setReadBuffer(draw_buffer);
   camera->setClearColor(kSky);
-  const bool pilot = o.camera == "pilot";
-  const double fovy_deg = pilot ? 50.0 : 40.0;
+  const double fovy_deg = o.camera == "pilot" ? 50.0 : 40.0;
   camera->setProjectionMatrixAsPerspective(fovy_deg, static_cast<double>(o.width) / o.height,
                                            kNear_m, kFar_m);
   camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -479,6 +592,7 @@ int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& st
   std::vector<Vec> points(static_cast<std::size_t>(kHosePoints));
   FrameInfo shown;
   FrameInfo requested;
+  Drawable d;
   const auto start = std::chrono::steady_clock::now();
   bool drawn_any = false;
   int exit_code = static_cast<int>(aar::kExitOk);
@@ -486,91 +600,19 @@ int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& st
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (o.duration_s > 0.0 && elapsed > o.duration_s) break;
-    aar::node::HoseStateRecord state;
-    aar_ig::HoseCoefficients c;
-    aar::node::AircraftSample tanker;
-    aar::node::AircraftSample receiver;
-    bool have_tanker = false;
-    bool have_receiver = false;
-    bool drawable = false;
-    std::int64_t first_drawable_ns = -1;
-    {
-      const std::lock_guard<std::mutex> lock(latest.mutex);
-      if (latest.have_model && latest.have_state) {
-        *model = *latest.model;
-        state = latest.state;
-        c = latest.coefficients;
-        drawable = model->revision == c.model_revision;
-      }
-      first_drawable_ns = latest.first_drawable_ns;
-      tanker = latest.tanker;
-      have_tanker = latest.have_tanker;
-      receiver = latest.receiver;
-      have_receiver = latest.have_receiver;
-    }
-    if (drawable && aar_ig::Reconstruct(*model, c, kHosePoints, rebuilt)) {
-      const aar::SimOutputs& out = state.outputs;
-      const Vec origin = ToVec(out.p_WH);  // drawn in W moved to the hose root
+    TakeLatest(latest, *model, d);
+    if (d.matching && aar_ig::Reconstruct(*model, d.c, kHosePoints, rebuilt)) {
+      const Vec origin = ToVec(d.state.outputs.p_WH);  // drawn in W moved to the hose root
       for (int i = 0; i < kHosePoints; ++i) {
         const double* p = rebuilt[static_cast<std::size_t>(i)];
         points[static_cast<std::size_t>(i)] = Vec(p[0], p[1], p[2]) - origin;
       }
-      hose.Update(points, hose_radius);
-      basket->setMatrix(osg::Matrixd::rotate(ToOsg(out.q_WD)) *
-                        osg::Matrixd::translate(ToVec(out.p_WD) - origin));
-      // the hose exit along the tanker's body x (frame A's heading before the first tanker state)
-      const aar::Quat q_WT = have_tanker ? tanker.q_WB : out.q_WA;
-      hose_exit->setMatrix(osg::Matrixd::rotate(ToOsg(q_WT)));
-      if (have_receiver) {
-        const aar::Vec3 tip_R(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
-                              config.receiver.probe_tip_m[2]);
-        probe->setMatrix(
-            osg::Matrixd::rotate(ToOsg(receiver.q_WB)) *
-            osg::Matrixd::translate(ToVec(receiver.p_WB + receiver.q_WB * tip_R) - origin));
-        probe->setNodeMask(~0u);
-      }
-      // cameras: chase behind, right of and above the basket in A, looking at the hose a quarter
-      // of its length ahead of the basket;
-      // the pilot's eye in the receiver (or, with no receiver, 6 m behind the basket)
-      const aar::Mat3 R_WA = out.q_WA.toRotationMatrix();
-      const Vec up_W(0.0, 0.0, -1.0);
-      Vec eye;
-      Vec centre;
-      Vec up = up_W;
-      if (pilot && have_receiver) {
-        const aar::Vec3 eye_R(o.eye_R_m[0], o.eye_R_m[1], o.eye_R_m[2]);
-        eye = ToVec(receiver.p_WB + receiver.q_WB * eye_R) - origin;
-        centre = eye + ToVec(receiver.q_WB * aar::Vec3::UnitX());
-        up = ToVec(receiver.q_WB * aar::Vec3(0.0, 0.0, -1.0));
-      } else if (pilot) {
-        eye = ToVec(out.p_WD + R_WA * aar::Vec3(-6.0, 0.0, -1.0)) - origin;
-        centre = ToVec(out.p_WD) - origin;
-      } else {
-        eye = ToVec(out.p_WD + R_WA * aar::Vec3(-14.0, 9.0, -4.0)) - origin;
-        centre = points[static_cast<std::size_t>(kHosePoints * 3 / 4)];
-      }
-      camera->setViewMatrixAsLookAt(eye, centre, up);
-      shown.frame = state.frame;
-      shown.sim_time_s = out.sim_time_s;
-      shown.origin_W = origin;
-      shown.view = camera->getViewMatrix();
-      shown.projection = camera->getProjectionMatrix();
-      const double latency_ms =
-          1e-6 * static_cast<double>(aar::node::WallClockNowNs() - state.tanker.source_time_ns);
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "frame %llu   t %.2f s   HoseModel rev %u   coupling %s   %s   latency %.1f ms"
-                    "   %s camera",
-                    static_cast<unsigned long long>(state.frame), out.sim_time_s,
-                    static_cast<unsigned>(c.model_revision), CouplingName(out.coupling),
-                    aar::node::NodeStatusName(state.status), latency_ms,
-                    pilot ? "pilot's-eye" : "chase");
-      text->setText(line);
+      shown = PlaceScene(config, o, d, origin, points, hose_radius, *scene, *camera);
       drawn_any = true;
     }
     // a snapshot: the first frame drawn after --snapshot-after seconds of drawable states
-    if (offscreen && drawn_any && !capture->done() && first_drawable_ns >= 0 &&
-        aar::node::MonotonicNowNs() - first_drawable_ns >
+    if (offscreen && drawn_any && !capture->done() && d.first_drawable_ns >= 0 &&
+        aar::node::MonotonicNowNs() - d.first_drawable_ns >
             static_cast<std::int64_t>(o.snapshot_after_s * 1e9)) {
       capture->Request();
       requested = shown;
