@@ -585,6 +585,8 @@ int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& st
   osg::ref_ptr<Capture> capture = new Capture(o.width, o.height);
   camera->setFinalDrawCallback(capture.get());
   viewer.realize();
+  std::fprintf(stderr, "aar_ig: %s on display '%s', waiting for aar/HoseModel and aar/HoseState\n",
+               offscreen ? "rendering off screen" : "drawing", display.c_str());
 
   auto model = std::make_unique<aar_ig::HoseDescription>();
   std::vector<double> buffer(static_cast<std::size_t>(kHosePoints) * 3);

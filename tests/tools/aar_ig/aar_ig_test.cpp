@@ -4,9 +4,11 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -68,11 +70,20 @@ TEST(AarIg, ASnapshotShowsTheHoseWhereTheRecordersPointsProject) {
                    config, "--set", on_domain, "--snapshot", png, "--snapshot-after", "1",
                    "--timeout", "60", "--width", "960", "--height", "540"},
                   (dir / "ig.log").string());
-  ChildProcess node(NodeCommand(domain, {"node.timing=lockstep"}), (dir / "node.log").string());
-  ChildProcess player({AAR_PLAYER_EXE, "--config", config, "--set", on_domain, "--scenario",
-                       std::string(AAR_SOURCE_DIR) + "/config/scenarios/approach.yaml",
-                       "--lockstep", "--duration", "20"},
-                      (dir / "player.log").string());
+  // the run starts once the IG's readers exist (the IG says so after its OpenGL context is up),
+  // and goes in real time, so that the best-effort recorder keeps every frame the IG may show
+  const auto ig_ready_by =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kIgWait_s);
+  while (ig.Log().find("waiting for aar/HoseModel") == std::string::npos &&
+         std::chrono::steady_clock::now() < ig_ready_by) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_NE(ig.Log().find("waiting for aar/HoseModel"), std::string::npos) << ig.Log();
+  ChildProcess node(NodeCommand(domain, {}), (dir / "node.log").string());
+  ChildProcess player(
+      {AAR_PLAYER_EXE, "--config", config, "--set", on_domain, "--scenario",
+       std::string(AAR_SOURCE_DIR) + "/config/scenarios/approach.yaml", "--duration", "20"},
+      (dir / "player.log").string());
   EXPECT_EQ(ig.Wait(kIgWait_s), 0) << ig.Log();
   player.Stop(SIGINT, kStopWait_s);
   EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
