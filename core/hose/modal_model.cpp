@@ -154,48 +154,9 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
     steady_input_.air_basket_A = samples.back().v_rel_A;
   }
 
-  // mass: hose by quadrature, basket translation at the end, basket rotation about x0
-  mass_ = Eigen::MatrixXd::Zero(n_, n_);
-  const double mu = sp.linear_density;
-  const double m = sp.drogue.mass;
-  const Vec3 d_cg = -sp.drogue.cg_offset * axis0_;  // CG from the coupling point
-  std::array<Vec3, 3> basis_end_dirs = e_end_;
-  for (int d1 = 0; d1 < 3; ++d1) {
-    for (int d2 = 0; d2 < 3; ++d2) {
-      const auto a1 = static_cast<std::size_t>(d1);
-      const auto a2 = static_cast<std::size_t>(d2);
-      for (int j = 0; j < n_dir_[a1]; ++j) {
-        for (int k = 0; k < n_dir_[a2]; ++k) {
-          double hose = 0.0;
-          if (d1 == d2) {
-            for (int i = 0; i < n_quad_; ++i) hose += w_ds_(i) * mu * b_[a1](i, j) * b_[a2](i, k);
-          }
-          const double basket =
-              m * b_end_[a1](j) * b_end_[a2](k) * basis_end_dirs[a1].dot(basis_end_dirs[a2]);
-          mass_(offset_[a1] + j, offset_[a2] + k) = hose + basket;
-        }
-      }
-    }
-  }
-  // inertia about the CG in A: D axes x = trim axis, z = first rotation axis, y = z x x
-  const Mat3 inertia_A = BasketInertiaA(params.inertia_cg_D, axis0_);
-  for (int i = 0; i < 2; ++i) {
-    const Vec3 arm_i = e_rot_[static_cast<std::size_t>(i)].cross(d_cg);
-    for (int d = 0; d < 3; ++d) {
-      const auto a = static_cast<std::size_t>(d);
-      for (int j = 0; j < n_dir_[a]; ++j) {
-        const double c = m * b_end_[a](j) * e_end_[a].dot(arm_i);
-        mass_(offset_[a] + j, total + i) = c;
-        mass_(total + i, offset_[a] + j) = c;
-      }
-    }
-    for (int k = 0; k < 2; ++k) {
-      const Vec3 arm_k = e_rot_[static_cast<std::size_t>(k)].cross(d_cg);
-      mass_(total + i, total + k) =
-          e_rot_[static_cast<std::size_t>(i)].dot(inertia_A * e_rot_[static_cast<std::size_t>(k)]) +
-          m * arm_i.dot(arm_k);
-    }
-  }
+  // the transverse functions' inextensional companions, then the mass of the trial functions
+  BuildCompanions();
+  BuildMass();
   mass_inverse_ = mass_.inverse();
   {
     // normal matrix of the mass-weighted least squares of AdoptCoordinates: symmetric positive
@@ -243,6 +204,142 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
     damping_.col(j) = derivative(v(j), hv, true);
   }
   stiffness_ = k_elastic_ + k_aero_;
+
+  // the force balance of the steady state (the tension's reference) and the published map
+  {
+    Shape(q.data(), v.data(), shape, false);
+    std::array<Vec3, kMaxQuadraturePoints> f{};
+    DrogueAeroLoads basket;
+    PointAeroLoads(shape, steady_input_, f, basket);
+    rest_point_loads_.fill(Vec3::Zero());
+    rest_end_load_.setZero();
+    std::array<Vec3, kMaxQuadraturePoints> point{};
+    Vec3 end_load = Vec3::Zero();
+    BalanceLoads(shape, f, basket, v.data(), steady_input_, point, end_load);
+    rest_point_loads_ = point;
+    rest_end_load_ = end_load;
+    const SteadyAt root = Interpolate(0.0);
+    tension_root0_ = root.tension;
+    tangent_root0_ = root.t;
+  }
+  BuildPublication();
+}
+
+double ModalModel::CurvatureComponent(int d, double s) const noexcept {
+  const SteadyAt st = Interpolate(s);
+  return st.kappa.dot(d == 1 ? st.n : st.b);
+}
+
+void ModalModel::BuildCompanions() {
+  const auto& samples = steady_.samples;
+  const int last = static_cast<int>(samples.size()) - 1;
+  const double h = length_ / last;
+  // three-point Gauss-Legendre on each steady interval: kappa is linear there, B smooth
+  constexpr int kIntervalPoints = 3;
+  const QuadratureRule unit = GaussLegendre(kIntervalPoints, 0.0, 1.0);
+  for (int d = 1; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    cu_[dd] = SampleMatrix::Zero(n_quad_, nd);
+    kappa_d_[dd] = PointVector::Zero(n_quad_);
+    cu_end_[dd] = ModalVector::Zero(nd);
+    companion_table_[dd].assign(static_cast<std::size_t>((last + 1) * nd), 0.0);
+    if (!params_.inextensional_companions) continue;
+    std::vector<double>& table = companion_table_[dd];
+    for (int j = 0; j < last; ++j) {
+      for (int k = 0; k < nd; ++k) {
+        table[static_cast<std::size_t>((j + 1) * nd + k)] =
+            table[static_cast<std::size_t>(j * nd + k)];
+      }
+      for (int g = 0; g < kIntervalPoints; ++g) {
+        const double sg = (j + unit.nodes(g)) * h;
+        const double weight = h * unit.weights(g) * CurvatureComponent(d, sg);
+        for (int k = 0; k < nd; ++k) {
+          table[static_cast<std::size_t>((j + 1) * nd + k)] +=
+              weight * bases_[dd].Evaluate(k, sg / length_).b;
+        }
+      }
+    }
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      // U' = (kappa . e_d) B at the points, from the kappa the kinematics uses
+      kappa_d_[dd](i) = kappa_[ii].dot(Direction(d, ii));
+      for (int k = 0; k < nd; ++k) cu_[dd](i, k) = Companion(d, k, s_(i));
+    }
+    for (int k = 0; k < nd; ++k) {
+      cu_end_[dd](k) = table[static_cast<std::size_t>(last * nd + k)];
+    }
+  }
+}
+
+double ModalModel::Companion(int direction, int k, double s) const noexcept {
+  if (direction < 1 || direction > 2 || !params_.inextensional_companions) return 0.0;
+  const auto dd = static_cast<std::size_t>(direction);
+  const int nd = n_dir_[dd];
+  if (k < 0 || k >= nd) return 0.0;
+  const int last = static_cast<int>(steady_.samples.size()) - 1;
+  const double h = length_ / last;
+  const double x = std::clamp(s / h, 0.0, static_cast<double>(last));
+  const int j = std::min(static_cast<int>(x), last - 1);
+  double u = companion_table_[dd][static_cast<std::size_t>(j * nd + k)];
+  // the rest of the interval [s_j, s] by three-point Gauss-Legendre (nodes and weights on [0, 1])
+  constexpr std::array<double, 3> kNodes = {0.1127016653792583, 0.5, 0.8872983346207417};
+  constexpr std::array<double, 3> kWeights = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+  const double a = j * h;
+  const double span = x * h - a;
+  if (span > 0.0) {
+    for (std::size_t g = 0; g < kNodes.size(); ++g) {
+      const double sg = a + kNodes[g] * span;
+      u += span * kWeights[g] * CurvatureComponent(direction, sg) *
+           bases_[dd].Evaluate(k, sg / length_).b;
+    }
+  }
+  return u;
+}
+
+void ModalModel::BuildMass() {
+  const SteadyStateParams& sp = params_.steady;
+  const double mu = sp.linear_density;
+  const double m = sp.drogue.mass;
+  const int total = n_ - 2;
+  mass_ = Eigen::MatrixXd::Zero(n_, n_);
+  const Vec3 d_cg = -sp.drogue.cg_offset * axis0_;  // CG from the coupling point
+  std::array<Vec3, kMaxQuadraturePoints> field{};
+  CoordinateVector column(n_);
+  CoordinateVector unit = CoordinateVector::Zero(n_);
+  ModalShape shape;
+  const CoordinateVector zero = CoordinateVector::Zero(n_);
+  for (int j = 0; j < total; ++j) {
+    // trial function j at the points and the end: the velocity field of q dot = e_j
+    unit(j) = 1.0;
+    Shape(zero.data(), unit.data(), shape, false);
+    unit(j) = 0.0;
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      field[k] = mu * shape.r_dot[k];
+    }
+    ProjectLoads(field.data(), m * shape.x0_dot, column.data());
+    mass_.col(j).head(total) = column.head(total);
+    // coupling to the basket rotations: the CG moves with theta x d_cg
+    for (int r = 0; r < 2; ++r) {
+      const Vec3 arm = e_rot_[static_cast<std::size_t>(r)].cross(d_cg);
+      mass_(total + r, j) = m * shape.x0_dot.dot(arm);
+      mass_(j, total + r) = mass_(total + r, j);
+    }
+  }
+  // inertia about the CG in A: D axes x = trim axis, z = first rotation axis, y = z x x
+  const Mat3 inertia_A = BasketInertiaA(params_.inertia_cg_D, axis0_);
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 arm_i = e_rot_[static_cast<std::size_t>(i)].cross(d_cg);
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 arm_k = e_rot_[static_cast<std::size_t>(k)].cross(d_cg);
+      mass_(total + i, total + k) =
+          e_rot_[static_cast<std::size_t>(i)].dot(inertia_A * e_rot_[static_cast<std::size_t>(k)]) +
+          m * arm_i.dot(arm_k);
+    }
+  }
+  // the projections sum the same products in different orders: symmetric to rounding
+  mass_ = 0.5 * (mass_ + mass_.transpose()).eval();
 }
 
 Eigen::MatrixXd ModalModel::FirstOrderMatrix() const {
@@ -255,14 +352,7 @@ Eigen::MatrixXd ModalModel::FirstOrderMatrix() const {
 
 void ModalModel::Shape(const double* q, const double* q_dot, ModalShape& out,
                        bool with_bending) const noexcept {
-  PointVector a(n_quad_), da(n_quad_), dda(n_quad_), av(n_quad_);
-  for (int i = 0; i < n_quad_; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    out.r[k] = r0_[k];
-    out.dr_ds[k] = stretch0_(i) * e_t_[k];
-    out.d2r[k] = stretch0_(i) * kappa_[k];
-    out.r_dot[k].setZero();
-  }
+  std::array<PointVector, 3> a, da, dda, av;
   out.x0 = steady_.p_drogue_A;
   out.x0_dot.setZero();
   for (int d = 0; d < 3; ++d) {
@@ -270,26 +360,51 @@ void ModalModel::Shape(const double* q, const double* q_dot, ModalShape& out,
     const int nd = n_dir_[dd];
     const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], nd);
     const Eigen::Map<const Eigen::VectorXd> vd(q_dot + offset_[dd], nd);
-    a.noalias() = b_[dd].leftCols(nd) * qd;
-    da.noalias() = db_[dd].leftCols(nd) * qd;
+    a[dd].noalias() = b_[dd].leftCols(nd) * qd;
+    da[dd].noalias() = db_[dd].leftCols(nd) * qd;
     if (with_bending) {
-      dda.noalias() = ddb_[dd].leftCols(nd) * qd;
+      dda[dd].noalias() = ddb_[dd].leftCols(nd) * qd;
     } else {
-      dda.setZero();
+      dda[dd].setZero(n_quad_);
     }
-    av.noalias() = b_[dd].leftCols(nd) * vd;
-    for (int i = 0; i < n_quad_; ++i) {
-      const auto k = static_cast<std::size_t>(i);
+    av[dd].noalias() = b_[dd].leftCols(nd) * vd;
+    out.x0 += b_end_[dd].head(nd).dot(qd) * e_end_[dd];
+    out.x0_dot += b_end_[dd].head(nd).dot(vd) * e_end_[dd];
+  }
+  if (params_.inextensional_companions) {
+    // the companions' tangential motion U and its slope U' = (kappa . e_d) B
+    for (int d = 1; d < 3; ++d) {
+      const auto dd = static_cast<std::size_t>(d);
+      const int nd = n_dir_[dd];
+      const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], nd);
+      const Eigen::Map<const Eigen::VectorXd> vd(q_dot + offset_[dd], nd);
+      a[0].noalias() += cu_[dd].leftCols(nd) * qd;
+      da[0] += kappa_d_[dd].cwiseProduct(a[dd]);
+      av[0].noalias() += cu_[dd].leftCols(nd) * vd;
+      out.x0 += cu_end_[dd].head(nd).dot(qd) * e_end_[0];
+      out.x0_dot += cu_end_[dd].head(nd).dot(vd) * e_end_[0];
+    }
+  }
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    Vec3 r = r0_[k];
+    Vec3 dr = stretch0_(i) * e_t_[k];
+    Vec3 d2r = stretch0_(i) * kappa_[k];
+    Vec3 r_dot = Vec3::Zero();
+    for (int d = 0; d < 3; ++d) {
+      const auto dd = static_cast<std::size_t>(d);
       const Vec3& e = Direction(d, k);
       // e' along s: t' = kappa; n' = -(kappa . n) t; b' = -(kappa . b) t (parallel transport)
       const Vec3 de = d == 0 ? kappa_[k] : Vec3(-kappa_[k].dot(e) * e_t_[k]);
-      out.r[k] += a(i) * e;
-      out.dr_ds[k] += da(i) * e + a(i) * de;
-      out.d2r[k] += dda(i) * e;
-      out.r_dot[k] += av(i) * e;
+      r += a[dd](i) * e;
+      dr += da[dd](i) * e + a[dd](i) * de;
+      d2r += dda[dd](i) * e;
+      r_dot += av[dd](i) * e;
     }
-    out.x0 += b_end_[dd].head(nd).dot(qd) * e_end_[dd];
-    out.x0_dot += b_end_[dd].head(nd).dot(vd) * e_end_[dd];
+    out.r[k] = r;
+    out.dr_ds[k] = dr;
+    out.d2r[k] = d2r;
+    out.r_dot[k] = r_dot;
   }
   const int nr = n_ - 2;
   const Vec3 theta = q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1];
@@ -297,12 +412,53 @@ void ModalModel::Shape(const double* q, const double* q_dot, ModalShape& out,
   out.omega_D = q_dot[nr] * e_rot_[0] + q_dot[nr + 1] * e_rot_[1];
 }
 
+void ModalModel::Project(const std::array<PointVector, 3>& value,
+                         const std::array<PointVector, 3>* slope, const std::array<double, 3>& end,
+                         double* q_out) const noexcept {
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
+    out.noalias() = b_[dd].leftCols(nd).transpose() * value[dd];
+    if (slope != nullptr) out.noalias() += db_[dd].leftCols(nd).transpose() * (*slope)[dd];
+    out += end[dd] * b_end_[dd].head(nd);
+    if (d > 0 && params_.inextensional_companions) {
+      // the companion moves along e_t with U and strains along it with U' = (kappa . e_d) B
+      out.noalias() += cu_[dd].leftCols(nd).transpose() * value[0];
+      if (slope != nullptr) {
+        out.noalias() += b_[dd].leftCols(nd).transpose() * kappa_d_[dd].cwiseProduct((*slope)[0]);
+      }
+      out += end[0] * cu_end_[dd].head(nd);
+    }
+  }
+}
+
+void ModalModel::ProjectLoads(const Vec3* point_A, const Vec3& end_A,
+                              double* q_out) const noexcept {
+  std::array<PointVector, 3> value;
+  std::array<double, 3> end{};
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    value[dd].resize(n_quad_);
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      value[dd](i) = w_ds_(i) * Direction(d, k).dot(point_A[k]);
+    }
+    end[dd] = e_end_[dd].dot(end_A);
+  }
+  Project(value, nullptr, end, q_out);
+  q_out[n_ - 2] = 0.0;
+  q_out[n_ - 1] = 0.0;
+}
+
 void ModalModel::ElasticForces(const ModalShape& shape, double* q_out) const noexcept {
   const SteadyStateParams& sp = params_.steady;
   const double ea = sp.axial_stiffness;
   const double ei = params_.bending_stiffness;
   const Vec3 g_A = sp.gravity * sp.gravity_direction_A;
-  PointVector along(n_quad_), across(n_quad_), bend(n_quad_);
+  std::array<PointVector, 3> across, along;
+  PointVector bend(n_quad_);
+  std::array<double, 3> end{};
   std::array<Vec3, kMaxQuadraturePoints> force{};
   for (int i = 0; i < n_quad_; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -311,21 +467,29 @@ void ModalModel::ElasticForces(const ModalShape& shape, double* q_out) const noe
   }
   for (int d = 0; d < 3; ++d) {
     const auto dd = static_cast<std::size_t>(d);
-    const int nd = n_dir_[dd];
+    across[dd].resize(n_quad_);
+    along[dd].resize(n_quad_);
     for (int i = 0; i < n_quad_; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const Vec3& e = Direction(d, k);
       const Vec3 de = d == 0 ? kappa_[k] : Vec3(-kappa_[k].dot(e) * e_t_[k]);
-      along(i) = -w_ds_(i) * e.dot(force[k]);
-      across(i) = w_ds_(i) * (-de.dot(force[k]) + sp.linear_density * e.dot(g_A));
-      bend(i) = -w_ds_(i) * ei * e.dot(shape.d2r[k]);
+      along[dd](i) = -w_ds_(i) * e.dot(force[k]);
+      across[dd](i) = w_ds_(i) * (-de.dot(force[k]) + sp.linear_density * e.dot(g_A));
     }
-    Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
-    out.noalias() = db_[dd].leftCols(nd).transpose() * along;
-    out.noalias() += b_[dd].leftCols(nd).transpose() * across;
-    out.noalias() += ddb_[dd].leftCols(nd).transpose() * bend;
     // basket weight, carried by the coupling point
-    out += (sp.drogue.mass * e_end_[dd].dot(g_A)) * b_end_[dd].head(nd);
+    end[dd] = sp.drogue.mass * e_end_[dd].dot(g_A);
+  }
+  Project(across, &along, end, q_out);
+  // bending: r'' of the bare functions (the companions' part is of the neglected frame order)
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    for (int i = 0; i < n_quad_; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      bend(i) = -w_ds_(i) * ei * Direction(d, k).dot(shape.d2r[k]);
+    }
+    Eigen::Map<Eigen::VectorXd>(q_out + offset_[dd], nd).noalias() +=
+        ddb_[dd].leftCols(nd).transpose() * bend;
   }
   // weight moment about the coupling point for the two rotations
   const Vec3 d_cg = -sp.drogue.cg_offset * shape.axis_D;
@@ -334,12 +498,11 @@ void ModalModel::ElasticForces(const ModalShape& shape, double* q_out) const noe
   q_out[n_ - 1] = e_rot_[1].dot(weight_moment);
 }
 
-void ModalModel::AeroForces(const ModalShape& shape, const ModalLoadsInput& in,
-                            double* q_out) const noexcept {
+void ModalModel::PointAeroLoads(const ModalShape& shape, const ModalLoadsInput& in,
+                                std::array<Vec3, kMaxQuadraturePoints>& f,
+                                DrogueAeroLoads& basket) const noexcept {
   const SteadyStateParams& sp = params_.steady;
   const HoseAir air{in.density, sp.air.viscosity};
-  PointVector load(n_quad_);
-  std::array<Vec3, kMaxQuadraturePoints> f{};
   for (int i = 0; i < n_quad_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     // air relative to the element: the element moves with the turning frame and relative to it
@@ -349,21 +512,16 @@ void ModalModel::AeroForces(const ModalShape& shape, const ModalLoadsInput& in,
   }
   // the basket's relative wind at its canopy, aft of the coupling point: its rotation moves the
   // canopy through the air (the quasi-steady pitch and yaw damping of a shuttlecock)
-  const DrogueAeroLoads basket =
-      BasketCanopyAero(sp.drogue, params_.canopy_offset, in.density, in.air_basket_A, in.w_A,
-                       {shape.x0, shape.x0_dot, shape.axis_D, shape.omega_D});
-  for (int d = 0; d < 3; ++d) {
-    const auto dd = static_cast<std::size_t>(d);
-    const int nd = n_dir_[dd];
-    for (int i = 0; i < n_quad_; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = Direction(d, k);
-      load(i) = w_ds_(i) * e.dot(f[k]);
-    }
-    Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
-    out.noalias() = b_[dd].leftCols(nd).transpose() * load;
-    out += e_end_[dd].dot(basket.force) * b_end_[dd].head(nd);
-  }
+  basket = BasketCanopyAero(sp.drogue, params_.canopy_offset, in.density, in.air_basket_A, in.w_A,
+                            {shape.x0, shape.x0_dot, shape.axis_D, shape.omega_D});
+}
+
+void ModalModel::AeroForces(const ModalShape& shape, const ModalLoadsInput& in,
+                            double* q_out) const noexcept {
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  PointAeroLoads(shape, in, f, basket);
+  ProjectLoads(f.data(), basket.force, q_out);
   q_out[n_ - 2] = e_rot_[0].dot(basket.moment_x0);
   q_out[n_ - 1] = e_rot_[1].dot(basket.moment_x0);
 }
@@ -374,28 +532,119 @@ void ModalModel::FrameAndContactForces(const ModalShape& shape, const ModalLoads
   const double mu = sp.linear_density;
   const double m = sp.drogue.mass;
   // acceleration of a point fixed in the turning frame A, plus Coriolis of the motion in it
-  auto frame_acceleration = [&](const Vec3& r, const Vec3& r_dot) {
-    return FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, r, r_dot);
-  };
-  PointVector load(n_quad_);
+  std::array<Vec3, kMaxQuadraturePoints> load{};
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    load[k] = -mu * FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.r[k], shape.r_dot[k]);
+  }
   const Vec3 d_cg = -sp.drogue.cg_offset * shape.axis_D;
-  const Vec3 a_cg = frame_acceleration(shape.x0 + d_cg, shape.x0_dot);
+  const Vec3 a_cg =
+      FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.x0 + d_cg, shape.x0_dot);
   const Vec3 basket_force = -m * a_cg + in.contact_force_A;
   const Vec3 basket_moment = d_cg.cross(-m * a_cg) + in.contact_point_A.cross(in.contact_force_A);
-  for (int d = 0; d < 3; ++d) {
-    const auto dd = static_cast<std::size_t>(d);
-    const int nd = n_dir_[dd];
-    for (int i = 0; i < n_quad_; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = Direction(d, k);
-      load(i) = -w_ds_(i) * mu * e.dot(frame_acceleration(shape.r[k], shape.r_dot[k]));
-    }
-    Eigen::Map<Eigen::VectorXd> out(q_out + offset_[dd], nd);
-    out.noalias() = b_[dd].leftCols(nd).transpose() * load;
-    out += e_end_[dd].dot(basket_force) * b_end_[dd].head(nd);
-  }
+  ProjectLoads(load.data(), basket_force, q_out);
   q_out[n_ - 2] = e_rot_[0].dot(basket_moment);
   q_out[n_ - 1] = e_rot_[1].dot(basket_moment);
+}
+
+double ModalModel::AccelerationsAndRootTension(const double* q, const double* q_dot,
+                                               const ModalLoadsInput& in, ModalShape& scratch,
+                                               double* q_ddot) const noexcept {
+  Shape(q, q_dot, scratch, false);
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  PointAeroLoads(scratch, in, f, basket);
+  CoordinateVector aero(n_), frame(n_);
+  ProjectLoads(f.data(), basket.force, aero.data());
+  aero(n_ - 2) = e_rot_[0].dot(basket.moment_x0);
+  aero(n_ - 1) = e_rot_[1].dot(basket.moment_x0);
+  FrameAndContactForces(scratch, in, frame.data());
+  const Eigen::Map<const Eigen::VectorXd> qv(q, n_);
+  CoordinateVector rhs = aero - q_aero0_ + frame;
+  rhs.noalias() -= k_elastic_ * qv;
+  Eigen::Map<Eigen::VectorXd> acc(q_ddot, n_);
+  acc.noalias() = mass_inverse_ * rhs;
+  std::array<Vec3, kMaxQuadraturePoints> point{};
+  Vec3 end = Vec3::Zero();
+  BalanceLoads(scratch, f, basket, q_ddot, in, point, end);
+  Vec3 sum = end;
+  for (int i = 0; i < n_quad_; ++i) sum += w_ds_(i) * point[static_cast<std::size_t>(i)];
+  return tension_root0_ + tangent_root0_.dot(sum);
+}
+
+void ModalModel::BalanceLoads(const ModalShape& shape,
+                              const std::array<Vec3, kMaxQuadraturePoints>& f,
+                              const DrogueAeroLoads& basket, const double* q_ddot,
+                              const ModalLoadsInput& in,
+                              std::array<Vec3, kMaxQuadraturePoints>& point,
+                              Vec3& end) const noexcept {
+  const SteadyStateParams& sp = params_.steady;
+  const double mu = sp.linear_density;
+  const double m = sp.drogue.mass;
+  const Vec3 g_A = sp.gravity * sp.gravity_direction_A;
+  // the relative accelerations r'' = sum_j q''_j Phi_j: the velocity field of q dot = q''
+  ModalShape accel;
+  const CoordinateVector zero = CoordinateVector::Zero(n_);
+  Shape(zero.data(), q_ddot, accel, false);
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 a = FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.r[k], shape.r_dot[k]) +
+                   accel.r_dot[k];
+    point[k] = f[k] + mu * (g_A - a) - rest_point_loads_[k];
+  }
+  const Vec3 d_cg = -sp.drogue.cg_offset * shape.axis_D;
+  const Vec3 theta_ddot = q_ddot[n_ - 2] * e_rot_[0] + q_ddot[n_ - 1] * e_rot_[1];
+  const Vec3 a_cg =
+      FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.x0 + d_cg, shape.x0_dot) +
+      accel.x0_dot + theta_ddot.cross(d_cg);
+  end = basket.force + m * (g_A - a_cg) + in.contact_force_A - rest_end_load_;
+}
+
+void ModalModel::TensionAlong(const double* q, const double* q_dot, const double* q_ddot,
+                              const ModalLoadsInput& in, const double* s, int count,
+                              double* tension, ModalShape& scratch) const noexcept {
+  Shape(q, q_dot, scratch, false);
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  PointAeroLoads(scratch, in, f, basket);
+  std::array<Vec3, kMaxQuadraturePoints> point{};
+  Vec3 end = Vec3::Zero();
+  BalanceLoads(scratch, f, basket, q_ddot, in, point, end);
+  // Legendre coefficients of the load field on x = 2 s / L - 1 (exact for degree < n_quad):
+  // g(x) = sum_m a_m P_m(x), a_m = (2m + 1)/2 sum_i w_i g_i P_m(x_i), and
+  // int_x^1 P_0 = 1 - x, int_x^1 P_m = (P_{m-1}(x) - P_{m+1}(x)) / (2m + 1)
+  std::array<Vec3, kMaxQuadraturePoints> coefficient{};
+  for (int mth = 0; mth < n_quad_; ++mth) coefficient[static_cast<std::size_t>(mth)].setZero();
+  std::array<double, kMaxQuadraturePoints + 2> p{};
+  auto legendre = [&](double x, int top) {
+    // P_0 .. P_top at x by the three-term recurrence
+    p[0] = 1.0;
+    p[1] = x;
+    for (int mth = 1; mth < top; ++mth) {
+      const auto mm = static_cast<std::size_t>(mth);
+      p[mm + 1] = ((2 * mth + 1) * x * p[mm] - mth * p[mm - 1]) / (mth + 1);
+    }
+  };
+  for (int i = 0; i < n_quad_; ++i) {
+    legendre(2.0 * s_(i) / length_ - 1.0, n_quad_);
+    const double wi = 2.0 * w_ds_(i) / length_;  // weight on [-1, 1]
+    for (int mth = 0; mth < n_quad_; ++mth) {
+      const auto mm = static_cast<std::size_t>(mth);
+      coefficient[mm] += (0.5 * (2 * mth + 1) * wi * p[mm]) * point[static_cast<std::size_t>(i)];
+    }
+  }
+  for (int c = 0; c < count; ++c) {
+    const double sc = std::clamp(s[c], 0.0, length_);
+    const double x = 2.0 * sc / length_ - 1.0;
+    legendre(x, n_quad_ + 1);
+    Vec3 beyond = (1.0 - x) * coefficient[0];
+    for (int mth = 1; mth < n_quad_; ++mth) {
+      const auto mm = static_cast<std::size_t>(mth);
+      beyond += (p[mm - 1] - p[mm + 1]) / (2 * mth + 1) * coefficient[mm];
+    }
+    const SteadyAt st = Interpolate(sc);
+    tension[c] = st.tension + st.t.dot(end + 0.5 * length_ * beyond);
+  }
 }
 
 void ModalModel::Remainder(const double* q, const double* q_dot, const ModalLoadsInput& in,
@@ -415,21 +664,14 @@ void ModalModel::ProjectTranslation(const Vec3* field_A, const Vec3& end_A,
                                     double* q_out) const noexcept {
   const SteadyStateParams& sp = params_.steady;
   const int nt = n_ - 2;
-  CoordinateVector rhs(nt);
-  PointVector load(n_quad_);
-  for (int d = 0; d < 3; ++d) {
-    const auto dd = static_cast<std::size_t>(d);
-    const int nd = n_dir_[dd];
-    for (int i = 0; i < n_quad_; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Vec3& e = Direction(d, k);
-      load(i) = w_ds_(i) * sp.linear_density * e.dot(field_A[k]);
-    }
-    Eigen::Map<Eigen::VectorXd> segment(rhs.data() + offset_[dd], nd);
-    segment.noalias() = b_[dd].leftCols(nd).transpose() * load;
-    segment += (sp.drogue.mass * e_end_[dd].dot(end_A)) * b_end_[dd].head(nd);
+  std::array<Vec3, kMaxQuadraturePoints> weighted{};
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    weighted[k] = sp.linear_density * field_A[k];
   }
-  Eigen::Map<Eigen::VectorXd>(q_out, nt).noalias() = projection_inverse_ * rhs;
+  CoordinateVector rhs(n_);
+  ProjectLoads(weighted.data(), sp.drogue.mass * end_A, rhs.data());
+  Eigen::Map<Eigen::VectorXd>(q_out, nt).noalias() = projection_inverse_ * rhs.head(nt);
 }
 
 void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_prev,
@@ -494,24 +736,55 @@ Vec3 ModalModel::PointAt(const double* q, double s) const noexcept {
   for (int d = 0; d < 3; ++d) {
     const auto dd = static_cast<std::size_t>(d);
     double amplitude = 0.0;
+    double tangential = 0.0;  // the companions' motion along the tangent
     for (int k = 0; k < n_dir_[dd]; ++k) {
-      amplitude += q[offset_[dd] + k] * bases_[dd].Evaluate(k, u).b;
+      const double c = q[offset_[dd] + k];
+      amplitude += c * bases_[dd].Evaluate(k, u).b;
+      if (d > 0 && params_.inextensional_companions) tangential += c * Companion(d, k, s);
     }
-    p += amplitude * e[dd];
+    p += amplitude * e[dd] + tangential * st.t;
   }
   return p;
 }
 
-double ModalModel::RootTension(const double* q) const noexcept {
-  // linearised like the rest of the model: T = T_0 + EA t_0 . delta r'(0), with
-  // delta r'(0) = sum_d (B_d'(0)/L q_d) e_d since every B_d(0) = 0. (EA (|r'| - 1) would add the
-  // second-order strain theta^2/2 of a root slope theta, 2.8 kN at 0.075 rad.)
-  const SteadyAt st = Interpolate(0.0);
-  double axial_rate = 0.0;  // t_0 . delta r'(0): only the tangent functions contribute
-  for (int k = 0; k < n_dir_[0]; ++k) {
-    axial_rate += q[offset_[0] + k] * bases_[0].Evaluate(k, 0.0).d1 / length_;
+void ModalModel::BuildPublication() {
+  // min int mu (sum_l g_l B_t,l - U)^2 ds subject to sum_l g_l B_t,l(1) = U(L): the KKT system
+  // [H b1; b1^T 0] [g; lambda] = [r; U(L)], H = int mu B_t B_t^T, r = int mu B_t U
+  const double mu = params_.steady.linear_density;
+  const int nt = n_dir_[0];
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(nt + 1, nt + 1);
+  for (int i = 0; i < n_quad_; ++i) {
+    const Eigen::VectorXd bi = b_[0].row(i).head(nt).transpose();
+    kkt.topLeftCorner(nt, nt) += w_ds_(i) * mu * bi * bi.transpose();
   }
-  return st.tension + params_.steady.axial_stiffness * axial_rate;
+  kkt.block(0, nt, nt, 1) = b_end_[0].head(nt);
+  kkt.block(nt, 0, 1, nt) = b_end_[0].head(nt).transpose();
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
+  for (int d = 1; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    publish_[dd] = Eigen::MatrixXd::Zero(nt, nd);
+    if (!params_.inextensional_companions) continue;
+    for (int k = 0; k < nd; ++k) {
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nt + 1);
+      for (int i = 0; i < n_quad_; ++i) {
+        rhs.head(nt) += (w_ds_(i) * mu * cu_[dd](i, k)) * b_[0].row(i).head(nt).transpose();
+      }
+      rhs(nt) = cu_end_[dd](k);
+      publish_[dd].col(k) = lu.solve(rhs).head(nt);
+    }
+  }
+}
+
+void ModalModel::PublishedCoefficients(const double* q, double* c_out) const noexcept {
+  const int nt = n_ - 2;
+  std::copy(q, q + nt, c_out);
+  Eigen::Map<Eigen::VectorXd> tangent(c_out, n_dir_[0]);
+  for (int d = 1; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], n_dir_[dd]);
+    tangent.noalias() += publish_[dd] * qd;
+  }
 }
 
 }  // namespace aar

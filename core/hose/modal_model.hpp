@@ -4,13 +4,42 @@
 ///
 /// Kinematics. With s the unstretched arc length, u = s/L, the steady shape r_0(s) in frame A and
 /// its parallel-transport (Bishop) frame e_t = t_0, e_n, e_b = t_0 x e_n (e_n starts in the
-/// vertical plane of the root tangent and is carried along without twist), the hose is
-///   r(s, t) = r_0(s) + \sum_{d \in \{t,n,b\}} \sum_k c_{d,k}(t) B_{d,k}(u) e_d(s)     (seed (6))
+/// vertical plane of the root tangent and is carried along without twist, so
+/// e_t' = \kappa = \kappa_n e_n + \kappa_b e_b and e_d' = -\kappa_d e_t for d = n, b), the hose is
+///   r(s, t) = r_0(s) + \sum_k c_{t,k}(t) B_{t,k}(u) e_t(s)                          (seed (6))
+///           + \sum_{d \in \{n,b\}} \sum_k c_{d,k}(t) [B_{d,k}(u) e_d(s) + U_{d,k}(s) e_t(s)]
 /// with B_{t,k} the axial and B_{n,k} = B_{b,k} the bending functions of seed (7)
 /// (core/hose/basis.hpp; or the normal modes of the tensioned hose), and the basket, pinned at
 /// the coupling point x_0 = r(L), turned from its trim attitude by a small rotation
 /// \theta = \theta_1 e_1 + \theta_2 e_2 about two axes normal to its trim axis. The coordinates
 /// are q = (c_t, c_n, c_b, \theta_1, \theta_2).
+///
+/// Membrane locking and the inextensional companions. A displacement u e_t + w_n e_n + w_b e_b
+/// strains the hose by t_0 . \delta r' = u' - \kappa_n w_n - \kappa_b w_b: on the curved steady
+/// shape a transverse motion stretches the hose unless the tangential motion u = \int \kappa_d w_d
+/// ds goes with it. With seed (6) as it stands, the few axial functions (all with B'(1) = 0) cannot
+/// follow that u for every transverse function, so each in-plane function carries a strain
+/// residual whose energy grows with EA: the in-plane modes stiffen without bound (0.31 Hz at
+/// EA = 1e7 N, 0.43 Hz at 1e10 N for a 23 m hose, against an EA-independent limit): the membrane
+/// locking of curved elements, which cannot bend without stretching (H. Stolarski and
+/// T. Belytschko, "Shear and membrane locking in curved C0 elements", Comput. Methods Appl. Mech.
+/// Eng. 41 (1983) 279-296). The remedy used here gives every
+/// transverse function its inextensional tangential companion
+///   U_{d,k}(s) = \int_0^s \kappa_d(\sigma) B_{d,k}(\sigma/L) d\sigma,   d = n, b,
+/// the tangential motion that inextensibility ties to it (the compatibility condition of the
+/// inextensible cable, H. M. Irvine, Cable Structures, 1981, ch. 3: u' = \kappa w), so that each
+/// transverse trial function is free of first-order strain whatever EA is: with U' = \kappa_d B
+/// taken at the quadrature points from the same \kappa as the kinematics, the cancellation is exact
+/// to rounding. The axial functions then carry only the extension (the strain T/EA and its
+/// dynamics), and the transverse elastic stiffness is the geometric one, T \int (w' + \kappa u)^2
+/// (with the bending one), for every EA. The free end (the basket) leaves U(L) unconstrained, so no
+/// transverse motion is excluded. Chosen over a static condensation of the axial coordinates (it
+/// removes the fast axial modes but keeps the locked energy of a span that cannot represent u) and
+/// over a mixed formulation with the tension as a field (it needs an inf-sup-stable pair of spaces
+/// and makes the very stiff limit a differential-algebraic system); the companions keep the size
+/// and the order of the coordinates and the model stays an ODE with the same matrices. The bending
+/// term uses B_{d,k}'' only: the companion's tangential curvature change is \kappa_d' B, of the
+/// frame- derivative order neglected below.
 ///
 /// Dynamics. Virtual work of every load over the Galerkin test functions \partial r/\partial q_j
 /// gives generalised forces Q(q, \dot q), and the kinetic energy of hose (\mu) and basket (mass
@@ -36,11 +65,24 @@
 /// Q_a the aerodynamic part at the current air velocity v (vortex, slipstream, bow wave,
 /// turbulence at the current shape), Q_inertial the loads of the accelerating, turning frame A.
 ///
+/// Tension (the axial force balance, "stress recovery by equilibrium"): the internal force at s
+/// balances everything beyond it,
+///   F(s) = F_b + m (g - a_cg) + F_contact + \int_s^L [f_a + \mu (g - a)] d\sigma,
+/// a the acceleration of the hose element (frame A's motion plus \ddot r) and a_cg the basket's,
+/// and T(s) = T_0(s) + t_0(s) . (F(s) - F_0(s)) (first order about the steady tension T_0 and the
+/// steady balance F_0, so that a rigid turn of the hose leaves T unchanged). It is taken from the
+/// displacement field and its accelerations, which converge with the transverse functions, not
+/// from EA times the strain of the few axial functions, which converges slowly and carries EA's
+/// full weight (all the axial functions of seed (7) have B_{t,k}'(1) = 0 at the free end, where
+/// the dynamic tension of the basket's drag acts).
+///
 /// Sources: seed §2.4; the weak form and Rayleigh–Ritz as in Meirovitch, Principles and
 /// Techniques of Vibrations (1997); the towed-cable linearisation as in Ablow & Schechter (1983).
 /// Valid range: displacements small against the hose length (|c| up to a few metres), the basket
-/// within ~20 deg of trim, the hose in tension. Building is not real-time safe; the force
-/// evaluations are (noexcept, no allocation).
+/// within ~20 deg of trim, the hose in tension. Time step: M, K, C are integrated implicitly
+/// (L-stable), so the axial modes, which stiffen with EA (first one ~ sqrt(EA/(L m)), 1.2e4 rad/s
+/// at EA = 1e11 N for a 23 m hose with a 29.5 kg basket), set no limit. Building is not real-time
+/// safe; the force evaluations are (noexcept, no allocation).
 
 #include <array>
 #include <vector>
@@ -84,6 +126,10 @@ struct ModalModelParams {
   double canopy_offset = 0.6;      ///< where the basket's relative wind is taken, aft of x0 [m]
   double fd_step_position = 1e-6;  ///< central-difference step in q [m, rad]
   double fd_step_velocity = 1e-4;  ///< central-difference step in q dot [m/s, rad/s]
+  /// true: every transverse function carries its inextensional tangential companion U_{d,k} (the
+  /// locking-free kinematics of the file comment); false: the bare functions of seed (6), which
+  /// lock for stiff hoses (kept for comparison) [-].
+  bool inextensional_companions = true;
 };
 
 /// Parameters from a validated configuration (hose.*, drogue.*, flight.*, atmosphere.*).
@@ -159,11 +205,41 @@ class ModalModel {
              bool with_bending = true) const noexcept;
   /// Position in A [m] of the hose at arc length s [m] for q (n). Real-time safe.
   [[nodiscard]] Vec3 PointAt(const double* q, double s) const noexcept;
-  /// Tension at the root [N] for q. Real-time safe.
-  [[nodiscard]] double RootTension(const double* q) const noexcept;
+  /// Accelerations q'' (n) of the linear model at (q, q dot) under `in`,
+  ///   M q'' = -K_el q + Q_a(q, q dot; in) - Q_a(0, 0; steady) + Q_f(q, q dot; in),
+  /// with the aerodynamic loads Q_a (nonlinear, at the air of `in`) and the frame and contact
+  /// loads Q_f both evaluated at this state (not taken from in.frame_forces), and the root
+  /// tension [N] from the axial force balance of the file comment, which is returned. `scratch`
+  /// receives the shape. Real-time safe.
+  double AccelerationsAndRootTension(const double* q, const double* q_dot,
+                                     const ModalLoadsInput& in, ModalShape& scratch,
+                                     double* q_ddot) const noexcept;
+  /// Tension [N] at `count` arc lengths `s` [m] from the axial force balance, for (q, q dot) and
+  /// their accelerations q'' (AccelerationsAndRootTension) under `in`: the hose loads between
+  /// s and L by the integral of their Legendre interpolant through the quadrature points.
+  /// `scratch` receives the shape. Real-time safe (O(n_quad^2) per point).
+  void TensionAlong(const double* q, const double* q_dot, const double* q_ddot,
+                    const ModalLoadsInput& in, const double* s, int count, double* tension,
+                    ModalShape& scratch) const noexcept;
+  /// The coefficients as an image generator reads them (n - 2 translational ones, t, n, b): the
+  /// description of a HoseModel has only the functions B_{d,k} e_d, so the companions' tangential
+  /// motion is carried into the tangent coefficients, c_t + G_n c_n + G_b c_b, G_d the mass-
+  /// weighted least-squares fit of U_{d,k} by the axial functions that is exact at the coupling
+  /// point (the hose drawn ends at the basket; inside, a residual tangential motion only slides
+  /// points along the drawn curve, a second-order change of its shape). The same linear map
+  /// takes q dot to the published rates. Real-time safe.
+  void PublishedCoefficients(const double* q, double* c_out) const noexcept;
+  /// Tangential companion U_{d,k}(s) [m per unit coefficient] of transverse function k of
+  /// direction d (1 n, 2 b) at arc length s [m]; 0 for d = 0 or without companions. Real-time
+  /// safe.
+  [[nodiscard]] double Companion(int direction, int k, double s) const noexcept;
 
   /// Nonlinear elastic and gravity generalised forces (n) [N, N m]. Real-time safe.
   void ElasticForces(const ModalShape& shape, double* q_out) const noexcept;
+  /// Generalised forces (n) [N, N m] of loads on the hose: `point_A` at the quadrature points
+  /// (per unit unstretched length [N/m]) and `end_A` at the coupling point [N], projected on the
+  /// trial functions (companions included); the basket rotations get 0. Real-time safe.
+  void ProjectLoads(const Vec3* point_A, const Vec3& end_A, double* q_out) const noexcept;
   /// Nonlinear aerodynamic generalised forces (hose and basket) (n). Real-time safe.
   void AeroForces(const ModalShape& shape, const ModalLoadsInput& in, double* q_out) const noexcept;
   /// Loads of the moving frame and of contact (n). Real-time safe.
@@ -220,6 +296,25 @@ class ModalModel {
     double tension, stretch;
   };
   [[nodiscard]] SteadyAt Interpolate(double s) const noexcept;
+  // curvature component kappa . e_d at arc length s (d = 1, 2) [1/m]
+  [[nodiscard]] double CurvatureComponent(int d, double s) const noexcept;
+  void BuildCompanions();
+  void BuildMass();
+  void BuildPublication();
+  // per-point aerodynamic loads (per unstretched length) and the basket's loads
+  void PointAeroLoads(const ModalShape& shape, const ModalLoadsInput& in,
+                      std::array<Vec3, kMaxQuadraturePoints>& f,
+                      DrogueAeroLoads& basket) const noexcept;
+  // generalised forces of per-direction projections: value[d](i) multiplies the d-component of
+  // the virtual displacement at point i, slope[d](i) the d-component of its r' without the
+  // frame-rotation terms, end[d] the d-component at the coupling point (weights included)
+  void Project(const std::array<PointVector, 3>& value, const std::array<PointVector, 3>* slope,
+               const std::array<double, 3>& end, double* q_out) const noexcept;
+  // the loads of the force balance F(s) of the file comment minus those of the steady state:
+  // per unit length at the quadrature points [N/m] (weights not applied) and at the end [N]
+  void BalanceLoads(const ModalShape& shape, const std::array<Vec3, kMaxQuadraturePoints>& f,
+                    const DrogueAeroLoads& basket, const double* q_ddot, const ModalLoadsInput& in,
+                    std::array<Vec3, kMaxQuadraturePoints>& point, Vec3& end) const noexcept;
 
   ModalModelParams params_;
   SteadyStateResult steady_;
@@ -240,9 +335,24 @@ class ModalModel {
   // basis values at the quadrature points per direction: B, B'/L, B''/L^2 (n_quad x n_d)
   std::array<SampleMatrix, 3> b_, db_, ddb_;
   std::array<ModalVector, 3> b_end_;  // B_{d,k}(1)
-  std::array<Vec3, 3> e_end_{};       // frame at the coupling point
-  Vec3 axis0_ = -Vec3::UnitX();       // basket trim axis
-  std::array<Vec3, 2> e_rot_{};       // basket rotation axes
+  // inextensional companions of the transverse directions (d = 1, 2; entry 0 unused): U_{d,k}
+  // at the quadrature points (n_quad x n_d) [m], kappa . e_d there [1/m], U_{d,k}(L) [m], and
+  // U_{d,k} at the steady samples (n_samples x n_d, row-major) for PointAt [m]
+  std::array<SampleMatrix, 3> cu_;
+  std::array<PointVector, 3> kappa_d_;
+  std::array<ModalVector, 3> cu_end_;
+  std::array<std::vector<double>, 3> companion_table_;
+  // published tangent coefficients per transverse coefficient (n_t x n_d, d = 1, 2) [-]
+  std::array<Eigen::MatrixXd, 3> publish_;
+  // the loads of the force balance at rest: per unit length at the quadrature points [N/m] and
+  // at the end [N]; the steady tension at the root and the root tangent
+  std::array<Vec3, kMaxQuadraturePoints> rest_point_loads_{};
+  Vec3 rest_end_load_ = Vec3::Zero();
+  double tension_root0_ = 0.0;
+  Vec3 tangent_root0_ = Vec3::UnitX();
+  std::array<Vec3, 3> e_end_{};  // frame at the coupling point
+  Vec3 axis0_ = -Vec3::UnitX();  // basket trim axis
+  std::array<Vec3, 2> e_rot_{};  // basket rotation axes
   Eigen::MatrixXd mass_, mass_inverse_, k_elastic_, k_aero_, stiffness_, damping_;
   Eigen::MatrixXd projection_inverse_;  // inverse of the translational block of M (n-2 x n-2)
   CoordinateVector q_el0_, q_aero0_;    // residuals at q = 0

@@ -247,13 +247,16 @@ struct ModalSimulatorImpl {
     o.p_WH = frame.p_WH;
     o.q_WA = Quat(frame.R_WA);
     o.v_WH = frame.v_WH;
+    // the coefficients an image generator reads (the companions' motion in the tangent ones)
+    model.PublishedCoefficients(q, published.data());
+    model.PublishedCoefficients(v, published_rate.data());
     int offset = 0;
     for (int dir = 0; dir < 3; ++dir) {
       DirectionCoefficients& c = o.coefficients[static_cast<std::size_t>(dir)];
       c.n = model.functions()[static_cast<std::size_t>(dir)];
       for (int k = 0; k < c.n; ++k) {
-        c.c[static_cast<std::size_t>(k)] = q[offset + k];
-        c.c_dot[static_cast<std::size_t>(k)] = v[offset + k];
+        c.c[static_cast<std::size_t>(k)] = published(offset + k);
+        c.c_dot[static_cast<std::size_t>(k)] = published_rate(offset + k);
       }
       offset += c.n;
     }
@@ -273,7 +276,9 @@ struct ModalSimulatorImpl {
     o.q_WD = Quat(R_WD);
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
     o.hose_length_m = model.params().steady.length;
-    o.tension_root_N = model.RootTension(q);
+    // the axial force balance at the end of the step, in the air and frame motion of the step
+    o.tension_root_N =
+        model.AccelerationsAndRootTension(q, v, loads, tension_shape, accelerations.data());
     o.coupling = CouplingState::kFree;
   }
 
@@ -361,6 +366,10 @@ struct ModalSimulatorImpl {
   ModalLoadsInput loads;
   ModalShape shape;
   CoordinateVector remainder = CoordinateVector::Zero(kMaxModalCoordinates);
+  CoordinateVector accelerations = CoordinateVector::Zero(kMaxModalCoordinates);
+  CoordinateVector published = CoordinateVector::Zero(kMaxModalCoordinates);
+  CoordinateVector published_rate = CoordinateVector::Zero(kMaxModalCoordinates);
+  ModalShape tension_shape;
   std::array<Vec3, kMaxFlowPoints> points{};
   std::array<Vec3, kMaxFlowPoints> air_samples{};
   HoseFrame frame_at_rest;

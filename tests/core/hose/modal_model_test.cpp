@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "core/config/config.hpp"
 #include "core/hose/galerkin.hpp"
@@ -192,6 +194,175 @@ TEST(ModalModel, AnUndampedHangingChainKeepsItsEnergy) {
   for (int k = 0; k < 2000; ++k)
     ASSERT_EQ(integrator.Step(0.01 * k, y.data()), IntegratorStatus::kOk);
   EXPECT_NEAR(energy(), e0, kEnergyDriftTol * e0);
+}
+
+/// The default hose and basket in the free stream, the tanker's flow fields off (a planar shape,
+/// curved by gravity and drag).
+ModalModel TowedModel(double axial_stiffness, bool companions = true) {
+  const Config config = LoadConfig(
+      kDefaultConfig, {"flow.tanker_wake.enabled=false", "flow.slipstream.enabled=false"});
+  ModalModelParams p = ModalModelParamsFromConfig(config);
+  p.steady.axial_stiffness = axial_stiffness;
+  p.inextensional_companions = companions;
+  const SteadyStateResult steady = SolveFreeSteadyState(p.steady);
+  if (!steady.ok()) throw std::runtime_error(steady.message);
+  return ModalModel(p, steady);
+}
+
+TEST(ModalModel, EveryTransverseFunctionIsFreeOfFirstOrderStrain) {
+  // t_0 . delta r' = U' - kappa_d B vanishes at every quadrature point: U' is taken from the same
+  // kappa, so the rest is rounding (the stretch |r0'| ~ 1 and a displacement h = 1e-3 m: a few
+  // eps / h of the slope); the bare functions strain by kappa_d B ~ 1e-2 per metre
+  constexpr double kStrainTol = 1e-10;  // per metre of coefficient [1/m]
+  constexpr double kBareStrain = 1e-3;  // the bare functions' strain is far above it [1/m]
+  constexpr double kStep = 1e-3;        // [m]
+  for (const bool companions : {true, false}) {
+    const ModalModel model = TowedModel(1e7, companions);
+    const int n = model.size();
+    const int n_t = model.functions()[0];
+    std::vector<double> q(static_cast<std::size_t>(n), 0.0), v(q);
+    ModalShape rest, moved;
+    model.Shape(q.data(), v.data(), rest, false);
+    double worst = 0.0;
+    for (int j = n_t; j < n - 2; ++j) {
+      q[static_cast<std::size_t>(j)] = kStep;
+      model.Shape(q.data(), v.data(), moved, false);
+      q[static_cast<std::size_t>(j)] = 0.0;
+      for (int i = 0; i < model.points(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        const Vec3 t0 = rest.dr_ds[k].normalized();
+        worst = std::max(worst, std::abs(t0.dot(moved.dr_ds[k] - rest.dr_ds[k])) / kStep);
+      }
+    }
+    std::printf("companions %d: largest first-order strain of a transverse function %.3e 1/m\n",
+                companions, worst);
+    if (companions) {
+      EXPECT_LT(worst, kStrainTol);
+    } else {
+      EXPECT_GT(worst, kBareStrain);
+    }
+  }
+}
+
+TEST(ModalModel, CompanionsAreTheIntegralOfCurvatureTimesTheFunction) {
+  // U_{n,k}(s) = int_0^s kappa_n B_k, checked at the end against an independent trapezoidal rule
+  // (20000 intervals) on kappa_n from central differences of the steady tangent over 2 mm: the
+  // model's piecewise-linear curvature of the steady samples (spacing L/600) and these differ
+  // by O(h kappa') ~ 1e-4 of kappa
+  constexpr double kIntegralRelTol = 1e-3;
+  constexpr int kIntervals = 20000;
+  constexpr double kDelta = 1e-3;  // [m]
+  const ModalModel model = TowedModel(1e7);
+  const double length = model.length();
+  for (int k = 0; k < model.functions()[1]; ++k) {
+    double sum = 0.0, scale = 0.0;
+    for (int i = 0; i <= kIntervals; ++i) {
+      const double s = length * i / kIntervals;
+      const double lo = std::max(s - kDelta, 0.0);
+      const double hi = std::min(s + kDelta, length);
+      const Vec3 kappa = (model.FrameVector(0, hi) - model.FrameVector(0, lo)) / (hi - lo);
+      const double f = kappa.dot(model.FrameVector(1, s)) * model.BasisValue(1, k, s / length);
+      const double weight = (i == 0 || i == kIntervals) ? 0.5 : 1.0;
+      sum += weight * f * length / kIntervals;
+      scale += std::abs(f) * length / kIntervals;
+    }
+    EXPECT_EQ(model.Companion(1, k, 0.0), 0.0);
+    EXPECT_NEAR(model.Companion(1, k, length), sum, kIntegralRelTol * scale) << k;
+  }
+}
+
+TEST(ModalModel, TheForceBalanceTensionAtRestIsTheSteadyTension) {
+  // at rest every load of the balance equals its steady value: no departure, to the bit
+  const ModalModel model = TowedModel(1e6);
+  const int n = model.size();
+  std::vector<double> q(static_cast<std::size_t>(n), 0.0), v(q), a(q);
+  ModalShape shape;
+  const double root =
+      model.AccelerationsAndRootTension(q.data(), v.data(), model.steady_air(), shape, a.data());
+  EXPECT_EQ(root, model.steady().samples.front().tension);
+  const std::array<double, 3> s = {0.0, 0.5 * model.length(), model.length()};
+  std::array<double, 3> t{};
+  model.TensionAlong(q.data(), v.data(), a.data(), model.steady_air(), s.data(), 3, t.data(),
+                     shape);
+  EXPECT_EQ(t[0], model.steady().samples.front().tension);
+  EXPECT_EQ(t[2], model.steady().samples.back().tension);
+}
+
+TEST(ModalModel, UnderAnExtraLoadFactorTheTensionCarriesTheWeightBelow) {
+  // the hanging chain with the frame accelerating upwards at a: at the static deflection
+  // K_el q = Q_f the accelerations vanish and the balance gives T(s) = T_0(s) + a (mu (L - s) +
+  // m) exactly (a constant load integrates exactly; the Legendre integral of TensionAlong too):
+  // rounding of sums of ~1e3 N. EA times the strain of the axial series misses the end load's
+  // share that the functions with B'(1) = 0 cannot carry.
+  constexpr double kTensionTol = 1e-8;   // [N]
+  constexpr double kAcceleration = 2.0;  // upwards [m/s^2]
+  const ModalModelParams p = HangingParams(12);
+  const SteadyStateResult steady = SolveFreeSteadyState(p.steady);
+  ASSERT_TRUE(steady.ok());
+  const ModalModel model(p, steady);
+  const int n = model.size();
+  ModalLoadsInput in = model.steady_air();
+  in.a_origin_A = Vec3(0.0, 0.0, -kAcceleration);
+  std::vector<double> zero(static_cast<std::size_t>(n), 0.0), frame(zero), a(zero);
+  ModalShape shape;
+  model.Shape(zero.data(), zero.data(), shape);
+  model.FrameAndContactForces(shape, in, frame.data());
+  const Eigen::VectorXd q_static = model.elastic_stiffness().fullPivLu().solve(
+      Eigen::Map<const Eigen::VectorXd>(frame.data(), n));
+  const double root =
+      model.AccelerationsAndRootTension(q_static.data(), zero.data(), in, shape, a.data());
+  const double mu = p.steady.linear_density;
+  const double m = p.steady.drogue.mass;
+  const double length = p.steady.length;
+  EXPECT_NEAR(root, steady.samples.front().tension + kAcceleration * (mu * length + m),
+              kTensionTol);
+  const std::array<double, 4> s = {0.0, 0.3 * length, 0.7 * length, length};
+  std::array<double, 4> t{};
+  model.TensionAlong(q_static.data(), zero.data(), a.data(), in, s.data(), 4, t.data(), shape);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double expected =
+        p.steady.gravity * (mu * (length - s[i]) + m) + kAcceleration * (mu * (length - s[i]) + m);
+    EXPECT_NEAR(t[i], expected, 1e-6 * expected) << s[i];  // T_0 from the RK4 samples: 1e-9
+  }
+  double strain_rate = 0.0;
+  for (int k = 0; k < model.functions()[0]; ++k) {
+    strain_rate += q_static(k) * model.bases()[0].Evaluate(k, 0.0).d1 / length;
+  }
+  std::printf(
+      "root tension increment: balance %.4f N, EA x strain of the axial series %.4f N, "
+      "exact %.4f N\n",
+      root - steady.samples.front().tension, p.steady.axial_stiffness * strain_rate,
+      kAcceleration * (mu * length + m));
+}
+
+TEST(ModalModel, PublishedCoefficientsDrawTheHoseToTheCouplingPoint) {
+  // an image generator adds sum_k c_{d,k} B_{d,k} e_d to the steady shape; with the published
+  // tangent coefficients (the companions' motion fitted exactly at the end) its hose ends at the
+  // model's coupling point: rounding of sums of O(1) terms
+  constexpr double kEndTol = 1e-12;  // [m]
+  const ModalModel model = TowedModel(1e7);
+  const int n = model.size();
+  std::vector<double> q(static_cast<std::size_t>(n)), published(q), zero(q.size(), 0.0);
+  for (int j = 0; j < n; ++j) q[static_cast<std::size_t>(j)] = 0.1 * std::sin(1.0 + j);
+  model.PublishedCoefficients(q.data(), published.data());
+  const double length = model.length();
+  Vec3 drawn = model.SteadyPoint(length);
+  int offset = 0;
+  for (int d = 0; d < 3; ++d) {
+    for (int k = 0; k < model.functions()[static_cast<std::size_t>(d)]; ++k) {
+      drawn += published[static_cast<std::size_t>(offset + k)] * model.BasisValue(d, k, 1.0) *
+               model.FrameVector(d, length);
+    }
+    offset += model.functions()[static_cast<std::size_t>(d)];
+  }
+  ModalShape shape;
+  model.Shape(q.data(), zero.data(), shape);
+  EXPECT_LT((drawn - shape.x0).norm(), kEndTol);
+  EXPECT_LT((model.PointAt(q.data(), length) - shape.x0).norm(), kEndTol);
+  // the transverse coefficients are published as they are
+  for (int j = model.functions()[0]; j < n - 2; ++j) {
+    EXPECT_EQ(published[static_cast<std::size_t>(j)], q[static_cast<std::size_t>(j)]);
+  }
 }
 
 }  // namespace

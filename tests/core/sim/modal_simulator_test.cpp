@@ -463,6 +463,8 @@ TEST(ModalSimulatorRelinearisation, AdoptStateAllocatesNothing) {
 }
 
 TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
+  // the coordinates are carried over; the published tangent coefficients also carry the
+  // companions' motion, which depends on each model's steady curvature, so the state is compared
   const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
   const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
   ModalSimulator a(config);
@@ -471,14 +473,16 @@ TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
   p.hose_length_m = 28.0;
   ModalSimulator b(config, p);
   b.AdoptState(a);
-  for (int d = 0; d < 3; ++d) {
-    const DirectionCoefficients& ca = a.outputs().coefficients[static_cast<std::size_t>(d)];
-    const DirectionCoefficients& cb = b.outputs().coefficients[static_cast<std::size_t>(d)];
-    ASSERT_EQ(ca.n, cb.n);
-    for (int k = 0; k < ca.n; ++k) {
-      EXPECT_EQ(cb.c[static_cast<std::size_t>(k)], ca.c[static_cast<std::size_t>(k)]);
-      EXPECT_EQ(cb.c_dot[static_cast<std::size_t>(k)], ca.c_dot[static_cast<std::size_t>(k)]);
-    }
+  ModalSimState sa = a.MakeState();
+  ModalSimState sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  const int n = a.model().size();
+  ASSERT_EQ(b.model().size(), n);
+  // hose coordinates and their rates: (q, q dot) without the two basket rotations each
+  for (int j = 0; j < 2 * n; ++j) {
+    if (j % n >= n - 2) continue;
+    EXPECT_EQ(sb.y[static_cast<std::size_t>(j)], sa.y[static_cast<std::size_t>(j)]) << j;
   }
   EXPECT_EQ(b.outputs().hose_length_m, 28.0);
   EXPECT_EQ(b.description().length_m, 28.0);
