@@ -320,6 +320,31 @@ const std::vector<double>& ReferenceSimulator::equilibrium() const noexcept {
 
 double ReferenceSimulator::static_residual() const noexcept { return impl_->residual; }
 
+ReferenceLoadsInput ReferenceSimulator::SteadyLoads() const {
+  const ReferenceSimulatorImpl& r = *impl_;
+  Config calm_config = r.config;
+  calm_config.flow.turbulence.enabled = false;
+  const HoseEnvironment calm(calm_config);
+  const SimInputs level = SteadyFlightInputs(r.config);
+  const HoseFrame frame = calm.Frame(level.tanker, calm.MakeState());
+  const int segments = r.model.segments();
+  std::vector<Vec3> points(static_cast<std::size_t>(segments + 1));
+  std::vector<Vec3> air(points.size());
+  r.model.AirPoints(r.y_rest.data(), points.data());
+  if (!calm.Air(level, frame, calm.MakeState(), points, air)) {
+    throw std::runtime_error("reference model of " + r.config.source +
+                             ": the flow field failed at the equilibrium");
+  }
+  ReferenceLoadsInput in;
+  in.air_A.fill(Vec3::Zero());
+  for (int j = 0; j < segments; ++j) {
+    in.air_A[static_cast<std::size_t>(j)] = air[static_cast<std::size_t>(j)];
+  }
+  in.air_basket_A = air[static_cast<std::size_t>(segments)];
+  in.density = r.modal_params.steady.air.density;
+  return in;
+}
+
 ReferenceIntegratorStats ReferenceSimulator::stats() const noexcept {
   ReferenceIntegratorStats now = impl_->RawStats();
   now.steps -= impl_->stats_base.steps;

@@ -24,6 +24,7 @@ namespace aar {
 
 class ReferenceModel;
 class ModalModel;
+struct ReferenceLoadsInput;
 struct ReferenceSimulatorImpl;
 
 /// Work counters of the reference integrator since construction or Reset().
@@ -58,6 +59,10 @@ class ReferenceSimulator final : public HoseSimulator {
   [[nodiscard]] const std::vector<double>& state() const noexcept;
   /// The static equilibrium the run started from.
   [[nodiscard]] const std::vector<double>& equilibrium() const noexcept;
+  /// The loads of steady, level flight at the equilibrium: the mean air (turbulence left out) at
+  /// its segment midpoints and coupling point, the density, no frame motion (where
+  /// ReferencePlant, core/hose/linear_plant.hpp, linearises it). Not real-time safe.
+  [[nodiscard]] ReferenceLoadsInput SteadyLoads() const;
   /// Largest acceleration left by the static solve [m/s^2].
   [[nodiscard]] double static_residual() const noexcept;
   /// Integrator work since construction or Reset().
