@@ -50,7 +50,7 @@ drogue:
   radius_m: 0.305               # ASSUMPTION: 24 in canopy diameter; S_ref = pi R^2 (seed §2.3)
   drag_coefficient: 0.556       # C_d, seed §2.3 (F-18 flight test and shuttlecock experiments)
   lift_curve_slope_per_rad: 0.382    # C_L,alpha, seed §2.3
-  moment_curve_slope_per_rad: -0.174 # C_M,alpha about the coupling point, seed §2.3
+  moment_curve_slope_per_rad: -0.174 # C_M,alpha about the coupling point, seed §2.3; must be < 0 (a restoring moment: the basket trims)
   cg_offset_m: 0.0              # ASSUMPTION: CG at the coupling point (the heavy coupling ring). With the paper's
                                 # C_Malpha a CG aft of it makes hose end and basket flutter (bending-torsion flutter,
                                 # growth 0.5 1/s at 0.04 m, threshold ~0.01 m: see aar_sim modes); trailing drogues do not

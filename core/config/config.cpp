@@ -281,6 +281,15 @@ void ValidateCrossFields(const Config& c, const Origin& origin) {
                       " m: must be < hose.length_m = " + FormatNumber(h.length_m) +
                       " m (a slender hose, seed §2.3)");
   }
+  // the basket trims only against a restoring moment: its aerodynamic pitch stiffness
+  // -1/2 rho V^2 pi R^3 C_Malpha must be positive (core/drogue/drogue_aero.hpp)
+  if (!(c.drogue.moment_curve_slope_per_rad < 0.0)) {
+    throw ConfigError(where("drogue.moment_curve_slope_per_rad") +
+                      ": drogue.moment_curve_slope_per_rad = " +
+                      FormatNumber(c.drogue.moment_curve_slope_per_rad) +
+                      " 1/rad: must be < 0: without a restoring moment about the coupling point "
+                      "the basket has no trim attitude (seed §2.3: -0.174 1/rad)");
+  }
   const NodeConfig& n = c.node;
   const double ratio = n.rate_hz / n.publish_rate_hz;
   if (n.publish_rate_hz > n.rate_hz || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {

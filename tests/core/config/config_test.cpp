@@ -68,7 +68,7 @@ TEST(Config, NonSiInputIsConvertedOnLoad) {
 TEST(Config, ZeroAerodynamicCoefficientsAreValid) {
   const Config c = LoadConfigFromString(
       "hose: {tangential_friction_coefficient: 0, normal_drag_coefficient: 0}\n"
-      "drogue: {drag_coefficient: 0, lift_curve_slope_per_rad: 0, moment_curve_slope_per_rad: 0}",
+      "drogue: {drag_coefficient: 0, lift_curve_slope_per_rad: 0}",
       "t.yaml");
   EXPECT_EQ(c.hose.normal_drag_coefficient, 0.0);
   EXPECT_EQ(c.drogue.drag_coefficient, 0.0);
@@ -102,6 +102,14 @@ TEST(ConfigRejects, UnknownTopLevelKey) {
 
 TEST(ConfigRejects, UnknownNestedKey) {
   ExpectRejected("hose:\n  lenght_m: 3", {"test.yaml:2", "unknown key 'hose.lenght_m'"});
+}
+
+TEST(ConfigRejects, BasketWithoutARestoringMoment) {
+  ExpectRejected("drogue:\n  moment_curve_slope_per_rad: 0.0",
+                 {"test.yaml:2", "drogue.moment_curve_slope_per_rad = 0 1/rad", "must be < 0",
+                  "restoring moment"});
+  ExpectRejected("", {"--set", "drogue.moment_curve_slope_per_rad = 0.1 1/rad"},
+                 {"drogue.moment_curve_slope_per_rad=0.1"});
 }
 
 TEST(ConfigRejects, WrongType) {

@@ -45,5 +45,14 @@ TEST(AarSimModes, BadTableNameExitsTwo) {
   EXPECT_NE(r.err.find("not an ARKODE DIRK table"), std::string::npos) << r.err;
 }
 
+TEST(AarSimModes, ABasketWithoutARestoringMomentIsBadInput) {
+  // found at validation, not as a failed computation
+  const auto r = test::RunCommand(kSim + " modes --config " + kDefault +
+                                  " --set drogue.moment_curve_slope_per_rad=0");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("drogue.moment_curve_slope_per_rad"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+}
+
 }  // namespace
 }  // namespace aar
