@@ -28,6 +28,9 @@ Command AddFlowCommand(CLI::App& root);
 /// `aar_sim modes`: natural frequencies and damping of the linearised hose-basket system.
 Command AddModesCommand(CLI::App& root);
 
+/// `aar_sim response`: transfer functions of both linearised models from exit sway and heave.
+Command AddResponseCommand(CLI::App& root);
+
 /// `aar_sim run`: an offline run of a scenario (time histories, summary, plot).
 Command AddRunCommand(CLI::App& root);
 

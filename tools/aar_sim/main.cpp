@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   commands.push_back(aar::sim::AddSteadyCommand(app));
   commands.push_back(aar::sim::AddFlowCommand(app));
   commands.push_back(aar::sim::AddModesCommand(app));
+  commands.push_back(aar::sim::AddResponseCommand(app));
   commands.push_back(aar::sim::AddRunCommand(app));
   commands.push_back(aar::sim::AddCompareCommand(app));
 
