@@ -218,11 +218,68 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
     BalanceLoads(shape, f, basket, v.data(), steady_input_, point, end_load);
     rest_point_loads_ = point;
     rest_end_load_ = end_load;
+    rest_aero_point_ = f;
+    rest_basket_ = basket;
     const SteadyAt root = Interpolate(0.0);
     tension_root0_ = root.tension;
     tangent_root0_ = root.t;
   }
+  BuildTensionWeights();
   BuildPublication();
+}
+
+void ModalModel::BuildTensionWeights() {
+  // the inertia term of the balance, -t_0 . (int mu r'' + m a_cg,rel) = -P . q'', with
+  // P_j = t_0 . (int mu Phi_j + m Phi_j(L)) (+ m t_0 . (e_r x d_cg) for the rotations), and
+  // q'' = M^-1 R: -P . q'' = -rho . R, rho = M^-1 P, whose load terms are the loads weighted by
+  // the field G = sum_j rho_j Phi_j, and whose elastic term is (K_el^T rho) . q
+  const SteadyStateParams& sp = params_.steady;
+  const double mu = sp.linear_density;
+  const double m = sp.drogue.mass;
+  std::array<Vec3, kMaxQuadraturePoints> field{};
+  for (int i = 0; i < n_quad_; ++i) field[static_cast<std::size_t>(i)] = mu * tangent_root0_;
+  CoordinateVector p(n_);
+  ProjectLoads(field.data(), m * tangent_root0_, p.data());
+  const Vec3 d_cg = -sp.drogue.cg_offset * axis0_;
+  for (int r = 0; r < 2; ++r) {
+    p(n_ - 2 + r) = m * tangent_root0_.dot(e_rot_[static_cast<std::size_t>(r)].cross(d_cg));
+  }
+  const CoordinateVector rho = mass_inverse_ * p;
+  ModalShape g;
+  const CoordinateVector zero = CoordinateVector::Zero(n_);
+  Shape(zero.data(), rho.data(), g, false);
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    tension_weight_point_[k] = tangent_root0_ - g.r_dot[k];
+  }
+  tension_weight_end_ = tangent_root0_ - g.x0_dot;
+  tension_weight_moment_ = rho(n_ - 2) * e_rot_[0] + rho(n_ - 1) * e_rot_[1];
+  tension_weight_q_ = k_elastic_.transpose() * rho;
+}
+
+double ModalModel::RootTension(const ModalShape& shape, const double* q,
+                               const ModalLoadsInput& in) const noexcept {
+  const SteadyStateParams& sp = params_.steady;
+  const double mu = sp.linear_density;
+  const double m = sp.drogue.mass;
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  PointAeroLoads(shape, in, f, basket);
+  double sum = 0.0;
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 a = FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.r[k], shape.r_dot[k]);
+    sum += w_ds_(i) * tension_weight_point_[k].dot(f[k] - rest_aero_point_[k] - mu * a);
+  }
+  const Vec3 d_cg = -sp.drogue.cg_offset * shape.axis_D;
+  const Vec3 a_cg =
+      FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, shape.x0 + d_cg, shape.x0_dot);
+  const Vec3 frame_force = -m * a_cg + in.contact_force_A;
+  const Vec3 frame_moment = d_cg.cross(-m * a_cg) + in.contact_point_A.cross(in.contact_force_A);
+  sum += tension_weight_end_.dot(basket.force - rest_basket_.force + frame_force);
+  sum -= tension_weight_moment_.dot(basket.moment_x0 - rest_basket_.moment_x0 + frame_moment);
+  sum += tension_weight_q_.dot(Eigen::Map<const Eigen::VectorXd>(q, n_));
+  return tension_root0_ + sum;
 }
 
 double ModalModel::CurvatureComponent(int d, double s) const noexcept {

@@ -205,6 +205,12 @@ class ModalModel {
              bool with_bending = true) const noexcept;
   /// Position in A [m] of the hose at arc length s [m] for q (n). Real-time safe.
   [[nodiscard]] Vec3 PointAt(const double* q, double s) const noexcept;
+  /// Root tension [N] from the axial force balance of the file comment for the shape of (q,
+  /// q dot) (Shape(), `shape`) under `in`, with the accelerations of the linear model eliminated:
+  /// the loads weighted by precomputed fields, so that it costs one evaluation of the aerodynamic
+  /// loads; equal to AccelerationsAndRootTension()'s to rounding. Real-time safe.
+  [[nodiscard]] double RootTension(const ModalShape& shape, const double* q,
+                                   const ModalLoadsInput& in) const noexcept;
   /// Accelerations q'' (n) of the linear model at (q, q dot) under `in`,
   ///   M q'' = -K_el q + Q_a(q, q dot; in) - Q_a(0, 0; steady) + Q_f(q, q dot; in),
   /// with the aerodynamic loads Q_a (nonlinear, at the air of `in`) and the frame and contact
@@ -301,6 +307,7 @@ class ModalModel {
   void BuildCompanions();
   void BuildMass();
   void BuildPublication();
+  void BuildTensionWeights();
   // per-point aerodynamic loads (per unstretched length) and the basket's loads
   void PointAeroLoads(const ModalShape& shape, const ModalLoadsInput& in,
                       std::array<Vec3, kMaxQuadraturePoints>& f,
@@ -350,6 +357,15 @@ class ModalModel {
   Vec3 rest_end_load_ = Vec3::Zero();
   double tension_root0_ = 0.0;
   Vec3 tangent_root0_ = Vec3::UnitX();
+  // the steady aerodynamic loads per point (per unstretched length) [N/m] and on the basket
+  std::array<Vec3, kMaxQuadraturePoints> rest_aero_point_{};
+  DrogueAeroLoads rest_basket_;
+  // RootTension's weights: t_0 - G at the points and the end, rho's basket rotation axis, and
+  // K_el^T rho (n) (BuildTensionWeights)
+  std::array<Vec3, kMaxQuadraturePoints> tension_weight_point_{};
+  Vec3 tension_weight_end_ = Vec3::Zero();
+  Vec3 tension_weight_moment_ = Vec3::Zero();
+  CoordinateVector tension_weight_q_;
   std::array<Vec3, 3> e_end_{};  // frame at the coupling point
   Vec3 axis0_ = -Vec3::UnitX();  // basket trim axis
   std::array<Vec3, 2> e_rot_{};  // basket rotation axes

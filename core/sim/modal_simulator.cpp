@@ -277,8 +277,7 @@ struct ModalSimulatorImpl {
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
     o.hose_length_m = model.params().steady.length;
     // the axial force balance at the end of the step, in the air and frame motion of the step
-    o.tension_root_N =
-        model.AccelerationsAndRootTension(q, v, loads, tension_shape, accelerations.data());
+    o.tension_root_N = model.RootTension(shape, q, loads);
     o.coupling = CouplingState::kFree;
   }
 
@@ -366,10 +365,8 @@ struct ModalSimulatorImpl {
   ModalLoadsInput loads;
   ModalShape shape;
   CoordinateVector remainder = CoordinateVector::Zero(kMaxModalCoordinates);
-  CoordinateVector accelerations = CoordinateVector::Zero(kMaxModalCoordinates);
   CoordinateVector published = CoordinateVector::Zero(kMaxModalCoordinates);
   CoordinateVector published_rate = CoordinateVector::Zero(kMaxModalCoordinates);
-  ModalShape tension_shape;
   std::array<Vec3, kMaxFlowPoints> points{};
   std::array<Vec3, kMaxFlowPoints> air_samples{};
   HoseFrame frame_at_rest;

@@ -288,6 +288,38 @@ TEST(ModalModel, TheForceBalanceTensionAtRestIsTheSteadyTension) {
   EXPECT_EQ(t[2], model.steady().samples.back().tension);
 }
 
+TEST(ModalModel, TheRealTimeRootTensionIsTheFullBalance) {
+  // RootTension eliminates the accelerations with precomputed weights; the full balance of
+  // AccelerationsAndRootTension computes them: the same linear algebra in another order, so
+  // rounding of the sums of loads of ~1e3 N (a displaced, moving hose in a gusty, accelerating,
+  // turning frame with a contact force)
+  constexpr double kRoundingTol = 1e-8;  // [N]
+  const ModalModel model = TowedModel(1e7);
+  const int n = model.size();
+  std::vector<double> q(static_cast<std::size_t>(n)), v(q), a(q);
+  for (int j = 0; j < n; ++j) {
+    q[static_cast<std::size_t>(j)] = 0.005 * std::sin(0.7 + j);
+    v[static_cast<std::size_t>(j)] = 0.02 * std::cos(1.3 * j);
+  }
+  ModalLoadsInput in = model.steady_air();
+  for (int i = 0; i < model.points(); ++i) {
+    in.air_A[static_cast<std::size_t>(i)] += Vec3(0.5, -1.0, 2.0 * std::sin(0.1 * i));
+  }
+  in.air_basket_A += Vec3(0.3, 0.8, -1.5);
+  in.a_origin_A = Vec3(0.4, -0.6, 1.2);
+  in.w_A = Vec3(0.0, 0.0, 0.05);
+  in.dw_A = Vec3(0.0, 0.0, 0.01);
+  in.contact_force_A = Vec3(-50.0, 20.0, 10.0);
+  in.contact_point_A = Vec3(-0.2, 0.1, 0.0);
+  ModalShape shape;
+  const double full = model.AccelerationsAndRootTension(q.data(), v.data(), in, shape, a.data());
+  model.Shape(q.data(), v.data(), shape);
+  const double fast = model.RootTension(shape, q.data(), in);
+  std::printf("root tension: full balance %.9f N, real-time form %.9f N\n", full, fast);
+  EXPECT_NEAR(fast, full, kRoundingTol);
+  EXPECT_GT(std::abs(full - model.steady().samples.front().tension), 10.0);  // really moved
+}
+
 TEST(ModalModel, UnderAnExtraLoadFactorTheTensionCarriesTheWeightBelow) {
   // the hanging chain with the frame accelerating upwards at a: at the static deflection
   // K_el q = Q_f the accelerations vanish and the balance gives T(s) = T_0(s) + a (mu (L - s) +
