@@ -56,6 +56,24 @@ TEST(ReferenceSimulator, StaysPutFromItsEquilibrium) {
   EXPECT_NEAR(ref.outputs().tension_root_N, tension, kTensionBound);
 }
 
+TEST(ReferenceSimulator, ItsSteadyLoadsHoldItsEquilibrium) {
+  // the air of SteadyLoads() at the equilibrium is the air the static solve balanced: the
+  // accelerations there are its residual (6e-10 m/s^2), with every flow field on
+  constexpr double kResidualBound = 1e-8;  // [m/s^2], above the solve's 1e-10 target
+  const ReferenceSimulator ref(ConfigWithSegments(kTestSegments));
+  const ReferenceModel& model = ref.model();
+  const std::vector<double>& y = ref.equilibrium();
+  std::vector<double> y_dot(y.size());
+  model.Derivative(y.data(), ref.SteadyLoads(), y_dot.data());
+  double worst = 0.0;
+  for (int i = 1; i <= model.segments(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      worst = std::max(worst, std::abs(y_dot[static_cast<std::size_t>(6 * (i - 1) + 3 + k)]));
+    }
+  }
+  EXPECT_LT(worst, kResidualBound);
+}
+
 TEST(ReferenceSimulator, StaticEquilibriumConvergesAtSecondOrder) {
   // the continuous steady state (fourth-order Runge-Kutta at 600 steps, 4e-9 m) is the limit
   // bending off: the continuous steady state neglects it (its boundary layer sqrt(EI/T) ~ 0.1 m
