@@ -17,12 +17,12 @@ file(GLOB_RECURSE aar_core_test_sources CONFIGURE_DEPENDS
 add_executable(aar_core_tests ${aar_core_test_sources})
 target_link_libraries(aar_core_tests PRIVATE aar_core aar_test_support GTest::gtest_main
                                              aar_warnings)
-# suites named *Long (minutes of reference-model runs) carry the label `long`: the ci test preset
-# leaves them out, `ctest --preset long` runs them (docs/validation.md quotes their numbers)
+# suites named *Long (long adaptive runs of the reference model) carry the label `long`: the ci
+# test preset leaves them out, `ctest --preset long` runs them (docs/validation.md quotes them)
 gtest_discover_tests(aar_core_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Long.*"
                      PROPERTIES LABELS core)
 gtest_discover_tests(aar_core_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Long.*"
-                     PROPERTIES LABELS "core;long")
+                     PROPERTIES LABELS long)
 
 file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)

@@ -229,7 +229,7 @@ constexpr double kTransferPhaseTolDeg = 3.0;
 TEST(ModalAgainstReferenceTransfer, DefaultCountsMatchTheReferenceToOneHertz) {
   // default function counts against the reference at N = 80, 0.05-1 Hz (measured worst 1.8 %,
   // 1.0 deg for the default hose, 0.7 %, 0.4 deg for the illustrative one). Above 1 Hz both
-  // models' discretisations err by several per cent (docs/validation.md §6; the long test below)
+  // models' discretisations err by several per cent (docs/validation.md §6; the test below)
   constexpr int kFrequencies = 41;
   for (const std::string& yaml : {IllustrativeHose(1e7, kSegments), DefaultHose(1e6, kSegments)}) {
     const Config config = LoadConfigFromString(yaml, "fixture.yaml");
@@ -242,7 +242,8 @@ TEST(ModalAgainstReferenceTransfer, DefaultCountsMatchTheReferenceToOneHertz) {
   }
 }
 
-TEST(ModalAgainstReferenceTransferLong, TwentyFourLateralFunctionsMatchTheConvergedReference) {
+TEST(ModalAgainstReferenceTransfer,
+     TwentyFourLateralFunctionsMatchTheConvergedReferenceToTwoHertz) {
   // 0.05-2 Hz: the reference extrapolated from N = 160 and 240 (its O(l_0^2) error removed; the
   // N = 80 reference is 17 % off at 1.7 Hz in sway), the modal model with 24 lateral functions
   // (measured worst 1.1 %, 0.5 deg; with the default 12 it is 18 %, 10 deg at 2 Hz)
@@ -458,8 +459,9 @@ TEST(ModalPlantTimeDomain, RunsOfTheModalSimulatorAgreeWithItsTransferFunctions)
   }
 }
 
-TEST(ModalPlantTimeDomain, RunsOfTheReferenceSimulatorAgreeWithItsTransferFunctions) {
-  // N = 20 keeps the adaptive run short; its transfer function is taken at the same N
+TEST(ModalPlantTimeDomainLong, RunsOfTheReferenceSimulatorAgreeWithItsTransferFunctions) {
+  // label long (~12 s of adaptive integration); N = 20 keeps the run short, and its transfer
+  // function is taken at the same N
   constexpr int kRunSegments = 20;
   const Config config = LoadConfigFromString(IllustrativeHose(1e7, kRunSegments), "fixture.yaml");
   ReferenceSimulator sim(config);
