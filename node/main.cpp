@@ -7,12 +7,13 @@
 #include <filesystem>
 #include <string>
 
+#include "core/app/cli.hpp"
 #include "core/app/program.hpp"
+#include "core/config/scenario_file.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "node/app/node_app.hpp"
 #include "node/app/stop_signal.hpp"
-#include "tools/common/cli.hpp"
 
 int main(int argc, char** argv) {
   const std::atomic<bool>& stop = aar::node::InstallStopSignals();
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
                  "scenario of the demo (default: scenarios/approach.yaml beside the config)")
       ->type_name("FILE");
   app.add_option("--duration", options.duration_s, "stop after this many seconds (0 = never)")
+      ->check(aar::cli::FiniteNumber())
       ->check(CLI::NonNegativeNumber)
       ->type_name("S");
   bool quiet = false;

@@ -95,7 +95,6 @@
 #include "core/hose/galerkin.hpp"
 #include "core/hose/hose_loads.hpp"
 #include "core/hose/steady_state.hpp"
-#include "core/sim/sim_io.hpp"
 
 namespace aar {
 
@@ -131,9 +130,6 @@ struct ModalModelParams {
   /// lock for stiff hoses (kept for comparison) [-].
   bool inextensional_companions = true;
 };
-
-/// Parameters from a validated configuration (hose.*, drogue.*, flight.*, atmosphere.*).
-ModalModelParams ModalModelParamsFromConfig(const Config& config);
 
 /// The hose at the quadrature points for some q, q dot (scratch of the force evaluations).
 struct ModalShape {

@@ -33,7 +33,10 @@
 
 #include "aar/idl/aar.h"
 #include "aar/idl/aarPubSubTypes.h"
+#include "core/app/cli.hpp"
+#include "core/app/gnuplot.hpp"
 #include "core/app/program.hpp"
+#include "core/config/model_params.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "node/app/stop_signal.hpp"
@@ -42,7 +45,6 @@
 #include "node/rt/latency_histogram.hpp"
 #include "node/rt/periodic_schedule.hpp"
 #include "node/rt/realtime_os.hpp"
-#include "tools/common/cli.hpp"
 
 namespace {
 namespace fdds = eprosima::fastdds::dds;
@@ -106,20 +108,34 @@ CyclictestResult ParseCyclictest(const std::string& text) {
 constexpr long long kCyclictestRangeUs = 200000;
 
 int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string& config_path) {
-  // cyclictest in the background with the same interval, priority and CPU
+  // cyclictest in the background with the same interval, priority and CPU (an argument vector,
+  // no shell; its output goes to a private temporary file)
   const auto interval_us = static_cast<long long>(1e6 / rate_hz);
-  std::string cmd = "cyclictest -q -m -D " + std::to_string(static_cast<int>(seconds)) + " -i " +
-                    std::to_string(interval_us) + " -h " + std::to_string(kCyclictestRangeUs);
-  if (fifo > 0) cmd += " -p " + std::to_string(fifo);
-  if (cpu >= 0) cmd += " -a " + std::to_string(cpu);
-  cmd += " 2>/dev/null";
+  std::vector<std::string> cmd = {"cyclictest",
+                                  "-q",
+                                  "-m",
+                                  "-D",
+                                  std::to_string(static_cast<int>(seconds)),
+                                  "-i",
+                                  std::to_string(interval_us),
+                                  "-h",
+                                  std::to_string(kCyclictestRangeUs)};
+  if (fifo > 0) cmd.insert(cmd.end(), {"-p", std::to_string(fifo)});
+  if (cpu >= 0) cmd.insert(cmd.end(), {"-a", std::to_string(cpu)});
   std::string cyclic_text;
   std::thread cyclic([&] {
-    std::FILE* p = popen(cmd.c_str(), "r");
-    if (p == nullptr) return;
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, p) != nullptr) cyclic_text += buf;
-    pclose(p);
+    std::string path = (std::filesystem::temp_directory_path() / "aar_cyclictest_XXXXXX").string();
+    const int fd = mkstemp(path.data());
+    if (fd < 0) return;
+    const int status = aar::cli::RunProgram(cmd, fd);
+    close(fd);
+    if (status == 0) {
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      cyclic_text = text.str();
+    }
+    std::remove(path.c_str());
   });
 
   // the loop's schedule with the simulator's step as its work
@@ -127,7 +143,7 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
   aar::Config config;
   if (!config_path.empty()) {
     config = aar::LoadConfig(config_path);
-    sim = std::make_unique<aar::ModalSimulator>(config);
+    sim = std::make_unique<aar::ModalSimulator>(aar::HoseSimParamsFromConfig(config));
   }
   LatencyHistogram wake;
   LatencyHistogram compute;
@@ -317,7 +333,7 @@ LatencyResult LockstepEndToEnd(double seconds, int domain, const std::string& pr
       "hose_state_reader");
   WaitForMatch(state_writer, hose_reader);
   WaitForMatch(tick_writer, hose_reader);
-  const aar::SimInputs level = aar::SteadyFlightInputs(config);
+  const aar::SimInputs level = aar::SteadyFlightInputs(FlightConditionFromConfig(config));
   const double dt = 1.0 / config.node.rate_hz;
   aar::AircraftState state;
   aar::FrameTick tick;
@@ -414,6 +430,15 @@ int Latency(double seconds, int domain, const std::string& config_path, const st
   return aar::kExitOk;
 }
 
+/// aar_node beside this program when installed (bin/), else the build tree's.
+std::string NodeExecutable() {
+  std::error_code ec;
+  const std::filesystem::path beside =
+      std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / "aar_node";
+  if (!ec && std::filesystem::exists(beside, ec)) return beside.string();
+  return AAR_NODE_EXE;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -433,7 +458,7 @@ int main(int argc, char** argv) {
   wakeup->add_option("--cpu", cpu, "pin to this CPU (-1 = no)")->check(CLI::Range(-1, 1023));
   wakeup->add_option("--config", config, "also step this configuration's simulator");
   std::string profile;
-  std::string node_exe = AAR_NODE_EXE;
+  std::string node_exe = NodeExecutable();
   CLI::App* pingpong =
       app.add_subcommand("pingpong", "bare Fast DDS ping-pong of the node's sizes");
   pingpong->add_option("--seconds", seconds, "duration")->check(CLI::Range(1.0, 3600.0));

@@ -5,6 +5,7 @@
 /// as JSON, CSV and a Bode plot.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -15,13 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "core/app/cli.hpp"
+#include "core/app/gnuplot.hpp"
 #include "core/app/program.hpp"
 #include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
 #include "core/hose/linear_plant.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
 #include "tools/aar_sim/commands.hpp"
-#include "tools/common/cli.hpp"
 
 namespace aar::sim {
 namespace {
@@ -77,22 +80,16 @@ void WriteCsv(const std::string& path, const std::vector<double>& f, const Model
 }
 
 /// The Bode plot of the four main paths (heave to drop, trail and root tension, sway to
-/// lateral): amplitude left, phase right, the modal model solid, the reference dashed.
+/// lateral): amplitude left, phase right, the modal model solid, the reference dashed. The image
+/// and the CSV files reach gnuplot as ARG1..ARG3, the frequency range as ARG4 and ARG5.
 void WritePlot(const std::string& dir, const std::vector<std::string>& models, double from_hz,
                double to_hz) {
-  const std::string png = dir + "/bode.png";
-  if (png.find_first_of("\"'\\") != std::string::npos) {
-    throw InputError(dir + ": the output folder name may not contain quotes or backslashes");
-  }
-  FILE* gp = popen("gnuplot 2>&1", "w");
-  if (gp == nullptr) throw std::runtime_error("cannot start gnuplot for --plot");
-  std::fprintf(gp,
-               "set terminal pngcairo size 1100,1200 font 'sans,10'\nset output '%s'\n"
-               "set datafile separator ','\nset grid\nset logscale x\nset xrange [%.17g:%.17g]\n"
-               "set key top left\n"
-               "set multiplot layout 4,2 title 'exit motion relative to the air: transfer "
-               "functions of the linearised hose models'\n",
-               png.c_str(), from_hz, to_hz);
+  std::string script =
+      "set terminal pngcairo size 1100,1200 font 'sans,10'\nset output ARG1\n"
+      "set datafile separator ','\nset grid\nset logscale x\n"
+      "set xrange [real(ARG4):real(ARG5)]\nset key top left\n"
+      "set multiplot layout 4,2 title 'exit motion relative to the air: transfer "
+      "functions of the linearised hose models'\n";
   // columns of the CSV: 1 frequency, then per input (sway, heave) and output (trail, lateral,
   // drop, tension) an amplitude and a phase
   struct Path {
@@ -105,26 +102,41 @@ void WritePlot(const std::string& dir, const std::vector<std::string>& models, d
                                       {1, 0, "heave to basket trail", "m/m"},
                                       {1, 3, "heave to root tension", "N/m"},
                                       {0, 1, "sway to basket lateral", "m/m"}}};
+  std::vector<cli::GnuplotArgument> arguments = {{"--out", dir + "/bode.png"}};
+  std::vector<std::string> files;  // "ARG2", "ARG3" in the order of `models`
+  for (const std::string& m : models) {
+    arguments.push_back({"--out", dir + "/response_" + m + ".csv"});
+    files.push_back("ARG" + std::to_string(arguments.size()));
+  }
+  char range[80];
+  std::snprintf(range, sizeof(range), "%.17g", from_hz);
+  arguments.push_back({"--from-hz", range});
+  std::snprintf(range, sizeof(range), "%.17g", to_hz);
+  arguments.push_back({"--to-hz", range});
+  // the frequency range is always ARG4/ARG5: one model leaves ARG3 empty
+  if (models.size() == 1) arguments.insert(arguments.begin() + 2, {"--out", ""});
   for (const Path& p : paths) {
     const int amplitude_column = 2 + 2 * (p.input * kPlantOutputs + p.output);
     for (const bool phase : {false, true}) {
-      std::fprintf(gp, "set title '%s%s'\nset xlabel 'frequency [Hz]'\nset ylabel '%s'\n%s\n",
-                   p.title, phase ? ", phase" : "", phase ? "phase [deg]" : p.unit,
-                   phase ? "unset logscale y\nset yrange [-180:180]\nset ytics 90"
-                         : "set logscale y\nset autoscale y\nset ytics autofreq");
-      std::fprintf(gp, "plot ");
+      script += std::string("set title '") + p.title + (phase ? ", phase" : "") +
+                "'\nset xlabel 'frequency [Hz]'\nset ylabel '" + (phase ? "phase [deg]" : p.unit) +
+                "'\n" +
+                (phase ? "unset logscale y\nset yrange [-180:180]\nset ytics 90\n"
+                       : "set logscale y\nset autoscale y\nset ytics autofreq\n") +
+                "plot ";
       for (std::size_t m = 0; m < models.size(); ++m) {
-        const std::string csv = dir + "/response_" + models[m] + ".csv";
-        std::fprintf(gp, "%s'%s' every ::1 using 1:%d with lines lw 2 dt %d lc rgb '%s' title '%s'",
-                     m == 0 ? "" : ", ", csv.c_str(), amplitude_column + (phase ? 1 : 0),
-                     m == 0 ? 1 : 2, models[m] == "modal" ? "#1f4e9c" : "#c0392b",
-                     models[m] == "modal" ? "modal" : "reference");
+        const bool modal = models[m] == "modal";
+        script += std::string(m == 0 ? "" : ", ") + files[m] +
+                  " every ::1 using 1:" + std::to_string(amplitude_column + (phase ? 1 : 0)) +
+                  " with lines lw 2 dt " + (m == 0 ? "1" : "2") + " lc rgb '" +
+                  (modal ? "#1f4e9c" : "#c0392b") + "' title '" + (modal ? "modal" : "reference") +
+                  "'";
       }
-      std::fprintf(gp, "\n");
+      script += "\n";
     }
   }
-  std::fprintf(gp, "unset multiplot\nset output\n");
-  if (pclose(gp) != 0) throw std::runtime_error("gnuplot failed to write " + png);
+  script += "unset multiplot\nset output\n";
+  cli::RunGnuplot(script, arguments);
 }
 
 }  // namespace
@@ -181,11 +193,11 @@ Command AddResponseCommand(CLI::App& root) {
             o.air == "carried" ? RelativeWind::kNone : RelativeWind::kHoseAndBasket;
         std::vector<std::pair<std::string, LinearPlant>> plants;
         if (o.model != "reference") {
-          const ModalSimulator modal(config);
+          const ModalSimulator modal(HoseSimParamsFromConfig(config));
           plants.emplace_back("modal", ModalPlant(modal.model(), wind));
         }
         if (o.model != "modal") {
-          const ReferenceSimulator ref(config);
+          const ReferenceSimulator ref(HoseSimParamsFromConfig(config));
           plants.emplace_back(
               "reference", ReferencePlant(ref.model(), ref.equilibrium(), ref.SteadyLoads(), wind));
         }

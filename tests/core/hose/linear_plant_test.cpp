@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
@@ -58,8 +59,9 @@ struct Plants {
 };
 
 Plants MakePlants(const Config& config, RelativeWind wind = RelativeWind::kHoseAndBasket) {
-  const ModalSimulator modal(config);
-  const ReferenceSimulator ref(config);
+  const HoseSimParams params = HoseSimParamsFromConfig(config);
+  const ModalSimulator modal(params);
+  const ReferenceSimulator ref(params);
   return {ModalPlant(modal.model(), wind),
           ReferencePlant(ref.model(), ref.equilibrium(), ref.SteadyLoads(), wind)};
 }
@@ -79,7 +81,7 @@ TEST(ModalPlant, ItsStateMatrixIsTheModelsFirstOrderMatrix) {
   // both below 1e-6 of the largest entry) equal -M^-1 K and -M^-1 C
   constexpr double kJacobianRelTol = 1e-6;
   const Config config = LoadConfigFromString(IllustrativeHose(1e7, kSegments), "fixture.yaml");
-  const ModalSimulator sim(config);
+  const ModalSimulator sim(HoseSimParamsFromConfig(config));
   const ModalModel& model = sim.model();
   const LinearPlant plant = ModalPlant(model);
   const int n = model.size();
@@ -171,11 +173,11 @@ TEST(ModalAgainstReferenceModes, WithoutTheCompanionsTheInPlaneModesLock) {
   constexpr double kLockedRise = 0.2;
   constexpr double kFrequencyRelTol = 0.01;
   const Config config = LoadConfigFromString(IllustrativeHose(1e10, kSegments), "fixture.yaml");
-  const ModalSimulator sim(config);
+  const ModalSimulator sim(HoseSimParamsFromConfig(config));
   ModalModelParams params = sim.model().params();
   params.inextensional_companions = false;
   const ModalModel bare(params, sim.model().steady());
-  const ReferenceSimulator ref(config);
+  const ReferenceSimulator ref(HoseSimParamsFromConfig(config));
   const std::vector<PlantMode> locked = Modes(ModalPlant(bare));
   const std::vector<PlantMode> reference =
       Modes(ReferencePlant(ref.model(), ref.equilibrium(), ref.SteadyLoads()));
@@ -254,7 +256,7 @@ TEST(ModalAgainstReferenceTransfer,
       const Config config = LoadConfigFromString(
           illustrative ? IllustrativeHose(1e7, segments) : DefaultHose(1e6, segments),
           "fixture.yaml");
-      const ReferenceSimulator ref(config);
+      const ReferenceSimulator ref(HoseSimParamsFromConfig(config));
       references.push_back(std::make_unique<LinearPlant>(
           ReferencePlant(ref.model(), ref.equilibrium(), ref.SteadyLoads())));
     }
@@ -262,7 +264,7 @@ TEST(ModalAgainstReferenceTransfer,
         illustrative ? IllustrativeHose(1e7, kSegments) : DefaultHose(1e6, kSegments),
         "fixture.yaml");
     config.hose.lateral_modes = 24;
-    const ModalSimulator modal(config);
+    const ModalSimulator modal(HoseSimParamsFromConfig(config));
     const BandError e =
         CompareBand(ModalPlant(modal.model()), {references[0].get(), references[1].get()}, 0.05,
                     2.0, kFrequencies);
@@ -282,7 +284,7 @@ TEST(ModalAgainstReferenceTransfer, RootTensionConvergesInTheAxialFunctions) {
   // reference at N = 80 is within 0.01 % of N = 160 here; measured modal 0.005 %)
   constexpr double kTensionRelTol = 5e-3;
   const Config base = LoadConfigFromString(IllustrativeHose(1e7, kSegments), "fixture.yaml");
-  const ReferenceSimulator ref(base);
+  const ReferenceSimulator ref(HoseSimParamsFromConfig(base));
   const LinearPlant reference = ReferencePlant(ref.model(), ref.equilibrium(), ref.SteadyLoads());
   for (const double f : {0.1, 0.3}) {
     const double omega = 2.0 * M_PI * f;
@@ -290,7 +292,7 @@ TEST(ModalAgainstReferenceTransfer, RootTensionConvergesInTheAxialFunctions) {
     for (const int axial : {3, 6, 12, 24}) {
       Config config = base;
       config.hose.axial_modes = axial;
-      const ModalSimulator modal(config);
+      const ModalSimulator modal(HoseSimParamsFromConfig(config));
       const Complex got = FrequencyResponse(ModalPlant(modal.model()), omega)(kPlantTension, 1);
       std::printf("[measured] %.1f Hz, %2d axial functions: %.2f N/m (reference %.2f)\n", f, axial,
                   std::abs(got), std::abs(expected));
@@ -341,9 +343,9 @@ TEST(ModalAgainstReferenceTransfer, ThePhaseAtTheFirstInPlaneResonanceIsSetByIne
 /// for t < T = `ramp_s`, then 1: the tanker carries the exit (p, v, a), and its air data turn
 /// the free stream by the exit's velocity h' (angle of attack for heave, sideslip for sway) at
 /// the TAS |(V, h')|, so that the air meets frame A at -V x_A - h'.
-SimInputs ExitMotionInputs(const Config& config, int axis, double amplitude, double omega,
+SimInputs ExitMotionInputs(const FlightCondition& flight, int axis, double amplitude, double omega,
                            double ramp_s, double t) {
-  SimInputs in = SteadyFlightInputs(config);
+  SimInputs in = SteadyFlightInputs(flight);
   const double k = M_PI / ramp_s;
   const bool ramping = t < ramp_s;
   const double e = ramping ? 0.5 * (1.0 - std::cos(k * t)) : 1.0;
@@ -359,12 +361,12 @@ SimInputs ExitMotionInputs(const Config& config, int axis, double amplitude, dou
   tk.p_WB += h * direction;
   tk.v_WB += h_dot * direction;
   tk.a_WB = h_ddot * direction;
-  const double v = config.flight.true_airspeed_mps;
+  const double v = flight.true_airspeed_mps;
   tk.true_airspeed_mps = std::hypot(v, h_dot);
   if (axis == 1) {
     tk.beta_rad = std::atan2(h_dot, v);
   } else {
-    tk.alpha_rad = config.flight.angle_of_attack_rad + std::atan2(h_dot, v);
+    tk.alpha_rad = flight.angle_of_attack_rad + std::atan2(h_dot, v);
   }
   return in;
 }
@@ -390,8 +392,8 @@ struct Harmonics {
   Complex tension;
 };
 
-Harmonics RunExitMotion(HoseSimulator& sim, const Config& config, int axis, double amplitude,
-                        double f_hz, int settle_periods, int periods) {
+Harmonics RunExitMotion(HoseSimulator& sim, const FlightCondition& flight, int axis,
+                        double amplitude, double f_hz, int settle_periods, int periods) {
   const double omega = 2.0 * M_PI * f_hz;
   const double period = 1.0 / f_hz;
   const double ramp = 2.0 * period;
@@ -401,7 +403,7 @@ Harmonics RunExitMotion(HoseSimulator& sim, const Config& config, int axis, doub
   const Vec3 rest = sim.outputs().p_AD;
   std::vector<double> t, basket, tension;
   for (int k = 0; k < steps; ++k) {
-    EXPECT_EQ(sim.Step(ExitMotionInputs(config, axis, amplitude, omega, ramp, k * dt)),
+    EXPECT_EQ(sim.Step(ExitMotionInputs(flight, axis, amplitude, omega, ramp, k * dt)),
               SimStatus::kOk);
     if (k >= first) {
       t.push_back(sim.outputs().sim_time_s);
@@ -435,8 +437,9 @@ void ExpectAgrees(Complex run, Complex expected, const char* what) {
 }
 
 TEST(ModalPlantTimeDomain, RunsOfTheModalSimulatorAgreeWithItsTransferFunctions) {
-  const Config config = LoadConfigFromString(IllustrativeHose(1e7, kSegments), "fixture.yaml");
-  ModalSimulator sim(config);
+  const HoseSimParams params = HoseSimParamsFromConfig(
+      LoadConfigFromString(IllustrativeHose(1e7, kSegments), "fixture.yaml"));
+  ModalSimulator sim(params);
   const LinearPlant plant = ModalPlant(sim.model());
   struct Case {
     int axis;
@@ -446,7 +449,7 @@ TEST(ModalPlantTimeDomain, RunsOfTheModalSimulatorAgreeWithItsTransferFunctions)
   for (const Case& c :
        {Case{2, 0.1, "heave 0.1 Hz"}, Case{2, 0.3, "heave 0.3 Hz"}, Case{1, 0.3, "sway 0.3 Hz"}}) {
     sim.Reset();
-    const Harmonics h = RunExitMotion(sim, config, c.axis, kExitAmplitude, c.f_hz, 8, 3);
+    const Harmonics h = RunExitMotion(sim, params.flight, c.axis, kExitAmplitude, c.f_hz, 8, 3);
     const double omega = 2.0 * M_PI * c.f_hz;
     const auto g = FrequencyResponse(plant, omega);
     const int input = c.axis == 1 ? 0 : 1;
@@ -463,11 +466,12 @@ TEST(ModalPlantTimeDomainLong, RunsOfTheReferenceSimulatorAgreeWithItsTransferFu
   // label long (~12 s of adaptive integration); N = 20 keeps the run short, and its transfer
   // function is taken at the same N
   constexpr int kRunSegments = 20;
-  const Config config = LoadConfigFromString(IllustrativeHose(1e7, kRunSegments), "fixture.yaml");
-  ReferenceSimulator sim(config);
+  const HoseSimParams params = HoseSimParamsFromConfig(
+      LoadConfigFromString(IllustrativeHose(1e7, kRunSegments), "fixture.yaml"));
+  ReferenceSimulator sim(params);
   const LinearPlant plant = ReferencePlant(sim.model(), sim.equilibrium(), sim.SteadyLoads());
   const double omega = 2.0 * M_PI * 0.3;
-  const Harmonics h = RunExitMotion(sim, config, 2, kExitAmplitude, 0.3, 8, 3);
+  const Harmonics h = RunExitMotion(sim, params.flight, 2, kExitAmplitude, 0.3, 8, 3);
   const auto g = FrequencyResponse(plant, omega);
   ExpectAgrees(h.basket, Held(g(2, 1), omega, sim.dt()), "reference heave 0.3 Hz basket");
   ExpectAgrees(h.tension, Held(g(kPlantTension, 1), omega, sim.dt()),
