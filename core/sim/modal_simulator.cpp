@@ -243,6 +243,8 @@ std::vector<LinearMode> ModalSimModel::Modes() const {
 ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
     : y_next(ModalStateVector::Zero(2 * model.size())),
       remainder(CoordinateVector::Zero(kMaxModalCoordinates)),
+      published(CoordinateVector::Zero(kMaxModalCoordinates)),
+      published_rate(CoordinateVector::Zero(kMaxModalCoordinates)),
       model_(&model) {
   // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
   loads = model.hose().steady_air();
@@ -271,13 +273,16 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.p_WH = frame.p_WH;
   o.q_WA = Quat(frame.R_WA);
   o.v_WH = frame.v_WH;
+  // the coefficients an image generator reads (the companions' motion in the tangent ones)
+  hose.PublishedCoefficients(q, workspace.published.data());
+  hose.PublishedCoefficients(v, workspace.published_rate.data());
   int offset = 0;
   for (int dir = 0; dir < 3; ++dir) {
     DirectionCoefficients& c = o.coefficients[static_cast<std::size_t>(dir)];
     c.n = hose.functions()[static_cast<std::size_t>(dir)];
     for (int k = 0; k < c.n; ++k) {
-      c.c[static_cast<std::size_t>(k)] = q[offset + k];
-      c.c_dot[static_cast<std::size_t>(k)] = v[offset + k];
+      c.c[static_cast<std::size_t>(k)] = workspace.published(offset + k);
+      c.c_dot[static_cast<std::size_t>(k)] = workspace.published_rate(offset + k);
     }
     offset += c.n;
   }
@@ -297,7 +302,8 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.q_WD = Quat(R_WD);
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
   o.hose_length_m = hose.params().steady.length;
-  o.tension_root_N = hose.RootTension(q);
+  // the axial force balance at the end of the step, in the air and frame motion of the step
+  o.tension_root_N = hose.RootTension(shape, q, workspace.loads);
   o.coupling = CouplingState::kFree;
 }
 

@@ -150,6 +150,8 @@ class ModalSimWorkspace {
   ModalLoadsInput loads;                           ///< the air and the frame over a step
   ModalShape shape;                                ///< the hose at the quadrature points
   CoordinateVector remainder;                      ///< explicit remainder R (n)
+  CoordinateVector published;                      ///< published coefficients c (n)
+  CoordinateVector published_rate;                 ///< their rates c dot (n)
   std::array<Vec3, kMaxFlowPoints> points{};       ///< where the air is sampled, in A [m]
   std::array<Vec3, kMaxFlowPoints> air_samples{};  ///< the air there, in A [m/s]
   EnvironmentWorkspace environment;                ///< the flow field's scratch

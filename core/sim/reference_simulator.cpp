@@ -328,6 +328,32 @@ const std::vector<double>& ReferenceSimulator::equilibrium() const noexcept {
 
 double ReferenceSimulator::static_residual() const noexcept { return impl_->residual; }
 
+ReferenceLoadsInput ReferenceSimulator::SteadyLoads() const {
+  const ReferenceSimulatorImpl& r = *impl_;
+  EnvironmentParams calm_params = r.params.environment;
+  calm_params.flow.turbulence_enabled = false;
+  const HoseEnvironment calm(std::move(calm_params));
+  const SimInputs level = SteadyFlightInputs(r.params.flight);
+  const HoseFrame frame = calm.Frame(level.tanker, calm.MakeState());
+  const int segments = r.model.segments();
+  std::vector<Vec3> points(static_cast<std::size_t>(segments + 1));
+  std::vector<Vec3> air(points.size());
+  r.model.AirPoints(r.y_rest.data(), points.data());
+  const auto scratch = std::make_unique<EnvironmentWorkspace>();
+  if (!calm.Air(level, frame, calm.MakeState(), *scratch, points, air)) {
+    throw std::runtime_error("reference model of " + r.params.source +
+                             ": the flow field failed at the equilibrium");
+  }
+  ReferenceLoadsInput in;
+  in.air_A.fill(Vec3::Zero());
+  for (int j = 0; j < segments; ++j) {
+    in.air_A[static_cast<std::size_t>(j)] = air[static_cast<std::size_t>(j)];
+  }
+  in.air_basket_A = air[static_cast<std::size_t>(segments)];
+  in.density = r.params.modal.steady.air.density;
+  return in;
+}
+
 ReferenceIntegratorStats ReferenceSimulator::stats() const noexcept {
   ReferenceIntegratorStats now = impl_->RawStats();
   now.steps -= impl_->stats_base.steps;
