@@ -23,7 +23,7 @@ file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)
 list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS and X: tools/aar_ig/
 add_executable(aar_tools_tests ${aar_tools_test_sources})
-target_link_libraries(aar_tools_tests PRIVATE aar_core aar_flowgen_lib aar_test_support
+target_link_libraries(aar_tools_tests PRIVATE aar_core aar_sim_lib aar_flowgen_lib aar_test_support
                                               GTest::gtest_main aar_warnings)
 target_compile_definitions(aar_tools_tests PRIVATE AAR_SIM_EXE="$<TARGET_FILE:aar_sim>"
                                                    AAR_FLOWGEN_EXE="$<TARGET_FILE:aar_flowgen>")

@@ -1,8 +1,13 @@
 # Command-line tools. What every program's command line shares is core/app (aar_app, in aar_core).
 
+# aar_sim: its subcommands in a library (the tests use its run writer), main() on top
 file(GLOB aar_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aar_sim/*.cpp)
-add_executable(aar_sim ${aar_sim_sources})
-target_link_libraries(aar_sim PRIVATE aar_core aar_warnings)
+list(FILTER aar_sim_sources EXCLUDE REGEX ".*/aar_sim/main\\.cpp$")
+add_library(aar_sim_lib STATIC ${aar_sim_sources})
+target_include_directories(aar_sim_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aar_sim_lib PUBLIC aar_core Threads::Threads PRIVATE aar_warnings)
+add_executable(aar_sim aar_sim/main.cpp)
+target_link_libraries(aar_sim PRIVATE aar_sim_lib aar_core aar_warnings)
 
 # aar_flowgen: receiver flow-field tables from a potential-flow model (DESIGN §4.4)
 add_library(aar_flowgen_lib STATIC aar_flowgen/geometry_file.cpp aar_flowgen/table_check.cpp)

@@ -193,9 +193,11 @@ DrydenTurbulence::DrydenTurbulence(const DrydenParams& params) : params_(params)
       2;
 }
 
-DrydenState DrydenTurbulence::MakeState() const {
+DrydenState DrydenTurbulence::MakeState() const { return MakeState(params_.seed); }
+
+DrydenState DrydenTurbulence::MakeState(std::uint64_t seed) const {
   DrydenState s;
-  s.normal = NormalGenerator(params_.seed);
+  s.normal = NormalGenerator(seed);
   // stationary start: x ~ N(0, P) through the Cholesky factor of P
   for (std::size_t c = 0; c < 3; ++c) {
     const Eigen::Matrix2d& p = filters_[c].p;

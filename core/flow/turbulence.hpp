@@ -114,6 +114,9 @@ class DrydenTurbulence {
   /// sample), history filled by running the filters over the frozen-field window. Allocates the
   /// history (n_history = ceil(max_distance / (V dt)) + 2 samples). Not real-time safe.
   [[nodiscard]] DrydenState MakeState() const;
+  /// The same with the noise sequence of `seed` instead of params().seed: the seed belongs to the
+  /// state, so runs over many seeds share one generator (and one model). Not real-time safe.
+  [[nodiscard]] DrydenState MakeState(std::uint64_t seed) const;
 
   /// Advances `state` by one step dt: the reference gust moves one sample on. Real-time safe.
   void Advance(DrydenState& state) const noexcept;

@@ -8,8 +8,14 @@ namespace aar {
 HoseEnvironment::HoseEnvironment(EnvironmentParams params) : params_(std::move(params)) {}
 
 EnvironmentState HoseEnvironment::MakeState() const {
+  return MakeState(params_.flow.turbulence.params().seed);
+}
+
+EnvironmentState HoseEnvironment::MakeState(std::uint64_t turbulence_seed) const {
   EnvironmentState s;
-  if (params_.flow.turbulence_enabled) s.turbulence = params_.flow.turbulence.MakeState();
+  if (params_.flow.turbulence_enabled) {
+    s.turbulence = params_.flow.turbulence.MakeState(turbulence_seed);
+  }
   return s;
 }
 

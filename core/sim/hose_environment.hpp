@@ -63,6 +63,9 @@ class HoseEnvironment {
 
   /// A fresh state (turbulence drawn from its seed). Not real-time safe (allocates the history).
   [[nodiscard]] EnvironmentState MakeState() const;
+  /// A fresh state with the turbulence drawn from `turbulence_seed` instead of the parameters'
+  /// seed (DrydenTurbulence::MakeState(seed)). Not real-time safe.
+  [[nodiscard]] EnvironmentState MakeState(std::uint64_t turbulence_seed) const;
 
   /// Frame A for the tanker state `tanker` after the frame described by `state`. Real-time safe.
   [[nodiscard]] HoseFrame Frame(const AircraftKinematics& tanker,

@@ -179,10 +179,12 @@ void ModalSimModel::BuildDescription(std::uint32_t revision) {
   }
 }
 
-ModalSimState ModalSimModel::MakeState() const {
+ModalSimState ModalSimModel::MakeState() const { return MakeState(turbulence_seed()); }
+
+ModalSimState ModalSimModel::MakeState(std::uint64_t turbulence_seed) const {
   ModalSimState s;
   s.y = ModalStateVector::Zero(2 * n_);
-  s.environment = environment_.MakeState();
+  s.environment = environment_.MakeState(turbulence_seed);
   s.filter = FilterAt(*this);
   s.frame_A = HoseFrame{};  // no step yet: the outputs place the hose in A's axes at the origin
   return s;
@@ -391,9 +393,14 @@ ModalSimulator::ModalSimulator(const HoseSimParams& params, const LinearisationP
     : ModalSimulator(std::make_shared<const ModalSimModel>(params, point, revision)) {}
 
 ModalSimulator::ModalSimulator(std::shared_ptr<const ModalSimModel> model)
+    : ModalSimulator(model, model->turbulence_seed()) {}
+
+ModalSimulator::ModalSimulator(std::shared_ptr<const ModalSimModel> model,
+                               std::uint64_t turbulence_seed)
     : model_(std::move(model)),
+      turbulence_seed_(turbulence_seed),
       workspace_(std::make_unique<ModalSimWorkspace>(*model_)),
-      state_(model_->MakeState()) {
+      state_(model_->MakeState(turbulence_seed_)) {
   ModalOutputs(*model_, state_, *workspace_, outputs_);
 }
 
@@ -410,7 +417,7 @@ SimStatus ModalSimulator::Step(const SimInputs& inputs) noexcept {
 }
 
 void ModalSimulator::Reset() {
-  state_ = model_->MakeState();
+  state_ = model_->MakeState(turbulence_seed_);
   ModalOutputs(*model_, state_, *workspace_, outputs_);
 }
 

@@ -107,6 +107,14 @@ class ModalSimModel {
   /// A state at rest at the steady state, time 0, filters at this model's point (allocates: the
   /// turbulence history). Not real-time safe.
   [[nodiscard]] ModalSimState MakeState() const;
+  /// The same with the turbulence drawn from `turbulence_seed` instead of the parameters' seed
+  /// (the only place the seed enters: one model serves runs over many seeds, each bit-identical
+  /// to a run of a model built with that seed). Not real-time safe.
+  [[nodiscard]] ModalSimState MakeState(std::uint64_t turbulence_seed) const;
+  /// The turbulence seed of the parameters (flow.turbulence.seed) [-].
+  [[nodiscard]] std::uint64_t turbulence_seed() const noexcept {
+    return environment_.flow().turbulence.params().seed;
+  }
   /// The flight condition `state` measured, from its filters: apparent gravity g_0 z - a_A, TAS,
   /// sideslip, heading rate and pressure altitude (ISA density, viscosity), this model's hose
   /// length. The filters are x += dt / (tau + dt) (u - x) per step (backward Euler of
@@ -193,6 +201,9 @@ class ModalSimulator final : public RealTimeSimulator {
   /// Steps its own state and workspace against `model`, which it shares. Throws. Not real-time
   /// safe.
   explicit ModalSimulator(std::shared_ptr<const ModalSimModel> model);
+  /// The same with the turbulence drawn from `turbulence_seed` (ModalSimModel::MakeState(seed)),
+  /// also after Reset(). Throws. Not real-time safe.
+  ModalSimulator(std::shared_ptr<const ModalSimModel> model, std::uint64_t turbulence_seed);
   ~ModalSimulator() override;
   ModalSimulator(const ModalSimulator&) = delete;
   ModalSimulator& operator=(const ModalSimulator&) = delete;
@@ -239,6 +250,7 @@ class ModalSimulator final : public RealTimeSimulator {
 
  private:
   std::shared_ptr<const ModalSimModel> model_;
+  std::uint64_t turbulence_seed_;
   std::unique_ptr<ModalSimWorkspace> workspace_;
   ModalSimState state_;
   SimOutputs outputs_;

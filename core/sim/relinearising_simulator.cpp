@@ -3,11 +3,23 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <utility>
 
 namespace aar {
 
 RelinearisingSimulator::RelinearisingSimulator(const HoseSimParams& params)
-    : params_(params), active_(std::make_unique<ModalSimulator>(params)) {}
+    : RelinearisingSimulator(
+          params,
+          std::make_shared<const ModalSimModel>(params, ConfiguredLinearisationPoint(params)),
+          params.environment.flow.turbulence.params().seed) {}
+
+RelinearisingSimulator::RelinearisingSimulator(const HoseSimParams& params,
+                                               std::shared_ptr<const ModalSimModel> start,
+                                               std::uint64_t turbulence_seed)
+    : params_(params),
+      start_(std::move(start)),
+      turbulence_seed_(turbulence_seed),
+      active_(std::make_unique<ModalSimulator>(start_, turbulence_seed_)) {}
 
 std::uint64_t RelinearisationIntervalFrames(const RelinearisationParams& params,
                                             double dt_s) noexcept {
@@ -50,7 +62,7 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
 }
 
 void RelinearisingSimulator::Reset() {
-  active_ = std::make_unique<ModalSimulator>(params_);
+  active_ = std::make_unique<ModalSimulator>(start_, turbulence_seed_);
   relinearisations_ = 0;
   failed_rebuilds_ = 0;
   last_swap_frame_ = 0;

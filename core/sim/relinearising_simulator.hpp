@@ -37,6 +37,12 @@ class RelinearisingSimulator final : public HoseSimulator {
  public:
   /// Starts linearised about the configured point. Throws like ModalSimulator. Not real-time safe.
   explicit RelinearisingSimulator(const HoseSimParams& params);
+  /// Starts with `start` (a model of `params` at the configured point, possibly shared with other
+  /// simulators; equal to params but perhaps for the turbulence seed) and its turbulence drawn
+  /// from `turbulence_seed`, also after Reset(). The models it builds later are its own. Throws
+  /// like ModalSimulator. Not real-time safe.
+  RelinearisingSimulator(const HoseSimParams& params, std::shared_ptr<const ModalSimModel> start,
+                         std::uint64_t turbulence_seed);
 
   /// One step of the running model, then the rule of the file comment. A rebuild that fails
   /// (no steady state at the measured point) keeps the running model and counts the failure.
@@ -64,6 +70,8 @@ class RelinearisingSimulator final : public HoseSimulator {
 
  private:
   HoseSimParams params_;
+  std::shared_ptr<const ModalSimModel> start_;  // the model at the configured point
+  std::uint64_t turbulence_seed_;
   std::unique_ptr<ModalSimulator> active_;
   std::int64_t relinearisations_ = 0;
   std::int64_t failed_rebuilds_ = 0;

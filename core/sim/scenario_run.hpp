@@ -20,7 +20,7 @@ std::int64_t ScenarioFrames(const Scenario& scenario, double dt) noexcept;
 struct ScenarioRunSummary {
   std::int64_t frames = 0;    ///< frames stepped [-]
   std::int64_t rejected = 0;  ///< steps whose status was not kOk [-]
-  double cpu_seconds = 0.0;   ///< process CPU time spent stepping [s]
+  double cpu_seconds = 0.0;   ///< CPU time of the stepping thread spent stepping [s]
   double wall_seconds = 0.0;  ///< wall-clock time spent stepping [s]
 };
 

@@ -1,6 +1,7 @@
 #include "core/sim/simulator.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
@@ -33,6 +34,15 @@ std::unique_ptr<HoseSimulator> MakeHoseSimulator(const HoseSimParams& params, Ho
       return std::make_unique<ReferenceSimulator>(params);
   }
   throw std::invalid_argument("unknown hose model kind");
+}
+
+std::unique_ptr<HoseSimulator> MakeModalSimulator(const HoseSimParams& params,
+                                                  std::shared_ptr<const ModalSimModel> model,
+                                                  std::uint64_t turbulence_seed) {
+  if (params.relinearisation.enabled) {
+    return std::make_unique<RelinearisingSimulator>(params, std::move(model), turbulence_seed);
+  }
+  return std::make_unique<ModalSimulator>(std::move(model), turbulence_seed);
 }
 
 }  // namespace aar

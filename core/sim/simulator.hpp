@@ -13,6 +13,7 @@
 /// simulator (adaptive step) are offline simulators. Construction, Reset() and ShapeA() are
 /// never real-time safe.
 
+#include <cstdint>
 #include <memory>
 
 #include "core/sim/sim_io.hpp"
@@ -57,5 +58,16 @@ class RealTimeSimulator : public HoseSimulator {};
 /// combination the models cannot run, std::runtime_error when the steady state cannot be found.
 /// Not real-time safe.
 std::unique_ptr<HoseSimulator> MakeHoseSimulator(const HoseSimParams& params, HoseModelKind kind);
+
+class ModalSimModel;
+
+/// The modal simulator of MakeHoseSimulator(params, kModal) started on `model` (built from
+/// `params` at the configured point, shared read-only with any number of other simulators) with
+/// its turbulence drawn from `turbulence_seed`: a run of it is bit-identical to one of
+/// MakeHoseSimulator on `params` with that seed. Throws like MakeHoseSimulator. Not real-time
+/// safe.
+std::unique_ptr<HoseSimulator> MakeModalSimulator(const HoseSimParams& params,
+                                                  std::shared_ptr<const ModalSimModel> model,
+                                                  std::uint64_t turbulence_seed);
 
 }  // namespace aar

@@ -31,6 +31,9 @@ Command AddModesCommand(CLI::App& root);
 /// `aar_sim run`: an offline run of a scenario (time histories, summary, plot).
 Command AddRunCommand(CLI::App& root);
 
+/// `aar_sim batch`: many runs in parallel from a batch file, with a summary table and its spread.
+Command AddBatchCommand(CLI::App& root);
+
 /// `aar_sim compare`: the modal and the reference model on one scenario, side by side.
 Command AddCompareCommand(CLI::App& root);
 

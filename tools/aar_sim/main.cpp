@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   commands.push_back(aar::sim::AddFlowCommand(app));
   commands.push_back(aar::sim::AddModesCommand(app));
   commands.push_back(aar::sim::AddRunCommand(app));
+  commands.push_back(aar::sim::AddBatchCommand(app));
   commands.push_back(aar::sim::AddCompareCommand(app));
 
   if (const int code = aar::cli::Parse(app, argc, argv); code >= 0) return code;

@@ -187,6 +187,19 @@ TEST(DrydenTurbulence, SameSeedGivesTheSameGustsAndStateCopiesReplay) {
   EXPECT_EQ(a.GustAft(snapshot, 33.3), a.GustAft(sa, 33.3));
 }
 
+TEST(DrydenTurbulence, ASeedGivenToMakeStateIsTheSeedOfTheParameters) {
+  const DrydenTurbulence seven(DefaultParams(0.01, 7));
+  const DrydenTurbulence eight(DefaultParams(0.01, 8));
+  DrydenState a = seven.MakeState(8);
+  DrydenState b = eight.MakeState();
+  for (int k = 0; k < 100; ++k) {
+    seven.Advance(a);
+    eight.Advance(b);
+    ASSERT_EQ(DrydenTurbulence::Gust(a), DrydenTurbulence::Gust(b)) << k;
+  }
+  EXPECT_EQ(seven.GustAft(a, 33.3), eight.GustAft(b, 33.3));
+}
+
 TEST(DrydenTurbulence, PointsAftSeeTheReferenceGustDelayedByDistanceOverSpeed) {
   constexpr double kDt = 0.01;
   const DrydenTurbulence t(DefaultParams(kDt, 3));

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,6 +19,7 @@
 #include "core/config/scenario_file.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/hose_environment.hpp"
+#include "core/sim/linearisation_point.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "core/solver/imex_integrator.hpp"
@@ -168,6 +171,35 @@ TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
   ModalSimState second = c.MakeState();
   c.Snapshot(second);
   EXPECT_EQ(Hash(first.y), Hash(second.y));
+}
+
+TEST(ModalSimulator, OneModelServesEverySeedBitForBit) {
+  // the seed only draws the initial turbulence state: a model built with seed 1, stepped with
+  // seed 7, is the model built with seed 7 (and two simulators on one model do not interfere)
+  const Scenario scenario = LoadScenario(kScenarios + "turbulence.yaml");
+  const auto config = [&](int seed) {
+    return LoadConfigForScenario(kDefaultConfig, scenario,
+                                 {"flow.turbulence.seed=" + std::to_string(seed)});
+  };
+  const HoseSimParams p1 = HoseSimParamsFromConfig(config(1));
+  const HoseSimParams p7 = HoseSimParamsFromConfig(config(7));
+  const auto shared = std::make_shared<const ModalSimModel>(p1, ConfiguredLinearisationPoint(p1));
+  ModalSimulator own(p7);
+  ModalSimulator on_shared(shared, 7);
+  ModalSimulator other_seed(shared, 1);
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config(7));
+  constexpr int kFrames = 200;  // 2 s: the gusts have moved the basket by then
+  for (int k = 0; k < kFrames; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, geometry, k * own.dt());
+    ASSERT_EQ(own.Step(in), SimStatus::kOk);
+    ASSERT_EQ(on_shared.Step(in), SimStatus::kOk);
+    ASSERT_EQ(other_seed.Step(in), SimStatus::kOk);
+  }
+  EXPECT_EQ(Hash(own.state().y), Hash(on_shared.state().y));
+  EXPECT_NE(Hash(own.state().y), Hash(other_seed.state().y));
+  on_shared.Reset();  // the seed holds after a reset
+  own.Reset();
+  EXPECT_EQ(own.state().environment.turbulence.x[0], on_shared.state().environment.turbulence.x[0]);
 }
 
 TEST(ModalSimulator, NonFiniteInputIsRejectedAndTheStateKept) {

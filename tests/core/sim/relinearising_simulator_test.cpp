@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "core/config/model_params.hpp"
 #include "core/config/scenario_file.hpp"
 #include "core/hose/modal_model.hpp"
+#include "core/sim/linearisation_point.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "tests/support/test_config.hpp"
@@ -81,6 +83,31 @@ TEST(RelinearisingSimulator, TheTurnRelinearisesNoMoreOftenThanTheInterval) {
   // back in straight flight, the last model is (near) the configured point again
   EXPECT_LT(GravityDirectionChange(sim.active().point().apparent_gravity_A, Vec3::UnitZ()),
             config.hose.relinearisation.gravity_direction_change_rad);
+}
+
+TEST(RelinearisingSimulator, StartedOnASharedModelItRunsAsIfBuiltAlone) {
+  // a turn in turbulence: the swaps happen, and the seed reaches the adopted states too
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const auto config = [&](int seed) {
+    return LoadConfigForScenario(
+        kDefaultConfig, scenario,
+        {"flow.turbulence.enabled=true", "flow.turbulence.seed=" + std::to_string(seed)});
+  };
+  const HoseSimParams p1 = HoseSimParamsFromConfig(config(1));
+  const HoseSimParams p5 = HoseSimParamsFromConfig(config(5));
+  const auto shared = std::make_shared<const ModalSimModel>(p1, ConfiguredLinearisationPoint(p1));
+  RelinearisingSimulator alone(p5);
+  const auto on_shared = MakeModalSimulator(p5, shared, 5);
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config(5));
+  const std::int64_t frames = ScenarioFrames(scenario, alone.dt());
+  for (std::int64_t k = 0; k < frames; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, geometry, static_cast<double>(k) * alone.dt());
+    ASSERT_EQ(alone.Step(in), on_shared->Step(in)) << k;
+  }
+  const auto& relin = dynamic_cast<const RelinearisingSimulator&>(*on_shared);
+  EXPECT_GE(relin.relinearisations(), 1);
+  EXPECT_EQ(relin.relinearisations(), alone.relinearisations());
+  EXPECT_EQ(StateOf(relin.active()), StateOf(alone.active()));
 }
 
 TEST(RelinearisingSimulator, TheRuleWrittenOutReproducesItBitForBit) {

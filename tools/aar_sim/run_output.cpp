@@ -1,0 +1,201 @@
+#include "tools/aar_sim/run_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "core/app/gnuplot.hpp"
+#include "core/common/errors.hpp"
+#include "core/config/scenario_file.hpp"
+#include "core/sim/modal_simulator.hpp"
+#include "core/sim/reference_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
+#include "core/sim/scenario_run.hpp"
+
+namespace aar::sim {
+namespace {
+
+/// FNV-1a over the bytes of a sequence of doubles: a fingerprint of a final state.
+std::uint64_t Fingerprint(const double* values, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values);
+  for (std::size_t i = 0; i < n * sizeof(double); ++i) {
+    h ^= bytes[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+/// The paper's Fig. 12 layout: basket lateral motion on top, the receiver's probe relative to
+/// the basket's steady position below (left out when no receiver flew). The folder and the
+/// title reach gnuplot as ARG1..ARG3, the number of panels as ARG4.
+void WritePlot(const std::string& dir, const std::string& title, bool receiver) {
+  static const char* const kScript =
+      "panels = int(ARG4)\n"
+      "set terminal pngcairo size 1000,(400 * panels) font 'sans,10'\nset output ARG1\n"
+      "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
+      "set multiplot layout panels,1 title ARG3 noenhanced\n"
+      "set title 'basket (coupling point) lateral displacement'\n"
+      "set xlabel 'time [s]'\nset ylabel 'lateral [m]'\n"
+      "plot ARG2 using 1:4 with lines lw 2 lc rgb '#1f4e9c' title 'basket lateral'\n"
+      "if (panels > 1) {\n"
+      "  set title 'receiver probe tip relative to the basket'\n"
+      "  set ylabel 'distance [m]'\n"
+      "  plot ARG2 using 1:($15 - $3) with lines lw 2 lc rgb '#c0392b' title "
+      "'probe trail - basket trail', "
+      "ARG2 using 1:($16 - $4) with lines lw 2 lc rgb '#27ae60' title "
+      "'probe lateral - basket lateral'\n"
+      "}\n"
+      "unset multiplot\nset output\n";
+  cli::RunGnuplot(kScript, {{"--out", dir + "/fig12.png"},
+                            {"--out", dir + "/history.csv"},
+                            {"scenario description", title},
+                            {"panels", receiver ? "2" : "1"}});
+}
+
+/// The header of coefficients.csv: time, every c_k, every rate (names by direction t, n, b).
+void WriteCoefficientHeader(std::ostream& out, const SimOutputs& first) {
+  out << "time_s";
+  const char* dirs[3] = {"t", "n", "b"};
+  for (int d = 0; d < 3; ++d) {
+    for (int k = 0; k < first.coefficients[static_cast<std::size_t>(d)].n; ++k) {
+      out << ",c_" << dirs[d] << k + 1 << "_m";
+    }
+  }
+  for (int d = 0; d < 3; ++d) {
+    for (int k = 0; k < first.coefficients[static_cast<std::size_t>(d)].n; ++k) {
+      out << ",c_dot_" << dirs[d] << k + 1 << "_mps";
+    }
+  }
+  out << "\n";
+}
+
+/// One row of coefficients.csv.
+void WriteCoefficientRow(std::ostream& out, const SimOutputs& o) {
+  out << o.sim_time_s;
+  for (const auto& c : o.coefficients) {
+    for (int j = 0; j < c.n; ++j) out << ',' << c.c[static_cast<std::size_t>(j)];
+  }
+  for (const auto& c : o.coefficients) {
+    for (int j = 0; j < c.n; ++j) out << ',' << c.c_dot[static_cast<std::size_t>(j)];
+  }
+  out << '\n';
+}
+
+/// The probe tip relative to the hose exit in A, as (trail, lateral, drop) [m]; NaN without a
+/// receiver.
+Vec3 ProbeTrailLateralDrop(const SimInputs& in, const SimOutputs& o,
+                           const ScenarioGeometry& geometry) {
+  if (!in.receiver_present) return Vec3::Constant(std::nan(""));
+  const Vec3 tip_W = in.receiver.p_WB + in.receiver.q_WB * geometry.probe_tip_R;
+  const Vec3 exit_W = in.tanker.p_WB + in.tanker.q_WB * geometry.exit_T;
+  return TrailLateralDrop(o.q_WA.conjugate() * (tip_W - exit_W));
+}
+
+}  // namespace
+
+std::string FinalStateHash(const HoseSimulator& sim) {
+  std::vector<double> final_y;
+  const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(&sim);
+  const HoseSimulator* running = relinearising ? &relinearising->active() : &sim;
+  if (const auto* modal = dynamic_cast<const ModalSimulator*>(running)) {
+    const ModalStateVector& y = modal->state().y;
+    final_y.assign(y.data(), y.data() + y.size());
+  } else if (const auto* reference = dynamic_cast<const ReferenceSimulator*>(running)) {
+    final_y = reference->state();
+  }
+  char hash[32];
+  std::snprintf(hash, sizeof(hash), "%016llx",
+                static_cast<unsigned long long>(Fingerprint(final_y.data(), final_y.size())));
+  return hash;
+}
+
+nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const Config& config,
+                           const RunWriteOptions& options) {
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  if (options.plot) {
+    cli::RefuseControlCharacters("--out", options.out);
+    cli::RefuseControlCharacters(scenario.source + ": description", scenario.description);
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out, ec);
+  if (ec) throw InputError(options.out + ": cannot create the folder: " + ec.message());
+  std::ofstream history(options.out + "/history.csv");
+  std::ofstream coefficients(options.out + "/coefficients.csv");
+  if (!history || !coefficients) {
+    throw InputError(options.out + ": cannot write the time histories");
+  }
+  const SimOutputs& first = sim.outputs();
+  const Vec3 steady_tld = TrailLateralDrop(first.p_AD);
+  history.precision(10);
+  coefficients.precision(12);
+  history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
+             "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
+             "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
+             "probe_drop_m\n";
+  WriteCoefficientHeader(coefficients, first);
+  double lateral_min = steady_tld.y(), lateral_max = steady_tld.y();
+  double tension_max = first.tension_root_N;
+  std::int64_t first_rejected = -1;  // frame of the first rejected step
+  bool any_receiver = false;         // a receiver flew in some frame
+  SimStatus first_status = SimStatus::kOk;
+  const auto summary = RunScenario(
+      sim, scenario, geometry, [&](std::int64_t k, const SimInputs& in, const SimOutputs& o) {
+        any_receiver = any_receiver || in.receiver_present;
+        const Vec3 tld = TrailLateralDrop(o.p_AD);
+        const Vec3 probe_tld = ProbeTrailLateralDrop(in, o, geometry);
+        lateral_min = std::min(lateral_min, tld.y());
+        lateral_max = std::max(lateral_max, tld.y());
+        tension_max = std::max(tension_max, o.tension_root_N);
+        history << o.sim_time_s << ',' << o.frame << ',' << tld.x() << ',' << tld.y() << ','
+                << tld.z() << ',' << o.p_WD.x() << ',' << o.p_WD.y() << ',' << o.p_WD.z() << ','
+                << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ',' << o.tension_root_N
+                << ',' << SimStatusName(o.status) << ',' << (in.receiver_present ? 1 : 0) << ','
+                << probe_tld.x() << ',' << probe_tld.y() << ',' << probe_tld.z() << '\n';
+        WriteCoefficientRow(coefficients, o);
+        if (options.on_frame) options.on_frame(k + 1, o.sim_time_s);
+        if (o.status != SimStatus::kOk && first_rejected < 0) {
+          first_rejected = k;
+          first_status = o.status;
+        }
+      });
+  history.close();
+  coefficients.close();
+  const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(&sim);
+  // a rejected step ends the valid part of the run: the summary says so, and only that
+  const bool complete = first_rejected < 0;
+  const double simulated =
+      static_cast<double>(complete ? summary.frames : first_rejected) * sim.dt();
+  nlohmann::json j;
+  j["scenario"] = scenario.source;
+  j["description"] = scenario.description;
+  j["sets"] = options.sets;
+  j["model"] = sim.name();
+  j["frames"] = summary.frames;
+  j["rejected_steps"] = summary.rejected;
+  j["complete"] = complete;
+  j["simulated_s"] = simulated;
+  if (!complete) {
+    j["first_rejected_step_s"] = static_cast<double>(first_rejected) * sim.dt();
+    j["first_rejected_status"] = SimStatusName(first_status);
+  }
+  j["step_cpu_s"] = summary.cpu_seconds;
+  j["real_time_factor"] = summary.cpu_seconds > 0.0 ? simulated / summary.cpu_seconds : 0.0;
+  j["us_per_step"] = 1e6 * summary.cpu_seconds / std::max(1.0, static_cast<double>(summary.frames));
+  j["steady_trail_m"] = steady_tld.x();
+  j["steady_drop_m"] = steady_tld.z();
+  j["basket_lateral_min_m"] = lateral_min;
+  j["basket_lateral_max_m"] = lateral_max;
+  j["basket_lateral_peak_to_peak_m"] = lateral_max - lateral_min;
+  j["tension_root_max_N"] = tension_max;
+  j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
+  j["model_revision"] = sim.outputs().model_revision;
+  j["final_state_hash"] = FinalStateHash(sim);
+  std::ofstream(options.out + "/summary.json") << j.dump(2) << "\n";
+  if (options.plot) WritePlot(options.out, scenario.description, any_receiver);
+  return j;
+}
+
+}  // namespace aar::sim
