@@ -42,19 +42,20 @@ WriterGuid GuidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
 /// call it from several receive threads (one per transport), hence the producer-side mutex.
 class NodeIo::AircraftListener : public dds::DataReaderListener {
  public:
-  explicit AircraftListener(LoopQueues& queues) : queues_(queues) {}
+  AircraftListener(LoopQueues& queues, bool wake_loop) : queues_(queues), wake_loop_(wake_loop) {}
   void on_data_available(dds::DataReader* reader) override {
     const std::lock_guard<std::mutex> lock(mutex_);
     while (reader->take_next_sample(&sample_, &info_) == ReturnCode_t::RETCODE_OK) {
       if (!info_.valid_data) continue;
       AircraftSample s = FromAircraftState(sample_, ToNs(info_.source_timestamp), MonotonicNowNs());
       s.writer = GuidOf(info_.sample_identity.writer_guid());
-      if (!queues_.inputs.TryPush(s)) queues_.inputs_dropped.fetch_add(1);
+      queues_.PushInput(s, wake_loop_);
     }
   }
 
  private:
   LoopQueues& queues_;
+  bool wake_loop_;  // lock-step: post every sample to the waiting loop
   std::mutex mutex_;
   ::aar::AircraftState sample_;
   dds::SampleInfo info_;
@@ -119,7 +120,8 @@ NodeIo::NodeIo(Participant& participant, const Config& config, LoopQueues& queue
       queues_(queues),
       hose_id_(static_cast<std::uint32_t>(config.node.hose_id)),
       node_id_(static_cast<std::uint32_t>(config.node.node_id)),
-      aircraft_listener_(std::make_unique<AircraftListener>(queues)),
+      aircraft_listener_(
+          std::make_unique<AircraftListener>(queues, config.node.timing == TimingMode::kLockstep)),
       tick_listener_(std::make_unique<TickListener>(queues)),
       control_listener_(std::make_unique<ControlListener>(queues, hose_id_)),
       samples_(std::make_unique<Samples>()) {

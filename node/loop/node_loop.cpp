@@ -16,7 +16,6 @@ constexpr double kUsPerNs = 1e-3;
 constexpr std::int64_t kHealthPeriodNs = kNsPerS;          // NodeHealth at 1 Hz
 constexpr std::int64_t kTickWaitNs = 100'000'000;          // re-check stop while waiting [ns]
 constexpr std::int64_t kLockstepInputWaitNs = 50'000'000;  // wait for the frame's samples [ns]
-constexpr std::int64_t kLockstepInputPollNs = 100'000;     // ... polling at this interval [ns]
 
 // voluntary context switches of the calling thread so far: one more means it blocked
 long VoluntarySwitches() noexcept {
@@ -29,20 +28,16 @@ InputStamp StampOf(const AircraftSample& s) noexcept {
   return InputStamp{s.sequence, s.sim_time_s, s.source_time_ns};
 }
 
-timespec RealtimeIn(std::int64_t ns) noexcept {
+timespec ClockIn(clockid_t clock, std::int64_t ns) noexcept {
   timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
+  clock_gettime(clock, &ts);
   const std::int64_t total = static_cast<std::int64_t>(ts.tv_nsec) + ns;
   ts.tv_sec += static_cast<time_t>(total / kNsPerS);
   ts.tv_nsec = static_cast<long>(total % kNsPerS);
   return ts;
 }
 
-void SleepFor(std::int64_t ns) noexcept {
-  timespec ts{static_cast<time_t>(ns / kNsPerS), static_cast<long>(ns % kNsPerS)};
-  while (nanosleep(&ts, &ts) != 0 && errno == EINTR) {
-  }
-}
+timespec RealtimeIn(std::int64_t ns) noexcept { return ClockIn(CLOCK_REALTIME, ns); }
 
 AircraftSample Reckon(const AircraftSample& s, double dt) noexcept {
   // a sample taken exactly at the frame time is used as is (lock-step runs stay bit-identical)
@@ -75,12 +70,23 @@ InputConditioner MakeConditioner(const NodeConfig& n) {
 
 LoopQueues::LoopQueues() {
   sem_init(&tick_posted, 0, 0);
+  sem_init(&input_posted, 0, 0);
   sem_init(&output_posted, 0, 0);
 }
 
 LoopQueues::~LoopQueues() {
   sem_destroy(&tick_posted);
+  sem_destroy(&input_posted);
   sem_destroy(&output_posted);
+}
+
+bool LoopQueues::PushInput(const AircraftSample& sample, bool wake) noexcept {
+  if (!inputs.TryPush(sample)) {
+    inputs_dropped.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  if (wake) sem_post(&input_posted);
+  return true;
 }
 
 NodeLoop::NodeLoop(const Config& config, SimulatorHost& host, LoopQueues& queues)
@@ -162,13 +168,19 @@ void NodeLoop::RunLockstep(const std::atomic<bool>& stop) noexcept {
     last_tick_mono_ns_ = MonotonicNowNs();
     if (observer_ != nullptr) observer_->BeginIteration();
     const std::int64_t woke = MonotonicNowNs();
+    // the host writes the frame's aircraft states before its tick, but on other topics: sleep
+    // until the reader posts that a sample came (each post wakes the loop at once), for a bounded
+    // time. The posts of samples already queued are taken first, then the ring is drained, so a
+    // sample pushed after the drain still has its post and no sample is slept through.
+    while (sem_trywait(&queues_.input_posted) == 0) {
+    }
     DrainInputs();
-    // the host writes the frame's aircraft states before its tick, but on other topics: give
-    // them a bounded time to arrive
-    for (std::int64_t waited = 0;
-         !LockstepInputsReady(tick.sim_time_s) && waited < kLockstepInputWaitNs;
-         waited += kLockstepInputPollNs) {
-      SleepFor(kLockstepInputPollNs);
+    const timespec inputs_until = ClockIn(CLOCK_MONOTONIC, kLockstepInputWaitNs);
+    while (!LockstepInputsReady(tick.sim_time_s)) {
+      if (sem_clockwait(&queues_.input_posted, CLOCK_MONOTONIC, &inputs_until) != 0 &&
+          errno == ETIMEDOUT) {
+        break;
+      }
       DrainInputs();
     }
     const std::int64_t frame_start = MonotonicNowNs();

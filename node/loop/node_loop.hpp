@@ -73,6 +73,11 @@ struct LoopQueues {
   LoopQueues(const LoopQueues&) = delete;
   LoopQueues& operator=(const LoopQueues&) = delete;
 
+  /// Queues an input sample for the loop (one producer thread at a time) and, when `wake` (the
+  /// loop runs in lock-step), posts input_posted. Counts a sample the full ring refuses in
+  /// inputs_dropped; returns whether it was queued. Real-time safe.
+  bool PushInput(const AircraftSample& sample, bool wake) noexcept;
+
   SpscRing<AircraftSample, kInputRingCapacity> inputs;     ///< DDS reader -> loop
   SpscRing<TickRecord, kTickRingCapacity> ticks;           ///< DDS reader -> loop (lock-step)
   SpscRing<HoseStateRecord, kStateRingCapacity> states;    ///< loop -> publisher
@@ -80,7 +85,10 @@ struct LoopQueues {
   SpscRing<EventRecord, kEventRingCapacity> events;        ///< loop -> publisher
   SpscRing<ControlRecord, kControlRingCapacity> controls;  ///< DDS reader -> loop
   sem_t tick_posted;                                       ///< posted after every tick push
-  sem_t output_posted;                                     ///< posted after every output push
+  /// Posted after every input push in lock-step (PushInput): the loop sleeps on it until the
+  /// frame's samples are in.
+  sem_t input_posted;
+  sem_t output_posted;                           ///< posted after every output push
   std::atomic<std::uint64_t> inputs_dropped{0};  ///< samples refused by a full input ring [-]
   /// Commands refused before the loop saw them (full ring, unknown command) [-].
   std::atomic<std::uint64_t> controls_dropped{0};

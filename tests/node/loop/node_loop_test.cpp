@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -103,7 +104,7 @@ LockstepRun RunLockstepOn(SimulatorHost& host, const std::vector<double>& ticks,
   for (std::size_t k = 0; k < ticks.size(); ++k) {
     // the samples that the host sends before tick k
     while (next_sample < samples.size() && samples[next_sample].first == k) {
-      EXPECT_TRUE(queues->inputs.TryPush(samples[next_sample].second));
+      EXPECT_TRUE(queues->PushInput(samples[next_sample].second, true));
       ++next_sample;
     }
     while (next_control < controls.size() && controls[next_control].first == k) {
@@ -192,6 +193,56 @@ TEST(NodeLoop, LockstepDeadReckonsASampleOlderThanTheFrame) {
     EXPECT_EQ(run.inputs[k].tanker.p_WB, e.p_WB) << k;
     EXPECT_EQ(run.records[k].status, NodeStatus::kRunning);
   }
+}
+
+TEST(NodeLoop, LockstepSleepsUntilASampleThatComesAfterItsTickAndUsesIt) {
+  // frame 0 normal; frame 1's tick first, its sample later (another topic, another reader
+  // thread): the loop must wake on the sample and step with it, not dead-reckon frame 0's
+  const Config config = LockstepConfig();
+  InputRecordingSimulator sim(kDt);
+  FixedSimulatorHost host(sim);
+  auto queues = std::make_unique<LoopQueues>();
+  NodeLoop loop(config, host, *queues);
+  std::atomic<bool> stop{false};
+  std::thread thread([&] { loop.Run(stop); });
+  ASSERT_TRUE(queues->PushInput(Tanker(0.0), true));
+  ASSERT_TRUE(queues->ticks.TryPush(TickRecord{0, 0.0}));
+  sem_post(&queues->tick_posted);
+  ASSERT_TRUE(queues->ticks.TryPush(TickRecord{1, kDt}));
+  sem_post(&queues->tick_posted);
+  // well inside the loop's bounded wait (50 ms), long enough for it to be asleep by then
+  constexpr auto kLate = std::chrono::milliseconds(5);
+  std::this_thread::sleep_for(kLate);
+  const AircraftSample late = Tanker(kDt);
+  ASSERT_TRUE(queues->PushInput(late, true));
+  std::vector<HoseStateRecord> records;
+  const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
+  while (records.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    HoseStateRecord r;
+    if (queues->states.TryPop(r)) {
+      records.push_back(r);
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+  }
+  stop.store(true);
+  thread.join();
+  ASSERT_EQ(records.size(), 2u);
+  ASSERT_EQ(sim.inputs().size(), 2u);
+  EXPECT_EQ(sim.inputs()[1].tanker.p_WB, late.p_WB);  // the sample itself, bit for bit
+  EXPECT_EQ(records[1].tanker.sequence, late.sequence);
+}
+
+TEST(NodeLoop, PushInputPostsOnlyWhenAskedAndCountsARefusedSample) {
+  auto queues = std::make_unique<LoopQueues>();
+  ASSERT_TRUE(queues->PushInput(Tanker(0.0), false));
+  EXPECT_NE(sem_trywait(&queues->input_posted), 0);  // free-running: no post
+  ASSERT_TRUE(queues->PushInput(Tanker(kDt), true));
+  EXPECT_EQ(sem_trywait(&queues->input_posted), 0);
+  std::size_t queued = 2;
+  while (queues->PushInput(Tanker(0.0), false)) ++queued;
+  EXPECT_EQ(queued, kInputRingCapacity);
+  EXPECT_EQ(queues->inputs_dropped.load(), 1u);
 }
 
 TEST(NodeLoop, StaleInputHoldsThenFreezesAndRecoversWhenFreshDataReturns) {
@@ -372,7 +423,7 @@ TEST(NodeLoop, AbsurdFrameTicksAreIgnoredAndCannotLockOutTheHost) {
   constexpr std::uint64_t kIgnored = 4;
   for (std::size_t k = 0; k < ticks.size(); ++k) {
     if (std::isfinite(ticks[k]) && std::abs(ticks[k]) < 1.0) {
-      ASSERT_TRUE(queues->inputs.TryPush(Tanker(ticks[k])));
+      ASSERT_TRUE(queues->PushInput(Tanker(ticks[k]), true));
     }
     ASSERT_TRUE(queues->ticks.TryPush(TickRecord{k, ticks[k]}));
     sem_post(&queues->tick_posted);
@@ -421,7 +472,7 @@ TEST(NodeLoop, ReportsWaitingUntilTheFirstTankerSampleThenRunning) {
   EXPECT_EQ(before.status, NodeStatus::kWaiting);
   EXPECT_EQ(before.frames, 0u);
   EXPECT_LT(before.tanker_input_age_s, 0.0);  // no tanker sample: age -1
-  EXPECT_TRUE(queues->inputs.TryPush(Tanker(0.0)));
+  EXPECT_TRUE(queues->PushInput(Tanker(0.0), true));
   EXPECT_TRUE(queues->ticks.TryPush(TickRecord{0, 0.0}));
   sem_post(&queues->tick_posted);
   const HealthRecord after = next_health();
