@@ -1,10 +1,12 @@
 #include "core/config/batch_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "core/common/errors.hpp"
 #include "core/config/config.hpp"
