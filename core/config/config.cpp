@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/units.hpp"
+#include "core/config/input_file.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/solver/imex_integrator.hpp"
 
@@ -455,26 +456,36 @@ Config Parse(YAML::Node root, Origin origin, const std::vector<std::string>& ove
 
 }  // namespace
 
-Config LoadConfigFromString(const std::string& yaml_text, const std::string& origin_name,
-                            const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(origin_name + ":" + std::to_string(e.mark.line + 1) +
-                      ": YAML syntax error: " + e.msg);
-  }
+namespace {
+
+/// Parses and validates configuration text; a file (`require_keys`) must have keys.
+Config LoadText(const std::string& yaml_text, const std::string& origin_name,
+                const std::vector<std::string>& overrides, bool require_keys) {
   Origin origin;
   origin.file = origin_name;
-  return Parse(root, origin, overrides);
+  const YAML::Node root = schema::LoadYaml(yaml_text, origin, require_keys);
+  try {
+    return Parse(root, origin, overrides);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+}  // namespace
+
+Config LoadConfigFromString(const std::string& yaml_text, const std::string& origin_name,
+                            const std::vector<std::string>& overrides) {
+  return LoadText(yaml_text, origin_name, overrides, false);
 }
 
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open configuration file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadConfigFromString(text.str(), path, overrides);
+  std::string text;
+  try {
+    text = ReadInputFile(path, "configuration file", kMaxYamlFileBytes);
+  } catch (const InputError& e) {
+    throw ConfigError(e.what());
+  }
+  return LoadText(text, path, overrides, true);
 }
 
 void SetConfigValue(Config& config, const std::string& dotted, const std::string& value,

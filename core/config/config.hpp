@@ -203,7 +203,9 @@ struct Config {
 
 /// Loads, overrides and validates a configuration. `overrides` are "dotted.key=value" strings
 /// (the --set option), applied after loading and before validation. Relative paths inside the
-/// file are resolved against the file's folder. Throws ConfigError. Not real-time safe.
+/// file are resolved against the file's folder. The file must be a regular file of at most
+/// kMaxYamlFileBytes (core/config/input_file.hpp) with at least one key; a key given twice is an
+/// error. Throws ConfigError. Not real-time safe.
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// Validates and returns a configuration given as YAML text (`origin` names it in messages).

@@ -3,20 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 #include <utility>
 
 #include "core/common/errors.hpp"
+#include "core/common/format.hpp"
 #include "core/common/units.hpp"
+#include "core/config/input_file.hpp"
 
 namespace aar {
 namespace {
 
 /// Relative tolerance between a case line and the axis values (printing round-off) [-].
 constexpr double kCaseMatchTolerance = 1e-9;
+/// Shortest increment line, "0 0 0" and its newline [bytes].
+constexpr std::size_t kLeastIncrementBytes = 6;
+/// Shortest case line, "case 1 1 1" and its newline [bytes].
+constexpr std::size_t kLeastCaseBytes = 11;
 
 /// One meaningful line of a table file, split into fields.
 struct Line {
@@ -217,8 +222,22 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
     throw reader.Error(line.number, "beta_deg", "more than 1e4 flight conditions");
   }
 
-  // cases
+  // the header's claim against the text, before anything is allocated for it: every increment
+  // line holds at least "0 0 0\n", every case line at least "case 1 1 1\n"
   const auto n_nodes = static_cast<std::size_t>(nodes);
+  const double least_bytes =
+      static_cast<double>(cases) *
+      (static_cast<double>(n_nodes) * static_cast<double>(kLeastIncrementBytes) +
+       static_cast<double>(kLeastCaseBytes));
+  if (least_bytes > static_cast<double>(text.size())) {
+    throw reader.Error(points_line.number, "points",
+                       std::to_string(n_nodes) + " nodes x " + std::to_string(cases) +
+                           " flight conditions need at least " + FormatNumber(least_bytes) +
+                           " bytes of increments, the table has " + std::to_string(text.size()) +
+                           " bytes in all");
+  }
+
+  // cases
   const double bound = IncrementBound(data);
   data.increments_R.reserve(cases * n_nodes);
   for (std::size_t iv = 0; iv < data.airspeeds.size(); ++iv) {
@@ -294,12 +313,7 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
 }
 
 ReceiverFlowTable LoadReceiverFlowTable(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open flow table");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read flow table");
-  return ParseReceiverFlowTable(text.str(), path);
+  return ParseReceiverFlowTable(ReadInputFile(path, "flow table", kMaxFlowTableFileBytes), path);
 }
 
 void WriteReceiverFlowTable(const ReceiverFlowTableData& data, std::ostream& out, int decimals) {

@@ -20,7 +20,10 @@ inline constexpr int kFlowTableFormatVersion = 1;
 /// safe.
 ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::string& origin);
 
-/// Loads a table file. Throws InputError (unreadable file, or as ParseReceiverFlowTable).
+/// Loads a table file: a regular file of at most kMaxFlowTableFileBytes
+/// (core/config/input_file.hpp) whose header's grid and cases fit in its size (checked before
+/// anything is allocated for them). Throws InputError (unreadable file, or as
+/// ParseReceiverFlowTable).
 /// Not real-time safe.
 ReceiverFlowTable LoadReceiverFlowTable(const std::string& path);
 

@@ -1,12 +1,11 @@
 #include "core/config/scenario_file.hpp"
 
 #include <array>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <utility>
 
 #include "core/common/units.hpp"
+#include "core/config/input_file.hpp"
 #include "core/config/yaml_reader.hpp"
 
 namespace aar {
@@ -105,28 +104,27 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
   return sc;
 }
 
-}  // namespace
-
-Scenario LoadScenarioFromString(const std::string& yaml_text, const std::string& origin_name) {
+/// Parses, validates and prepares scenario text; a file (`require_keys`) must have keys.
+Scenario LoadText(const std::string& yaml_text, const std::string& origin_name, bool require_keys) {
   Origin origin;
   origin.file = origin_name;
   origin.error = schema::ErrorKind::kInput;
-  YAML::Node root;
+  const YAML::Node root = schema::LoadYaml(yaml_text, origin, require_keys);
   try {
-    root = YAML::Load(yaml_text);
+    return Parse(root, origin);
   } catch (const YAML::Exception& e) {
-    throw InputError(origin_name + ":" + std::to_string(e.mark.line + 1) +
-                     ": YAML syntax error: " + e.msg);
+    throw InputError(origin_name + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  return Parse(root, origin);
+}
+
+}  // namespace
+
+Scenario LoadScenarioFromString(const std::string& yaml_text, const std::string& origin_name) {
+  return LoadText(yaml_text, origin_name, false);
 }
 
 Scenario LoadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadScenarioFromString(text.str(), path);
+  return LoadText(ReadInputFile(path, "scenario file", kMaxYamlFileBytes), path, true);
 }
 
 ScenarioGeometry ScenarioGeometryFromConfig(const Config& config) {

@@ -12,8 +12,9 @@
 
 namespace aar {
 
-/// Loads and validates a scenario file; unknown keys are errors. Throws InputError naming the
-/// file, line, key and value.
+/// Loads and validates a scenario file; unknown keys, a key given twice and a file without keys
+/// are errors, and the file must be a regular file of at most kMaxYamlFileBytes
+/// (core/config/input_file.hpp). Throws InputError naming the file, line, key and value.
 Scenario LoadScenario(const std::string& path);
 
 /// Validates and prepares a scenario given as YAML text (`origin` names it in messages). Throws

@@ -33,6 +33,68 @@ void Raise(const Origin& origin, const std::string& message) {
   throw ConfigError(message);
 }
 
+namespace {
+
+/// Walks a parsed document once (aliased collections once), rejecting complex and repeated keys.
+class StructureCheck {
+ public:
+  explicit StructureCheck(const Origin& origin) : origin_(origin) {}
+
+  void Walk(const YAML::Node& n, const std::string& path) {
+    if (!n.IsMap() && !n.IsSequence()) return;
+    // an alias shares its anchor's node, whose mark is the anchor's position in the text
+    if (!seen_.insert(n.Mark().pos).second) return;
+    if (n.IsSequence()) {
+      std::size_t i = 0;
+      for (const auto& e : n) Walk(e, path + "[" + std::to_string(i++) + "]");
+      return;
+    }
+    std::map<std::string, int> lines;  // key -> 1-based line of its first occurrence
+    for (const auto& kv : n) {
+      const int line = kv.first.Mark().line + 1;
+      if (kv.first.IsMap() || kv.first.IsSequence()) {
+        Raise(origin_, At(line) + ": a key " + (path.empty() ? "at top level" : "in " + path) +
+                           " is a " + (kv.first.IsMap() ? "mapping" : "list") +
+                           ": keys must be plain words (YAML complex keys are not supported)");
+      }
+      const std::string key = kv.first.IsNull() ? std::string("null") : kv.first.Scalar();
+      const std::string dotted = path.empty() ? key : path + "." + key;
+      const auto [it, fresh] = lines.emplace(key, line);
+      if (!fresh) {
+        Raise(origin_, At(line) + ": key '" + dotted + "' is given twice (lines " +
+                           std::to_string(it->second) + " and " + std::to_string(line) + ")");
+      }
+      Walk(kv.second, dotted);
+    }
+  }
+
+ private:
+  [[nodiscard]] std::string At(int line) const {
+    return (origin_.file.empty() ? std::string("<text>") : origin_.file) + ":" +
+           std::to_string(line);
+  }
+
+  const Origin& origin_;
+  std::set<int> seen_;  // text positions of the collections walked
+};
+
+}  // namespace
+
+YAML::Node LoadYaml(const std::string& text, const Origin& origin, bool require_keys) {
+  const std::string name = origin.file.empty() ? std::string("<text>") : origin.file;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Raise(origin, name + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (require_keys && (!root.IsDefined() || root.IsNull() || (root.IsMap() && root.size() == 0))) {
+    Raise(origin, name + ":1: no keys (the file is empty or only comments)");
+  }
+  StructureCheck(origin).Walk(root, "");
+  return root;
+}
+
 std::string WhereKey(const Origin& origin, const std::string& dotted) {
   if (origin.overridden.count(dotted) != 0) return "--set " + dotted;
   std::string where = origin.file.empty() ? "<defaults>" : origin.file;
@@ -220,6 +282,12 @@ std::string Reader::WhereDotted(const std::string& dotted, const YAML::Node& n) 
 }
 
 std::string Reader::Show(const YAML::Node& n) {
+  // a value of the 1 MiB a file may hold stays readable in a one-line message
+  constexpr std::size_t kShownChars = 60;
+  if (n.IsScalar() && n.Scalar().size() > kShownChars) {
+    return "'" + n.Scalar().substr(0, kShownChars) + "...' (" + std::to_string(n.Scalar().size()) +
+           " characters)";
+  }
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";

@@ -61,6 +61,13 @@ struct Origin {
 /// Throws the exception of `origin.error` with `message`.
 [[noreturn]] void Raise(const Origin& origin, const std::string& message);
 
+/// Parses YAML text for `origin` and checks its structure before any key is read: a syntax error,
+/// a key that is not a plain scalar (a YAML complex key such as `? [a, b]`) and a key given twice
+/// in one mapping (both lines named) throw the origin's exception with "file:line". With
+/// `require_keys`, a document without keys (empty, only comments, or null) is an error "no keys".
+/// Aliases are walked once, so an alias bomb costs its text, not its expansion.
+YAML::Node LoadYaml(const std::string& text, const Origin& origin, bool require_keys);
+
 /// "file:line" of a dotted key read earlier (or "--set key" when overridden), for cross-field
 /// rules checked after reading.
 std::string WhereKey(const Origin& origin, const std::string& dotted);

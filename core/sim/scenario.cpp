@@ -187,14 +187,17 @@ double RollTableHeading(const TankerPlan::RollTable& table, double u) {
 }
 
 /// Position (and, for a ramped turn, heading) table of a roll phase starting at heading
-/// `heading0`.
+/// `heading0`, over its first `cover_s` [s] (the part inside the run; at least
+/// kMinRollIntervals steps or the whole phase, at most the whole phase).
 TankerPlan::RollTable MakeRollTable(const TankerSegment& s, double airspeed, double heading0,
-                                    bool roll_in) {
+                                    bool roll_in, double cover_s) {
   const double t_roll = RollTime(s);
-  const int n = std::max(kMinRollIntervals, static_cast<int>(std::ceil(t_roll / kRollTableStep)));
+  const double t_cover =
+      std::clamp(cover_s, std::min(t_roll, kMinRollIntervals * kRollTableStep), t_roll);
+  const int n = std::max(kMinRollIntervals, static_cast<int>(std::ceil(t_cover / kRollTableStep)));
   const bool ramped = Ramped(s);
   TankerPlan::RollTable table;
-  table.step_s = t_roll / n;
+  table.step_s = t_cover / n;
   table.p_NE.resize(static_cast<std::size_t>(n) + 1);
   table.v_NE.resize(static_cast<std::size_t>(n) + 1);
   if (ramped) {
@@ -572,7 +575,9 @@ void CheckScenario(const Scenario& sc) {
 
 namespace {
 
-/// The segment-start states and roll tables.
+/// The segment-start states and roll tables, up to the end of the run (duration_s): a segment
+/// that starts after it is not flown (zero length), one that spans it ends there, so the tables
+/// cost the run's length whatever the segments' own durations.
 TankerPlan MakePlan(const Scenario& sc) {
   TankerPlan plan;
   TankerPlan::Start start;
@@ -584,18 +589,24 @@ TankerPlan MakePlan(const Scenario& sc) {
   plan.roll_out.resize(sc.segments.size());
   for (std::size_t i = 0; i < sc.segments.size(); ++i) {
     const TankerSegment& s = sc.segments[i];
+    const double left = sc.duration_s - start.t_s;  // run time left at the segment's start
+    if (!(left > 0.0)) {
+      plan.starts.push_back(start);
+      continue;
+    }
     if (s.kind == TankerSegment::Kind::kTurn) {
       const double v = start.airspeed_mps;
       const double t_roll = RollTime(s);
-      plan.roll_in[i] = MakeRollTable(s, v, start.heading_rad, true);
-      const double psi2 =
-          start.heading_rad + RollPhaseHeadingChange(s, v, true, plan.roll_in[i]) +
-          kStandardGravity * std::tan(s.bank_rad) / v * std::max(0.0, s.duration_s - 2.0 * t_roll);
-      plan.roll_out[i] = MakeRollTable(s, v, psi2, false);
+      const double t_hold = std::max(0.0, s.duration_s - 2.0 * t_roll);
+      plan.roll_in[i] = MakeRollTable(s, v, start.heading_rad, true, left);
+      const double psi2 = start.heading_rad + RollPhaseHeadingChange(s, v, true, plan.roll_in[i]) +
+                          kStandardGravity * std::tan(s.bank_rad) / v * t_hold;
+      plan.roll_out[i] = MakeRollTable(s, v, psi2, false, left - t_roll - t_hold);
     }
-    // the segment's own formulas at its last instant start the next one
-    const TankerMotion end = SegmentAt(s, start, plan.roll_in[i], plan.roll_out[i], s.duration_s);
-    start.t_s += s.duration_s;
+    // the segment's own formulas at its last instant (inside the run) start the next one
+    const double flown = std::min(s.duration_s, left);
+    const TankerMotion end = SegmentAt(s, start, plan.roll_in[i], plan.roll_out[i], flown);
+    start.t_s += flown;
     start.p_W = end.p_W;
     start.heading_rad = end.heading_rad;
     start.airspeed_mps = end.airspeed_mps;

@@ -8,7 +8,10 @@
 /// (no allocation, noexcept) and a pure function of time.
 ///
 /// Tanker (reference point T, flat Earth, NED): segments flown one after the other from the start
-/// state (position, heading psi, true airspeed V); after the last, straight and level.
+/// state (position, heading psi, true airspeed V); after the last, straight and level. The plan
+/// ends with the run (duration_s): segments, or their parts, after it are not flown, and from
+/// then on the tanker flies straight and level from its state at duration_s, so preparing a
+/// scenario costs the run's length, not the segments' own durations.
 ///  - straight: \f$\dot p = V (\cos\psi, \sin\psi, 0)\f$.
 ///  - turn (coordinated, level, constant V): the wind-axis bank \f$\phi\f$ rolls in at the rate
 ///    r, holds, and rolls out at r so that the wings are level at the segment's end;

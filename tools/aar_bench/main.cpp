@@ -452,8 +452,12 @@ int main(int argc, char** argv) {
   int domain = 90;
   std::string config;
   CLI::App* wakeup = app.add_subcommand("wakeup", "loop wake-up latency next to cyclictest");
-  wakeup->add_option("--rate-hz", rate_hz, "loop rate")->check(CLI::Range(1.0, 20000.0));
-  wakeup->add_option("--seconds", seconds, "duration")->check(CLI::Range(1.0, 3600.0));
+  wakeup->add_option("--rate-hz", rate_hz, "loop rate")
+      ->check(aar::cli::FiniteNumber())
+      ->check(CLI::Range(1.0, 20000.0));
+  wakeup->add_option("--seconds", seconds, "duration")
+      ->check(aar::cli::FiniteNumber())
+      ->check(CLI::Range(1.0, 3600.0));
   wakeup->add_option("--fifo", fifo, "SCHED_FIFO priority (0 = off)")->check(CLI::Range(0, 99));
   wakeup->add_option("--cpu", cpu, "pin to this CPU (-1 = no)")->check(CLI::Range(-1, 1023));
   wakeup->add_option("--config", config, "also step this configuration's simulator");
@@ -461,12 +465,15 @@ int main(int argc, char** argv) {
   std::string node_exe = NodeExecutable();
   CLI::App* pingpong =
       app.add_subcommand("pingpong", "bare Fast DDS ping-pong of the node's sizes");
-  pingpong->add_option("--seconds", seconds, "duration")->check(CLI::Range(1.0, 3600.0));
+  pingpong->add_option("--seconds", seconds, "duration")
+      ->check(aar::cli::FiniteNumber())
+      ->check(CLI::Range(1.0, 3600.0));
   pingpong->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   pingpong->add_option("--qos-profile", profile, "Fast DDS XML profile (default: loopback)");
   CLI::App* latency = app.add_subcommand(
       "latency", "the node's lock-step path next to a bare ping-pong, SHM and UDP, same run");
   latency->add_option("--seconds", seconds, "duration of each of the four measurements")
+      ->check(aar::cli::FiniteNumber())
       ->check(CLI::Range(1.0, 3600.0));
   latency->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   latency->add_option("--config", config, "the node's configuration")->required();

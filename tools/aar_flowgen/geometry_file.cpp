@@ -1,13 +1,13 @@
 #include "tools/aar_flowgen/geometry_file.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/app/program.hpp"
 #include "core/common/units.hpp"
+#include "core/config/input_file.hpp"
 
 namespace aar::flowgen {
 namespace {
@@ -103,17 +103,10 @@ class Map {
 }  // namespace
 
 GeometryFile LoadGeometryFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path + (std::filesystem::exists(path, ec)
-                                 ? ": not a regular file (a folder, a device or a pipe)"
-                                 : ": cannot open geometry file"));
-  }
+  const std::string text = ReadInputFile(path, "geometry file", kMaxYamlFileBytes);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open geometry file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }

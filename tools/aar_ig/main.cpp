@@ -609,17 +609,21 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"chase", "pilot"}));
   app.add_option("--eye", o.eye_R_m, "pilot's eye in the receiver's body frame [m]")
       ->expected(3)
+      ->check(aar::cli::FiniteNumber())
       ->type_name("X Y Z");
   app.add_option("--snapshot", o.snapshot, "render off screen, write this PNG and exit")
       ->type_name("FILE");
   app.add_option("--snapshot-after", o.snapshot_after_s,
                  "seconds of drawable states before the snapshot")
+      ->check(aar::cli::FiniteNumber())
       ->check(CLI::Range(0.0, 3600.0))
       ->type_name("S");
   app.add_option("--timeout", o.timeout_s, "snapshot: give up after this many seconds")
+      ->check(aar::cli::FiniteNumber())
       ->check(CLI::Range(1.0, 3600.0))
       ->type_name("S");
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0 = never)")
+      ->check(aar::cli::FiniteNumber())
       ->check(CLI::NonNegativeNumber)
       ->type_name("S");
   app.add_option("--width", o.width, "picture width [px]")->check(CLI::Range(64, 8192));

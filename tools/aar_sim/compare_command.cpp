@@ -441,7 +441,9 @@ Command AddCompareCommand(CLI::App& root) {
       ->type_name("DIR");
   app->add_option("--shape-times", options->shape_times,
                   "times of the hose-shape comparison [s] (default: a quarter, half, three "
-                  "quarters and the end of the run)");
+                  "quarters and the end of the run)")
+      ->check(cli::FiniteNumber())
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--modes", options->modes,
                   "also run the modal model with these functions per direction, e.g. "
                   "4,8,12,16,24 (error table against the reference)");
@@ -450,7 +452,9 @@ Command AddCompareCommand(CLI::App& root) {
                   "tolerances), e.g. 20,40,80; each is compared with the next finer one");
   app->add_option("--reference-rtol", options->reference_rtol,
                   "also run the reference with these tolerances, rtol = atol (at the configured "
-                  "N), e.g. 1e-5,1e-6,1e-7,1e-8; each is compared with the next finer one");
+                  "N), e.g. 1e-5,1e-6,1e-7,1e-8; each is compared with the next finer one")
+      ->check(cli::FiniteNumber())
+      ->check(CLI::PositiveNumber);
   app->add_flag("!--no-plot", options->plot, "do not draw trajectories.png");
   return {app, [options] { return RunCompare(*options); }};
 }

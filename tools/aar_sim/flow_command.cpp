@@ -356,11 +356,13 @@ Command AddFlowCommand(CLI::App& root) {
   cli::AddConfigOptions(*app, o->config);
   app->add_option("--point", o->point, "point in T from the tanker reference point [m]")
       ->expected(3)
+      ->check(cli::FiniteNumber())
       ->type_name("X Y Z");
   app->add_option("--receiver", o->receiver,
                   "receiver reference point in T [m]; the receiver flies with the tanker's "
                   "attitude, airspeed, angle of attack and sideslip (the bow_wave term)")
       ->expected(3)
+      ->check(cli::FiniteNumber())
       ->type_name("X Y Z");
   app->add_option("--plane", o->plane, "slice: yz (cross-flow), xz (side view) or xy (top view)")
       ->check(CLI::IsMember({"yz", "xz", "xy"}));
@@ -369,11 +371,13 @@ Command AddFlowCommand(CLI::App& root) {
           ->check(cli::FiniteNumber());
   app->add_option("--extent", o->extent, "slice extent U_MIN U_MAX V_MIN V_MAX [m]")
       ->expected(4)
+      ->check(cli::FiniteNumber())
       ->type_name("U0 U1 V0 V1");
   app->add_option("--resolution", o->resolution, "grid points along each side of the slice")
       ->check(CLI::Range(2, 1000));
   app->add_option("--out", o->out, "folder for the CSV and the PNG")->type_name("DIR");
   app->add_option("--alpha-deg", o->alpha_deg, "tanker angle of attack [deg]")
+      ->check(cli::FiniteNumber())
       ->check(CLI::Range(-20.0, 20.0));
   app->add_flag("--json", o->json, "print JSON to stdout");
   return {app, [o] {

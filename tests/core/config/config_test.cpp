@@ -1,6 +1,8 @@
 #include "core/config/config.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -8,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/units.hpp"
+#include "core/config/input_file.hpp"
 
 namespace aar {
 namespace {
@@ -304,6 +307,54 @@ TEST(ConfigRejects, MissingFile) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/aar.yaml: cannot open"), std::string::npos);
   }
+}
+
+/// A file `name` with `text` in a fresh folder of the build tree.
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = std::filesystem::path(AAR_BINARY_DIR) / "config_test_files";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / name;
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+/// The ConfigError message LoadConfig gives for `path`, checking that it is one line.
+std::string LoadConfigError(const std::string& path) {
+  try {
+    (void)LoadConfig(path);
+    ADD_FAILURE() << "accepted " << path;
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+    return message;
+  }
+  return "";
+}
+
+TEST(ConfigRejects, AnEmptyFile) {
+  const std::string path = WriteFile("empty.yaml", "# nothing but a comment\n");
+  EXPECT_EQ(LoadConfigError(path), path + ":1: no keys (the file is empty or only comments)");
+}
+
+TEST(ConfigRejects, AKeyGivenTwice) {
+  ExpectRejected("hose:\n  length_m: 25\n  length_m: 30\n",
+                 {"test.yaml:3: key 'hose.length_m' is given twice (lines 2 and 3)"});
+  ExpectRejected("hose: {length_m: 25}\nhose: {length_m: 30}\n",
+                 {"test.yaml:2: key 'hose' is given twice (lines 1 and 2)"});
+}
+
+TEST(ConfigRejects, AComplexKey) {
+  ExpectRejected("hose:\n  ? [a, b]\n  : 1\n", {"test.yaml:2:", "complex keys are not supported"});
+}
+
+TEST(ConfigRejects, AFileThatIsNotRegularOrTooLarge) {
+  EXPECT_NE(LoadConfigError("/dev/zero").find("/dev/zero: not a regular file but a device"),
+            std::string::npos);
+  const std::string dir = std::filesystem::path(WriteFile("x.yaml", "a: 1")).parent_path();
+  EXPECT_NE(LoadConfigError(dir).find("not a regular file but a directory"), std::string::npos);
+  const std::string big = WriteFile("big.yaml", "");
+  std::filesystem::resize_file(big, kMaxYamlFileBytes + 1);
+  EXPECT_NE(LoadConfigError(big).find("exceeds the limit of 1 MiB"), std::string::npos);
 }
 
 TEST(ConfigRejects, SetNamesTheOverrideAsOrigin) {

@@ -206,6 +206,23 @@ TEST(ReceiverFlowTableLoader, RejectsContentAfterEnd) {
   ExpectRejected(ValidText() + "1 0 0\n", {"t.txt:29: end:", "unexpected content after 'end'"});
 }
 
+TEST(ReceiverFlowTableLoader, RefusesAHeaderClaimingMoreCellsThanTheFileHolds) {
+  // 1000^3 nodes at one flight condition: refused at the points line from the text's size,
+  // before anything is allocated for the increments
+  ExpectRejected(Edit("points 2 2 2", "points 1000 1000 10"),
+                 {"t.txt:6: points:", "10000000 nodes", "bytes of increments"});
+}
+
+TEST(ReceiverFlowTableLoader, RefusesADeviceAsTheTable) {
+  try {
+    (void)LoadReceiverFlowTable("/dev/zero");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: not a regular file but a device"),
+              std::string::npos);
+  }
+}
+
 TEST(ReceiverFlowTableLoader, NamesAMissingFile) {
   try {
     (void)LoadReceiverFlowTable("/nonexistent/table.txt");

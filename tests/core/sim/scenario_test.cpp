@@ -297,6 +297,51 @@ TEST(ScenarioRejects, MissingFile) {
   EXPECT_THROW(LoadScenario(kScenarioDir + "/no_such_scenario.yaml"), InputError);
 }
 
+/// Slow turns a day long each (a 30 deg bank rolled in at 0.0013889 deg/s takes 6 h) in a 10 s
+/// run: the plan follows the run, not the segments.
+Scenario SlowTurns(std::size_t segments, double duration_s) {
+  Scenario sc;
+  sc.duration_s = duration_s;
+  TankerSegment turn;
+  turn.kind = TankerSegment::Kind::kTurn;
+  turn.duration_s = kMaxScenarioDuration_s;
+  turn.bank_rad = 30.0 * kDegToRad;
+  turn.roll_rate_radps = 0.0013889 * kDegToRad;
+  sc.segments.assign(segments, turn);
+  PrepareScenario(sc);
+  return sc;
+}
+
+TEST(ScenarioPlan, FollowsTheRunNotTheSegmentsNominalLength) {
+  constexpr double kRun_s = 10.0;
+  constexpr double kTableStep_s = 0.01;  // the roll tables' node spacing
+  const Scenario sc = SlowTurns(kMaxScenarioSegments, kRun_s);
+  // the first roll-in covers the run; every later segment starts at its end and has no table
+  EXPECT_EQ(sc.plan.roll_in[0].p_NE.size(), static_cast<std::size_t>(kRun_s / kTableStep_s) + 1);
+  std::size_t nodes = 0;
+  for (std::size_t i = 0; i < sc.segments.size(); ++i) {
+    nodes += sc.plan.roll_in[i].p_NE.size() + sc.plan.roll_out[i].p_NE.size();
+    EXPECT_DOUBLE_EQ(sc.plan.starts[i + 1].t_s, kRun_s);
+  }
+  // roll-in over the run, plus the shortest roll-out table (16 intervals)
+  EXPECT_EQ(nodes, sc.plan.roll_in[0].p_NE.size() + 17);
+}
+
+TEST(ScenarioPlan, ATruncatedTurnFliesAsTheFullOneInsideTheRun) {
+  // the same first segment planned over 10 s and over 20 s: identical tables up to 10 s, so the
+  // inputs agree to round-off (a few ulps of the ~1e3 m position)
+  constexpr double kPositionTolerance_m = 1e-9;
+  const Scenario short_run = SlowTurns(1, 10.0);
+  const Scenario long_run = SlowTurns(1, 20.0);
+  const ScenarioGeometry g;
+  for (double t : {0.0, 3.3, 7.7, 9.99}) {
+    const SimInputs a = ScenarioInputsAt(short_run, g, t);
+    const SimInputs b = ScenarioInputsAt(long_run, g, t);
+    EXPECT_LT((a.tanker.p_WB - b.tanker.p_WB).norm(), kPositionTolerance_m) << "t = " << t;
+    EXPECT_LT((a.tanker.v_WB - b.tanker.v_WB).norm(), kPositionTolerance_m) << "t = " << t;
+  }
+}
+
 TEST(ScenarioRejects, EditedScenarioIsCheckedByPrepare) {
   Scenario sc = LoadScenario(kScenarioDir + "/turn15.yaml");
   sc.segments[1].roll_rate_radps = 0.0;
