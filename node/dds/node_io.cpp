@@ -4,6 +4,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <exception>
 #include <iterator>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -36,6 +37,24 @@ WriterGuid GuidOf(const eprosima::fastrtps::rtps::GUID_t& guid) {
   return out;
 }
 
+/// Undecodable samples skipped in one take before the listener gives the thread back [-].
+constexpr int kMaxUndecodableInARow = 64;
+
+/// Takes the next sample; false when there is none. A sample the type support cannot decode
+/// (the generated deserialiser throws on an unknown CDR encapsulation, for one) is counted in
+/// `dropped` and skipped, so that one malformed packet cannot end the node through a listener.
+bool TakeGuarded(dds::DataReader* reader, void* sample, dds::SampleInfo& info,
+                 std::atomic<std::uint64_t>& dropped) {
+  for (int i = 0; i < kMaxUndecodableInARow; ++i) {
+    try {
+      return reader->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK;
+    } catch (const std::exception&) {
+      dropped.fetch_add(1);
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 /// Takes AircraftState samples into one reused sample and queues them for the loop. Fast DDS may
@@ -45,7 +64,7 @@ class NodeIo::AircraftListener : public dds::DataReaderListener {
   explicit AircraftListener(LoopQueues& queues) : queues_(queues) {}
   void on_data_available(dds::DataReader* reader) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    while (reader->take_next_sample(&sample_, &info_) == ReturnCode_t::RETCODE_OK) {
+    while (TakeGuarded(reader, &sample_, info_, queues_.inputs_dropped)) {
       if (!info_.valid_data) continue;
       AircraftSample s = FromAircraftState(sample_, ToNs(info_.source_timestamp), MonotonicNowNs());
       s.writer = GuidOf(info_.sample_identity.writer_guid());
@@ -66,7 +85,7 @@ class NodeIo::TickListener : public dds::DataReaderListener {
   explicit TickListener(LoopQueues& queues) : queues_(queues) {}
   void on_data_available(dds::DataReader* reader) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    while (reader->take_next_sample(&sample_, &info_) == ReturnCode_t::RETCODE_OK) {
+    while (TakeGuarded(reader, &sample_, info_, queues_.inputs_dropped)) {
       if (!info_.valid_data) continue;
       if (queues_.ticks.TryPush(TickRecord{sample_.frame(), sample_.sim_time_s()})) {
         sem_post(&queues_.tick_posted);
@@ -88,7 +107,7 @@ class NodeIo::ControlListener : public dds::DataReaderListener {
   ControlListener(LoopQueues& queues, std::uint32_t hose_id) : queues_(queues), hose_id_(hose_id) {}
   void on_data_available(dds::DataReader* reader) override {
     const std::lock_guard<std::mutex> lock(mutex_);
-    while (reader->take_next_sample(&sample_, &info_) == ReturnCode_t::RETCODE_OK) {
+    while (TakeGuarded(reader, &sample_, info_, queues_.controls_dropped)) {
       if (!info_.valid_data || sample_.hose_id() != hose_id_) continue;
       ControlRecord record;
       if (!FromSimControl(sample_, record) || !queues_.controls.TryPush(record)) {

@@ -160,5 +160,24 @@ TEST(SimControl, FreezeHoldsResetReturnsToSteadyRunResumesTheReelAndParametersRe
   EXPECT_EQ(health.U(last, "commands_rejected"), 1u);
 }
 
+TEST(CommandLines, NonFiniteNumbersAreBadInputBeforeAnyDdsTraffic) {
+  // exit 2 at argument parsing: no participant is made, so no domain is needed
+  constexpr double kParseWait_s = 10.0;  // bounds a failing program only
+  const auto dir = ScratchDir("nonfinite");
+  const std::string config = DefaultConfigPath();
+  const std::string scenario = std::string(AAR_SOURCE_DIR) + "/config/scenarios/approach.yaml";
+  const std::vector<std::vector<std::string>> commands = {
+      {AAR_CONTROL_EXE, "--config", config, "--freeze", "--timeout", "nan"},
+      {AAR_CONTROL_EXE, "--config", config, "--hose-length", "inf"},
+      {AAR_PLAYER_EXE, "--config", config, "--scenario", scenario, "--duration", "nan"},
+      {AAR_PLAYER_EXE, "--config", config, "--scenario", scenario, "--rate-hz", "-inf"},
+      {AAR_RECORDER_EXE, "--out", dir.string(), "--duration", "nan"},
+      {AAR_NODE_EXE, "--config", config, "--duration", "inf"}};
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    ChildProcess program(commands[i], (dir / ("run" + std::to_string(i) + ".log")).string());
+    EXPECT_EQ(program.Wait(kParseWait_s), 2) << program.Log();
+  }
+}
+
 }  // namespace
 }  // namespace aar::test::e2e
