@@ -452,9 +452,7 @@ Command AddCompareCommand(CLI::App& root) {
                   "tolerances), e.g. 20,40,80; each is compared with the next finer one");
   app->add_option("--reference-rtol", options->reference_rtol,
                   "also run the reference with these tolerances, rtol = atol (at the configured "
-                  "N), e.g. 1e-5,1e-6,1e-7,1e-8; each is compared with the next finer one")
-      ->check(cli::FiniteNumber())
-      ->check(CLI::PositiveNumber);
+                  "N), e.g. 1e-5,1e-6,1e-7,1e-8; each is compared with the next finer one");
   app->add_flag("!--no-plot", options->plot, "do not draw trajectories.png");
   return {app, [options] { return RunCompare(*options); }};
 }
