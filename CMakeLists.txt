@@ -12,6 +12,7 @@ option(AAR_BUILD_TESTS "Build the GoogleTest suites and register them with CTest
 option(AAR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AAR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(AAR_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+option(AAR_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +44,17 @@ if(AAR_SANITIZE)
   add_link_options(-fsanitize=${AAR_SANITIZE})
 endif()
 
+# fuzzing: every library gets coverage instrumentation and ASan + UBSan; the harnesses link
+# libFuzzer (tests/fuzz/CMakeLists.txt)
+if(AAR_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AAR_BUILD_FUZZERS needs Clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 if(AAR_BUILD_NODE)
   find_package(fastcdr REQUIRED)
@@ -56,6 +68,10 @@ if(AAR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(AAR_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # installation, the CMake package find_package(aar) and the Debian packages
