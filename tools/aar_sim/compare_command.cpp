@@ -441,7 +441,9 @@ Command AddCompareCommand(CLI::App& root) {
       ->type_name("DIR");
   app->add_option("--shape-times", options->shape_times,
                   "times of the hose-shape comparison [s] (default: a quarter, half, three "
-                  "quarters and the end of the run)");
+                  "quarters and the end of the run)")
+      ->check(cli::FiniteNumber())
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--modes", options->modes,
                   "also run the modal model with these functions per direction, e.g. "
                   "4,8,12,16,24 (error table against the reference)");
