@@ -1,0 +1,441 @@
+#include "core/drogue/docking_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/alloc_counter.hpp"
+
+namespace aar {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+/// The acceptance for the impulse and rebound speed against the closed form; the
+/// discretisation error of the damping term is O((omega h)^2 / 12) = 0.5 % at the default
+/// sub-step phase of 0.25 rad, the spring's energy is exact, so 2 % has a margin of four.
+constexpr double kClosedFormTolerance = 0.02;
+/// Round-off of the work identity per sub-step, relative to the kinetic energy: the midpoint
+/// identity P (v- + v+)/2 = dKE is exact in exact arithmetic; each sub-step adds a few ulps of
+/// the energies that cancel in it (64 ulps per sub-step is generous).
+constexpr double kWorkRoundOffPerSubstep = 64.0 * kEps;
+/// Frame rates of node.rate_hz the contact must be stable and accurate at [Hz].
+const std::vector<double> kRates = {50.0,  60.0,  73.0,  100.0, 120.0,
+                                    200.0, 250.0, 333.0, 500.0, 1000.0};
+
+/// The default parameters with one probe type.
+DockingContactParams DefaultParams() {
+  DockingContactParams p;
+  p.damping = HuntCrossleyDamping(0.3, 1.5);
+  return p;
+}
+
+/// A basket at the origin of A with its axis along x_A.
+BasketMotion HeldBasket() { return BasketMotion{}; }
+
+/// The default basket as a free rigid body (29.5 kg, CG at x_0, inertia [1.3, 1, 1] kg m^2).
+BasketMotion FreeBasket() {
+  BasketMotion b;
+  b.mobility = RigidBasketMobility(29.5, Vec3::Zero(), Vec3(1.3, 1.0, 1.0).asDiagonal());
+  return b;
+}
+
+/// Mass matrix of the free basket (the inverse of its mobility).
+Eigen::Matrix<double, 6, 6> FreeBasketMass() {
+  Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+  m.topLeftCorner<3, 3>() = 29.5 * Mat3::Identity();
+  m.bottomRightCorner<3, 3>() = Vec3(1.3, 1.0, 1.0).asDiagonal();
+  return m;
+}
+
+/// Runs frames of dt for `duration` from `in`; accumulates the loads and sub-steps.
+struct FrameRun {
+  DockingContactInputs end;     // the inputs of the next frame
+  Vec3 impulse = Vec3::Zero();  // on the basket [N s]
+  double work = 0.0;            // [J]
+  double peak_force = 0.0;      // [N]
+  int substeps = 0;
+  int frames_in_contact = 0;
+  bool ok = true;
+};
+
+FrameRun RunFrames(const DockingContactParams& params, DockingContactInputs in, double dt,
+                   double duration) {
+  FrameRun run;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  const int frames = static_cast<int>(std::ceil(duration / dt));
+  for (int f = 0; f < frames; ++f) {
+    const DockingContactStatus status = StepDockingContact(params, state, *ws, in, dt, *out);
+    run.ok = run.ok && status == DockingContactStatus::kOk;
+    run.impulse += out->loads.impulse_A;
+    run.work += out->loads.work_J;
+    run.peak_force = std::max(run.peak_force, out->loads.peak_force_N);
+    run.substeps += out->substeps;
+    run.frames_in_contact += out->loads.peak_force_N > 0.0 ? 1 : 0;
+    in.basket = out->basket_end;
+    in.basket.mobility = out->basket_end.mobility;
+    for (int i = 0; i < in.probe_count; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      in.probes[ii] = out->probes_end[ii];
+    }
+  }
+  run.end = in;
+  return run;
+}
+
+/// A free tip of mass m moving forward along x at the rim's radius: a head-on strike on the rim
+/// tube (normal along -x), `gap` [m] before touching.
+DockingContactInputs RimStrike(const DockingContactParams& params, double mass, double speed,
+                               double gap) {
+  const BasketGeometry& g = params.basket;
+  const ProbeGeometry& probe = params.probe_types[0];
+  DockingContactInputs in;
+  in.basket = HeldBasket();
+  in.probe_count = 1;
+  ProbeMotion& p = in.probes[0];
+  p.active = true;
+  p.inverse_mass = 1.0 / mass;
+  p.p_AP = Vec3(g.rim_x() - probe.tip_radius - g.rim_tube_radius - gap, g.rim_radius, 0.0);
+  p.v_AP = Vec3(speed, 0.0, 0.0);
+  return in;
+}
+
+TEST(HuntCrossley, DampingAndRestitutionAreInverse) {
+  // bisection to round-off on O(1) quantities: a few ulps
+  constexpr double kTol = 1e-12;
+  for (const double e : {0.1, 0.3, 0.6, 0.9}) {
+    for (const double v : {0.2, 1.5, 5.0}) {
+      const double alpha = HuntCrossleyDamping(e, v);
+      EXPECT_NEAR(HuntCrossleyRestitution(alpha, v), e, kTol) << e << " " << v;
+    }
+  }
+  EXPECT_EQ(HuntCrossleyRestitution(0.0, 3.0), 1.0);
+}
+
+TEST(HuntCrossley, SmallDampingMatchesTheLinearisedRelation) {
+  // Hunt & Crossley (1975): e = 1 - (2/3) alpha v to first order in alpha v, so the relative
+  // error of alpha = 3 (1 - e) / (2 v) is O(1 - e)
+  for (const double e : {0.99, 0.999}) {
+    const double v = 1.5;
+    const double alpha = HuntCrossleyDamping(e, v);
+    const double linear = 1.5 * (1.0 - e) / v;
+    EXPECT_NEAR(alpha / linear, 1.0, 2.0 * (1.0 - e)) << e;
+  }
+}
+
+TEST(RigidBasketMobility, InvertsTheMassMatrixAtTheCouplingPoint) {
+  // 6x6 LDLT solve of O(30) entries: residual of order 1e3 ulps of the largest entry
+  constexpr double kTol = 1e-12;
+  const Vec3 d(-0.25, 0.02, -0.01);
+  const Mat3 inertia = Vec3(1.3, 1.0, 1.1).asDiagonal();
+  const BasketMobility g = RigidBasketMobility(29.5, d, inertia);
+  // an impulse J through the CG moves it without turning the body: dw = 0, dv_cg = J / m
+  const Vec3 j(3.0, -1.0, 2.0);
+  Eigen::Matrix<double, 6, 1> gen;
+  gen << j, d.cross(j);
+  const Eigen::Matrix<double, 6, 1> dv = g * gen;
+  EXPECT_LT(dv.tail<3>().norm(), kTol);
+  EXPECT_LT((dv.head<3>() - j / 29.5).norm(), kTol);
+  EXPECT_LT((g - g.transpose()).norm(), kTol);
+}
+
+TEST(DockingContact, RimStrikeMatchesTheClosedFormAtEveryRate) {
+  const DockingContactParams params = DefaultParams();
+  for (const double rate : kRates) {
+    for (const double v0 : {0.5, 1.5, 3.0, 5.0}) {
+      const double mass = 1.0;  // the rim's penetration stays below its tube radius at 5 m/s
+      const FrameRun run = RunFrames(params, RimStrike(params, mass, v0, 0.004), 1.0 / rate, 0.2);
+      ASSERT_TRUE(run.ok);
+      const double rebound = -run.end.probes[0].v_AP.x();
+      const double expected = HuntCrossleyRestitution(params.damping, v0) * v0;
+      EXPECT_NEAR(rebound / expected, 1.0, kClosedFormTolerance) << rate << " Hz, " << v0;
+      const double impulse = mass * (v0 + expected);  // on the held rim, forward
+      EXPECT_NEAR(run.impulse.x() / impulse, 1.0, kClosedFormTolerance) << rate << " Hz";
+      EXPECT_LT(std::abs(run.impulse.y()) + std::abs(run.impulse.z()), kEps * 1e3 * impulse);
+      EXPECT_LT(std::abs(run.end.probes[0].v_AP.y()), kEps * 1e3 * v0);
+    }
+  }
+}
+
+TEST(DockingContact, UndampedStrikeReturnsTheEnergyToRoundOff) {
+  DockingContactParams params = DefaultParams();
+  params.damping = 0.0;
+  for (const double rate : {50.0, 100.0, 1000.0}) {
+    const double mass = 5.0;
+    const double v0 = 2.0;
+    const FrameRun run = RunFrames(params, RimStrike(params, mass, v0, 0.004), 1.0 / rate, 0.2);
+    const double ke0 = 0.5 * mass * v0 * v0;
+    const double tol = kWorkRoundOffPerSubstep * run.substeps * ke0;
+    EXPECT_NEAR(run.work, 0.0, tol) << rate;
+    EXPECT_NEAR(-run.end.probes[0].v_AP.x(), v0, tol / (mass * v0)) << rate;
+    EXPECT_GT(run.frames_in_contact, 0);
+  }
+}
+
+TEST(DockingContact, NoEnergyIsCreatedAtDefaultStiffness) {
+  const DockingContactParams params = DefaultParams();
+  for (const double rate : {50.0, 100.0, 1000.0}) {
+    const double dt = 1.0 / rate;
+    // (a) a free tip on the held rim: the contact's work is the tip's change of kinetic energy
+    {
+      const double mass = 5.0;
+      const double v0 = 2.5;
+      const FrameRun run = RunFrames(params, RimStrike(params, mass, v0, 0.01), dt, 0.2);
+      const double ke0 = 0.5 * mass * v0 * v0;
+      const double ke1 = 0.5 * mass * run.end.probes[0].v_AP.squaredNorm();
+      const double tol = kWorkRoundOffPerSubstep * run.substeps * ke0;
+      EXPECT_LE(run.work, tol) << rate;
+      EXPECT_NEAR(ke1 - ke0, run.work, tol) << rate;
+    }
+    // (b) a kinematic probe sliding into the canopy of a free basket off centre, with
+    // friction and rotation: in the probe's frame the basket's kinetic energy cannot grow
+    {
+      DockingContactInputs in;
+      in.basket = FreeBasket();
+      in.probe_count = 1;
+      ProbeMotion& p = in.probes[0];
+      p.active = true;
+      p.p_AP = Vec3(params.basket.rim_x() - 0.1, 0.22, 0.08);
+      p.v_AP = Vec3(2.0, 0.1, 0.0);
+      const Eigen::Matrix<double, 6, 6> m = FreeBasketMass();
+      auto energy = [&](const BasketMotion& b, const Vec3& v_probe) {
+        Eigen::Matrix<double, 6, 1> xi;
+        xi << b.v_AD - v_probe, b.w_AD_A;
+        return 0.5 * xi.dot(m * xi);
+      };
+      const double e0 = energy(in.basket, p.v_AP);
+      const FrameRun run = RunFrames(params, in, dt, 0.4);
+      const double e1 = energy(run.end.basket, run.end.probes[0].v_AP);
+      const double scale = 0.5 * 29.5 * p.v_AP.squaredNorm();
+      const double tol = kWorkRoundOffPerSubstep * run.substeps * scale;
+      EXPECT_GT(run.frames_in_contact, 0) << rate;
+      EXPECT_LE(run.work, tol) << rate;
+      EXPECT_NEAR(e1 - e0, run.work, tol) << rate;
+    }
+  }
+}
+
+TEST(DockingContact, SweptTestCatchesATipCrossingTheRimWithinOneFrame) {
+  const DockingContactParams params = DefaultParams();
+  const BasketGeometry& g = params.basket;
+  const ProbeGeometry& probe = params.probe_types[0];
+  const double reach = probe.tip_radius + g.rim_tube_radius;
+  for (const double speed : {5.0, 20.0}) {
+    const double dt = 1.0 / 50.0;
+    const double travel = speed * dt;
+    // the tip moves sideways (+y) across the rim, just aft of the rim plane at 0.95 of the
+    // contact distance from the tube's centre line: its overlap with the tube is a chord much
+    // shorter than one frame's travel
+    const double offset = 0.95 * reach;
+    const double chord = 2.0 * std::sqrt(reach * reach - offset * offset);
+    ASSERT_LT(chord, 0.5 * travel);
+    DockingContactInputs in;
+    in.basket = HeldBasket();
+    in.probe_count = 1;
+    ProbeMotion& p = in.probes[0];
+    p.active = true;
+    p.inverse_mass = 1.0 / 5.0;
+    p.p_AP = Vec3(g.rim_x() - offset, g.rim_radius - 0.5 * travel, 0.0);
+    p.v_AP = Vec3(0.0, speed, 0.0);
+    // frame start and end are clear of the basket: a check of the two ends sees nothing
+    const Vec3 end = p.p_AP + travel * Vec3::UnitY();
+    EXPECT_GT(ProbeClearance(g, probe, p.p_AP, p.axis_A), 0.0);
+    EXPECT_GT(ProbeClearance(g, probe, end, p.axis_A), 0.0);
+    DockingContactState state;
+    auto ws = std::make_unique<DockingContactWorkspace>();
+    auto out = std::make_unique<DockingContactResult>();
+    StepDockingContact(params, state, *ws, in, dt, *out);
+    EXPECT_TRUE(out->probes[0].touched) << speed;
+    EXPECT_EQ(out->probes[0].first_feature, BasketFeature::kRim);
+    // the rim deflects the tip aft (-x) and is pushed forward
+    EXPECT_LT(out->probes_end[0].v_AP.x(), 0.0) << speed;
+    EXPECT_GT(out->loads.impulse_A.x(), 0.0) << speed;
+  }
+}
+
+TEST(DockingContact, PointOfActionAndMomentOfARimStrike) {
+  // a head-on strike at the rim point (x_r, R, 0): force along +x, moment r x F about x_0;
+  // the point nearest x_0 on the line of action is (0, R, 0)
+  constexpr double kTol = 1e-9;  // relative, accumulated over the sub-steps of the frame
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in = RimStrike(params, 5.0, 2.0, 0.001);
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, 1.0 / 100.0, *out);
+  const ContactLoads& l = out->loads;
+  ASSERT_GT(l.force_A.x(), 0.0);
+  const Vec3 r(params.basket.rim_x() - params.basket.rim_tube_radius, params.basket.rim_radius,
+               0.0);
+  EXPECT_LT((l.moment_A - r.cross(l.force_A)).norm(), kTol * l.moment_A.norm());
+  EXPECT_LT((l.point_A - Vec3(0.0, params.basket.rim_radius, 0.0)).norm(),
+            kTol * params.basket.rim_radius);
+}
+
+TEST(DockingContact, FirstMomentGivesThePositionChangeOfTheImpulse) {
+  // the basket's translation at the frame end less its free motion is G S exactly (the midpoint
+  // rule applies each sub-step's impulse over the rest of the frame from its middle)
+  constexpr double kTol = 1e-12;  // [m], round-off of sums of O(1e-3) m terms
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in;
+  in.basket = FreeBasket();
+  in.basket.v_AD = Vec3(-0.3, 0.1, 0.0);
+  in.probe_count = 1;
+  ProbeMotion& p = in.probes[0];
+  p.active = true;
+  p.p_AP = Vec3(params.basket.rim_x() - 0.065, params.basket.rim_radius, 0.01);
+  p.v_AP = Vec3(2.0, 0.0, 0.0);
+  const double dt = 1.0 / 50.0;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, dt, *out);
+  ASSERT_GT(out->loads.impulse_A.norm(), 0.0);
+  Eigen::Matrix<double, 6, 1> s;
+  s << out->loads.impulse_moment_A, out->loads.angular_impulse_moment_A;
+  const Vec3 predicted = (in.basket.mobility * s).head<3>();
+  const Vec3 moved = out->basket_end.p_AD - (in.basket.p_AD + dt * in.basket.v_AD);
+  EXPECT_LT((moved - predicted).norm(), kTol);
+}
+
+TEST(DockingContact, FrictionOpposesTheSlipAndIsBoundedByCoulomb) {
+  // a kinematic tip pressed into the inside of the canopy of a held basket while sliding along it
+  const DockingContactParams params = DefaultParams();
+  const BasketGeometry& g = params.basket;
+  DockingContactInputs in;
+  in.basket = HeldBasket();
+  in.probe_count = 1;
+  ProbeMotion& p = in.probes[0];
+  p.active = true;
+  // a point on the cone's meridian at mid-depth, pushed 5 mm into the shell from inside
+  const double x_mid = -g.throat_depth - 0.5 * g.canopy_depth;
+  const double rho_mid = 0.5 * (g.throat_radius + g.rim_radius);
+  const double dx = -g.canopy_depth;
+  const double drho = g.rim_radius - g.throat_radius;
+  const double len = std::hypot(dx, drho);
+  const Vec3 n_out(drho / len, -dx / len, 0.0);  // outward normal in the (x, y) plane
+  const double depth = 0.005;
+  p.p_AP = Vec3(x_mid, rho_mid, 0.0) - (params.probe_types[0].tip_radius - depth) * n_out;
+  const Vec3 t_m(dx / len, drho / len, 0.0);  // along the straight meridian, towards the rim
+  p.v_AP = t_m;                               // sliding at 1 m/s, the depth unchanged
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, 1.0 / 200.0, *out);
+  const Vec3 on_basket = out->loads.impulse_A;
+  const double normal = on_basket.dot(n_out);    // the tip pushes the shell outwards
+  const double tangential = on_basket.dot(t_m);  // and drags it along with the slip
+  EXPECT_GT(normal, 0.0);
+  EXPECT_GT(tangential, 0.0);
+  // sums of per-sub-step impulses each within mu P_n: the bound holds to round-off
+  EXPECT_LE(tangential, params.friction_coefficient * normal * (1.0 + 1e-12));
+  EXPECT_LT(out->loads.work_J, 0.0);
+}
+
+TEST(DockingContact, TwoProbesBothContactAndTheImpulsesAdd) {
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in = RimStrike(params, 5.0, 2.0, 0.002);
+  in.probe_count = 2;
+  in.probes[1] = in.probes[0];
+  in.probes[1].p_AP.y() = -in.probes[1].p_AP.y();  // the opposite side of the rim
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, 1.0 / 50.0, *out);
+  EXPECT_TRUE(out->probes[0].touched);
+  EXPECT_TRUE(out->probes[1].touched);
+  const Vec3 sum = out->probes[0].impulse_A + out->probes[1].impulse_A;
+  EXPECT_LT((sum - out->loads.impulse_A).norm(), 1e-12 * sum.norm());
+  // symmetric strikes: no net moment about the axis' normal directions
+  EXPECT_LT(std::abs(out->loads.angular_impulse_A.z()), 1e-9 * out->loads.impulse_A.norm());
+}
+
+TEST(DockingContact, CapturesAtTheLatchPlaneAndStopsThere) {
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in;
+  in.basket = HeldBasket();
+  in.probe_count = 1;
+  in.capture_min_closure_speed = 1.0;
+  ProbeMotion& p = in.probes[0];
+  p.active = true;
+  p.capture_armed = true;
+  const double speed = 1.6;
+  const double dt = 1.0 / 50.0;
+  p.p_AP = Vec3(-0.4 * speed * dt, 0.005, 0.0);  // crosses x = 0 at 40 % of the frame
+  p.v_AP = Vec3(speed, 0.0, 0.0);
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, dt, *out);
+  EXPECT_EQ(out->captured_probe, 0);
+  EXPECT_TRUE(out->probes[0].captured);
+  // the crossing is interpolated in a sub-step of exact (constant-velocity) motion
+  EXPECT_NEAR(out->end_time_s, 0.4 * dt, 1e-12);
+  EXPECT_NEAR(out->probes[0].crossing_offset_m, 0.005, 1e-12);
+  EXPECT_NEAR(out->probes[0].crossing_closure_speed_mps, speed, 1e-9);
+  EXPECT_NEAR(out->probes_end[0].p_AP.x(), 0.0, 1e-12);
+}
+
+TEST(DockingContact, BadInputIsRejected) {
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in = RimStrike(params, 5.0, 2.0, 0.01);
+  in.probes[0].v_AP.x() = std::numeric_limits<double>::quiet_NaN();
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  EXPECT_EQ(StepDockingContact(params, state, *ws, in, 0.01, *out),
+            DockingContactStatus::kBadInput);
+  in = RimStrike(params, 5.0, 2.0, 0.01);
+  EXPECT_EQ(StepDockingContact(params, state, *ws, in, 0.0, *out), DockingContactStatus::kBadInput);
+  in.probes[0].type = 3;  // only one type configured
+  EXPECT_EQ(StepDockingContact(params, state, *ws, in, 0.01, *out),
+            DockingContactStatus::kBadInput);
+}
+
+TEST(DockingContact, SubstepBudgetIsReportedAndStaysStable) {
+  DockingContactParams params = DefaultParams();
+  params.max_substeps = 2;  // far below what the accuracy asks for at 50 Hz
+  const double mass = 5.0;
+  const double v0 = 2.0;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  DockingContactInputs in = RimStrike(params, mass, v0, 0.001);
+  bool limited = false;
+  double work = 0.0;
+  for (int f = 0; f < 20; ++f) {
+    limited = limited || StepDockingContact(params, state, *ws, in, 1.0 / 50.0, *out) ==
+                             DockingContactStatus::kSubstepLimit;
+    work += out->loads.work_J;
+    in.probes[0] = out->probes_end[0];
+  }
+  EXPECT_TRUE(limited);
+  // the discrete-gradient spring cannot create energy whatever the step
+  EXPECT_LE(work, kWorkRoundOffPerSubstep * 40 * 0.5 * mass * v0 * v0);
+  EXPECT_LT(in.probes[0].v_AP.x(), 0.0);  // it still rebounds
+}
+
+TEST(DockingContact, StepAllocatesNothing) {
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in = RimStrike(params, 5.0, 2.0, 0.002);
+  in.basket = FreeBasket();
+  in.probes[0].inverse_mass = 0.0;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  const test::AllocationCounter counter;
+  for (int f = 0; f < 10; ++f) {
+    StepDockingContact(params, state, *ws, in, 1.0 / 50.0, *out);
+    in.basket = out->basket_end;
+    in.probes[0] = out->probes_end[0];
+  }
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace aar
