@@ -563,7 +563,7 @@ DockingContactStatus StepDockingContact(const DockingContactParams& params,
           rep.crossing_closure_speed_mps = closure;
         }
         if (p.capture_armed && offset <= r_capture && closure >= in.capture_min_closure_speed &&
-            f < capture_fraction) {
+            (capture < 0 || f < capture_fraction)) {
           capture = i;
           capture_fraction = f;
           rep.crossing_time_s = t + f * h;
