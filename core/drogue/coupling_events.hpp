@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Docking events as plain values (DESIGN §4.11: "every transition is an event"): what the latch
-/// state machine (core/drogue/coupling_latch.hpp) and the contact bookkeeping
-/// (core/drogue/docking.hpp) report, ready to become `aar/CouplingEvent` samples. Positions are in
+/// state machine (core/drogue/coupling_latch.hpp), the contact bookkeeping
+/// (core/drogue/docking.hpp) and the reel's slack detector (core/hose/hose_reel.hpp) report,
+/// ready to become `aar/CouplingEvent` samples. Positions are in
 /// the hose frame A (from the hose exit); a caller publishing in W converts them. A fixed-capacity
 /// buffer collects the events of one frame. Real-time safe (no allocation).
 
