@@ -77,8 +77,48 @@ tanker:
 
 receiver:
   type: JAS 39 Gripen C
-  probe_tip_m: [5.6, -0.7, -0.9]  # ASSUMPTION: retractable probe on the left side ahead of the cockpit (Gripen C/D), tip 5.6 m ahead of the reference point
+  probe_tip_m: [5.6, -0.7, -0.9]  # ASSUMPTION: retractable probe on the left side ahead of the cockpit (Gripen C/D), tip 5.6 m ahead of the reference point;
+                                  # the centre of the nozzle head, which sits at the basket's coupling point when latched
+  probe_axis: [1.0, 0.0, 0.05]    # forward axis of the probe's last part in R, normalised for use; ASSUMPTION: 2.9 deg nose-down of the body axis,
+                                  # along the flight path at the receiver's refuelling angle of attack (~3 deg)
+  probe_tip_radius_m: 0.035       # ASSUMPTION: a 2.75-in (70 mm) nozzle head, the order of the NATO standard probe nozzle (STANAG 3447 / ATP-56 interface)
+  probe_shaft_radius_m: 0.035     # ASSUMPTION: the probe mast's last part taken at the nozzle's radius (<= the tip radius)
+  probe_shaft_length_m: 0.8       # ASSUMPTION: the last 0.8 m of the telescopic probe, the part that can touch the rim (Forsvarsmakten 2009: "a telescopic arm")
   flow_table: receivers/gripen_c_flow.txt  # bow-wave table (docs/flow_table_format.md), built by aar_flowgen from receivers/gripen_c_geometry.yaml; "" = none
+
+docking:                        # probe-and-drogue docking (DESIGN §4.11, docs/docking.md)
+  basket:                       # the basket's surfaces in its frame D (core/drogue/docking_geometry.hpp)
+    rim_radius_m: 0.406         # ASSUMPTION: a 32-inch-class basket (rim diameter 0.81 m) on a 2.5-inch hose; the aerodynamic
+                                # reference drogue.radius_m stays at the seed's coefficients' basket
+    rim_tube_radius_m: 0.025    # ASSUMPTION: the rim ring with its bumper, ~2 in thick
+    canopy_depth_m: 0.5         # ASSUMPTION: coupling mouth to rim plane, a 35 deg cone half-angle (about the drogue.canopy_offset_m depth)
+    throat_radius_m: 0.055      # ASSUMPTION: the reception coupling's guide bore, 20 mm clearance around the nozzle head
+    throat_depth_m: 0.12        # ASSUMPTION: coupling mouth to the latch rollers
+    capture_radius_m: 0.015     # ASSUMPTION: the latch engages with the nozzle within 15 mm of the coupling's axis (<= bore clearance)
+  contact:                      # Hunt-Crossley spring-damper with Coulomb friction (core/drogue/docking_contact.hpp)
+    rim_stiffness_N_per_m: 1.0e5     # ASSUMPTION: steel ring under a rubber bumper; 1.5 cm deflection at a 2.5 m/s strike on the rim's ~3 kg effective mass
+    canopy_stiffness_N_per_m: 3.0e4  # ASSUMPTION: fabric canopy on ribs, softer than the ring
+    coupling_stiffness_N_per_m: 3.0e5  # ASSUMPTION: the metal coupling bore and seat
+    restitution: 0.3            # ASSUMPTION: a strongly damped strike (fabric, bumper); the Hunt-Crossley damping is solved exactly from it
+    restitution_speed_mps: 1.5  # impact speed the restitution is given at (mid closure window)
+    friction_coefficient: 0.3   # ASSUMPTION: steel nozzle on nylon canopy and rubber bumper
+  latch:                        # capture window and release (core/drogue/coupling_latch.hpp)
+    min_closure_speed_mps: 1.0  # ASSUMPTION: ~2 kn, the low end of the 2-5 kn closure usually recommended for probe-drogue contacts; slower does not latch
+    max_closure_speed_mps: 2.6  # ASSUMPTION: ~5 kn, the high end; faster latches with a hose whip risk
+    disconnect_force_N: 1800.0  # ASSUMPTION: ~400 lbf, the order of a reception coupling's pull-out load (a break-away tester exists for it: MIL-T-26561)
+    breakaway_force_N: 4500.0   # ASSUMPTION: ~1000 lbf, the probe tip's weak link ("made to break off when the loads become too large", Forsvarsmakten 2013)
+    breakaway_cone_deg: 30.0    # ASSUMPTION: a pull more than 30 deg off the coupling axis levers the nozzle out: a breakaway, not a disconnect
+  approach_radius_m: 1.5        # ASSUMPTION: a tip within ~2 basket diameters of the rim centre is on an approach; leaving without a capture is a missed approach
+  reel:                         # constant-tension hose reel (core/hose/hose_reel.hpp)
+    set_tension_N: 1100.0       # ASSUMPTION: 75 % of the free trail's root tension (1461 N, aar_sim steady): the drag holds the hose at full trail,
+                                # a probe that unloads the basket starts the take-up
+    response_time_s: 0.1        # ASSUMPTION: a responsive hose response system; 75 N (7 %) tension deficit at the full take-up rate
+    design_stiffness_N_per_m: 500.0  # -dT/dL of the held hose: aar_sim steady --hold at 1.5 m push-in gives 510 N/m between L = 30 and 28.6 m
+    max_take_up_rate_mps: 1.5   # ASSUMPTION: below the 2.5 m/s of a fast closure, which must outrun it
+    max_pay_out_rate_mps: 1.5   # ASSUMPTION: the same drum speed outwards
+    travel_m: 6.0               # ASSUMPTION: the reel takes up to 6 m from full trail (hose.length_m), the refuelling range and its margin
+    slack_tension_N: 300.0      # ASSUMPTION: a root tension below ~a quarter of the set tension is slack (1.5 m push-in without take-up leaves 552 N)
+    rearm_tension_N: 550.0      # ASSUMPTION: half the set tension: the slack is over, a new slack episode warns again
 
 flow:
   tanker_wake:

@@ -156,9 +156,14 @@ void Visit(V& v, Config& c) {
     });
   });
   v.Section("receiver", [&](auto& s) {
-    s.Text("type", c.receiver.type);
-    s.Numbers("probe_tip_m", c.receiver.probe_tip_m, "m", Closed(-50.0, 50.0));
-    s.Text("flow_table", c.receiver.flow_table, true);
+    ReceiverConfig& r = c.receiver;
+    s.Text("type", r.type);
+    s.Numbers("probe_tip_m", r.probe_tip_m, "m", Closed(-50.0, 50.0));
+    s.Numbers("probe_axis", r.probe_axis, "(-)", Closed(-1e3, 1e3));
+    s.Number("probe_tip_radius_m", r.probe_tip_radius_m, "m", {0.0, 0.5, true, false});
+    s.Number("probe_shaft_radius_m", r.probe_shaft_radius_m, "m", {0.0, 0.5, true, false});
+    s.Number("probe_shaft_length_m", r.probe_shaft_length_m, "m", Closed(0.0, 20.0));
+    s.Text("flow_table", r.flow_table, true);
   });
   v.Section("flow", [&](auto& s) {
     s.Section("tanker_wake", [&](auto& w) {
@@ -197,6 +202,51 @@ void Visit(V& v, Config& c) {
     s.Number("rtol", r.rtol, "(-)", Closed(1e-12, 1e-2));
     s.Number("atol", r.atol, "m", Closed(1e-12, 1e-1));
     s.Number("internal_damping_s", r.internal_damping_s, "s", Closed(0.0, 0.1));
+  });
+  v.Section("docking", [&](auto& s) {
+    DockingConfig& d = c.docking;
+    s.Section("basket", [&](auto& b) {
+      DockingBasketConfig& k = d.basket;
+      b.Number("rim_radius_m", k.rim_radius_m, "m", {0.0, 5.0, true, false});
+      b.Number("rim_tube_radius_m", k.rim_tube_radius_m, "m", {0.0, 0.5, true, false});
+      b.Number("canopy_depth_m", k.canopy_depth_m, "m", {0.0, 5.0, true, false});
+      b.Number("throat_radius_m", k.throat_radius_m, "m", {0.0, 1.0, true, false});
+      b.Number("throat_depth_m", k.throat_depth_m, "m", {0.0, 2.0, true, false});
+      b.Number("capture_radius_m", k.capture_radius_m, "m", Closed(0.0, 1.0));
+    });
+    s.Section("contact", [&](auto& b) {
+      DockingContactConfig& k = d.contact;
+      b.Number("rim_stiffness_N_per_m", k.rim_stiffness_N_per_m, "N/m", {0.0, 1e9, true, false});
+      b.Number("canopy_stiffness_N_per_m", k.canopy_stiffness_N_per_m, "N/m",
+               {0.0, 1e9, true, false});
+      b.Number("coupling_stiffness_N_per_m", k.coupling_stiffness_N_per_m, "N/m",
+               {0.0, 1e9, true, false});
+      b.Number("restitution", k.restitution, "(-)", {0.0, 1.0, true, false});
+      b.Number("restitution_speed_mps", k.restitution_speed_mps, "m/s", {0.0, 50.0, true, false});
+      b.Number("friction_coefficient", k.friction_coefficient, "(mu)", Closed(0.0, 2.0));
+    });
+    s.Section("latch", [&](auto& b) {
+      DockingLatchConfig& k = d.latch;
+      b.Number("min_closure_speed_mps", k.min_closure_speed_mps, "m/s", Closed(0.0, 50.0));
+      b.Number("max_closure_speed_mps", k.max_closure_speed_mps, "m/s", {0.0, 50.0, true, false});
+      b.Number("disconnect_force_N", k.disconnect_force_N, "N", {0.0, 1e6, true, false});
+      b.Number("breakaway_force_N", k.breakaway_force_N, "N", {0.0, 1e6, true, false});
+      b.Number("breakaway_cone_deg", k.breakaway_cone_rad, "deg", {0.0, 90.0, true, true},
+               kDegToRad);
+    });
+    s.Number("approach_radius_m", d.approach_radius_m, "m", {0.0, 100.0, true, false});
+    s.Section("reel", [&](auto& b) {
+      DockingReelConfig& k = d.reel;
+      b.Number("set_tension_N", k.set_tension_N, "N", {0.0, 1e6, true, false});
+      b.Number("response_time_s", k.response_time_s, "s", {0.0, 60.0, true, false});
+      b.Number("design_stiffness_N_per_m", k.design_stiffness_N_per_m, "N/m",
+               {0.0, 1e9, true, false});
+      b.Number("max_take_up_rate_mps", k.max_take_up_rate_mps, "m/s", {0.0, 20.0, true, false});
+      b.Number("max_pay_out_rate_mps", k.max_pay_out_rate_mps, "m/s", {0.0, 20.0, true, false});
+      b.Number("travel_m", k.travel_m, "m", {0.0, 200.0, true, false});
+      b.Number("slack_tension_N", k.slack_tension_N, "N", Closed(0.0, 1e6));
+      b.Number("rearm_tension_N", k.rearm_tension_N, "N", {0.0, 1e6, true, false});
+    });
   });
   v.Section("node", [&](auto& s) {
     NodeConfig& n = c.node;
@@ -265,6 +315,68 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, Origin& orig
   origin.overridden.insert(dotted);
 }
 
+/// Cross-field rules of the probe and the docking section.
+void ValidateDocking(const Config& c, const Origin& origin) {
+  auto where = [&](const std::string& key) { return schema::WhereKey(origin, key); };
+  auto fail = [&](const std::string& key, double value, const char* unit, const std::string& rule) {
+    throw ConfigError(where(key) + ": " + key + " = " + FormatNumber(value) + " " + unit +
+                      ": must be " + rule);
+  };
+  const ReceiverConfig& r = c.receiver;
+  const auto& a = r.probe_axis;
+  if (!(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) > 1e-9)) {
+    throw ConfigError(where("receiver.probe_axis") + ": receiver.probe_axis = [" +
+                      FormatNumber(a[0]) + ", " + FormatNumber(a[1]) + ", " + FormatNumber(a[2]) +
+                      "]: must not be the zero vector");
+  }
+  if (!(r.probe_shaft_radius_m <= r.probe_tip_radius_m)) {
+    fail("receiver.probe_shaft_radius_m", r.probe_shaft_radius_m, "m",
+         "<= receiver.probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
+  }
+  const DockingBasketConfig& b = c.docking.basket;
+  if (!(b.throat_radius_m > r.probe_tip_radius_m)) {
+    fail("docking.basket.throat_radius_m", b.throat_radius_m, "m",
+         "> receiver.probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
+  }
+  if (!(b.capture_radius_m <= b.throat_radius_m - r.probe_tip_radius_m)) {
+    fail("docking.basket.capture_radius_m", b.capture_radius_m, "m",
+         "<= docking.basket.throat_radius_m - receiver.probe_tip_radius_m = " +
+             FormatNumber(b.throat_radius_m - r.probe_tip_radius_m) + " m");
+  }
+  if (!(b.throat_radius_m + b.rim_tube_radius_m < b.rim_radius_m)) {
+    fail("docking.basket.rim_radius_m", b.rim_radius_m, "m",
+         "> docking.basket.throat_radius_m + docking.basket.rim_tube_radius_m = " +
+             FormatNumber(b.throat_radius_m + b.rim_tube_radius_m) + " m");
+  }
+  const DockingLatchConfig& l = c.docking.latch;
+  if (!(l.max_closure_speed_mps > l.min_closure_speed_mps)) {
+    fail("docking.latch.max_closure_speed_mps", l.max_closure_speed_mps, "m/s",
+         "> docking.latch.min_closure_speed_mps = " + FormatNumber(l.min_closure_speed_mps) +
+             " m/s");
+  }
+  if (!(l.breakaway_force_N > l.disconnect_force_N)) {
+    fail("docking.latch.breakaway_force_N", l.breakaway_force_N, "N",
+         "> docking.latch.disconnect_force_N = " + FormatNumber(l.disconnect_force_N) + " N");
+  }
+  if (!(c.docking.approach_radius_m > b.rim_radius_m)) {
+    fail("docking.approach_radius_m", c.docking.approach_radius_m, "m",
+         "> docking.basket.rim_radius_m = " + FormatNumber(b.rim_radius_m) + " m");
+  }
+  const DockingReelConfig& k = c.docking.reel;
+  if (!(k.travel_m < c.hose.length_m)) {
+    fail("docking.reel.travel_m", k.travel_m, "m",
+         "< hose.length_m = " + FormatNumber(c.hose.length_m) + " m");
+  }
+  if (!(k.slack_tension_N < k.rearm_tension_N)) {
+    fail("docking.reel.slack_tension_N", k.slack_tension_N, "N",
+         "< docking.reel.rearm_tension_N = " + FormatNumber(k.rearm_tension_N) + " N");
+  }
+  if (!(k.rearm_tension_N <= k.set_tension_N)) {
+    fail("docking.reel.rearm_tension_N", k.rearm_tension_N, "N",
+         "<= docking.reel.set_tension_N = " + FormatNumber(k.set_tension_N) + " N");
+  }
+}
+
 /// Cross-field rules, run after every key has been read.
 void ValidateCrossFields(const Config& c, const Origin& origin) {
   auto where = [&](const std::string& key) { return schema::WhereKey(origin, key); };
@@ -326,6 +438,7 @@ void ValidateCrossFields(const Config& c, const Origin& origin) {
   if (const std::string why = CheckTableNames(h.implicit_table, h.explicit_table); !why.empty()) {
     throw ConfigError(where("hose.integrator.implicit_table") + ": hose.integrator: " + why);
   }
+  ValidateDocking(c, origin);
   if (c.flow.receiver_bow_wave.enabled && c.receiver.flow_table.empty()) {
     throw ConfigError(where("flow.receiver_bow_wave.enabled") +
                       ": flow.receiver_bow_wave.enabled is true but receiver.flow_table is empty");

@@ -134,8 +134,63 @@ struct TankerConfig {
 /// Receiver aircraft.
 struct ReceiverConfig {
   std::string type = "JAS 39 Gripen C";                   ///< designation (informative)
-  std::array<double, 3> probe_tip_m = {5.6, -0.7, -0.9};  ///< probe tip in R [m]
-  std::string flow_table;  ///< flow-field table path (resolved); "" = none
+  std::array<double, 3> probe_tip_m = {5.6, -0.7, -0.9};  ///< probe tip (nozzle centre) in R [m]
+  /// Forward axis of the probe's last part in R (any length; normalised for use) [-].
+  std::array<double, 3> probe_axis = {1.0, 0.0, 0.05};
+  double probe_tip_radius_m = 0.035;    ///< nozzle head radius [m]
+  double probe_shaft_radius_m = 0.035;  ///< radius of the probe's last part [m]
+  double probe_shaft_length_m = 0.8;    ///< modelled length of the shaft behind the tip [m]
+  std::string flow_table;               ///< flow-field table path (resolved); "" = none
+};
+
+/// The basket's docking surfaces (core/drogue/docking_geometry.hpp).
+struct DockingBasketConfig {
+  double rim_radius_m = 0.406;       ///< rim circle radius [m]
+  double rim_tube_radius_m = 0.025;  ///< rim tube radius [m]
+  double canopy_depth_m = 0.5;       ///< throat entrance to the rim plane [m]
+  double throat_radius_m = 0.055;    ///< coupling bore radius [m]
+  double throat_depth_m = 0.12;      ///< throat entrance to the latch plane [m]
+  double capture_radius_m = 0.015;   ///< tip-centre offset within which the latch engages [m]
+};
+
+/// The contact law (core/drogue/docking_contact.hpp).
+struct DockingContactConfig {
+  double rim_stiffness_N_per_m = 1.0e5;       ///< rim [N/m]
+  double canopy_stiffness_N_per_m = 3.0e4;    ///< canopy [N/m]
+  double coupling_stiffness_N_per_m = 3.0e5;  ///< throat bore and seat [N/m]
+  double restitution = 0.3;                   ///< coefficient of restitution [-]
+  double restitution_speed_mps = 1.5;         ///< impact speed it is given at [m/s]
+  double friction_coefficient = 0.3;          ///< Coulomb mu [-]
+};
+
+/// The latch (core/drogue/coupling_latch.hpp).
+struct DockingLatchConfig {
+  double min_closure_speed_mps = 1.0;              ///< slowest closure that latches [m/s]
+  double max_closure_speed_mps = 2.6;              ///< fastest closure without a whip risk [m/s]
+  double disconnect_force_N = 1800.0;              ///< pull-out force of a back-out [N]
+  double breakaway_force_N = 4500.0;               ///< force of any direction that breaks away [N]
+  double breakaway_cone_rad = 0.5235987755982988;  ///< largest disconnect pull angle (key _deg)
+};
+
+/// The hose reel (core/hose/hose_reel.hpp).
+struct DockingReelConfig {
+  double set_tension_N = 1100.0;            ///< constant tension it holds [N]
+  double response_time_s = 0.1;             ///< tension response time [s]
+  double design_stiffness_N_per_m = 500.0;  ///< -dT/dL of the held hose it is tuned for [N/m]
+  double max_take_up_rate_mps = 1.5;        ///< largest take-up rate [m/s]
+  double max_pay_out_rate_mps = 1.5;        ///< largest pay-out rate [m/s]
+  double travel_m = 6.0;                    ///< take-up travel from full trail [m]
+  double slack_tension_N = 300.0;           ///< root tension below which the hose is slack [N]
+  double rearm_tension_N = 550.0;           ///< root tension that re-arms the whip warning [N]
+};
+
+/// Probe-and-drogue docking (DESIGN §4.11).
+struct DockingConfig {
+  DockingBasketConfig basket;      ///< surfaces
+  DockingContactConfig contact;    ///< contact law
+  DockingLatchConfig latch;        ///< capture and release
+  double approach_radius_m = 1.5;  ///< tip within this of the rim centre: an approach [m]
+  DockingReelConfig reel;          ///< hose reel
 };
 
 /// Tanker wake (wing-tip vortex pair, seed §2.1).
@@ -225,6 +280,7 @@ struct Config {
   FlowConfig flow;              ///< flow-field switches
   NodeConfig node;              ///< node settings
   ReferenceConfig reference;    ///< nonlinear reference model
+  DockingConfig docking;        ///< probe-and-drogue docking
 };
 
 /// Largest number of basis functions per direction (compile-time cap of every modal array).

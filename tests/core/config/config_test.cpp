@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -316,6 +317,96 @@ TEST(ConfigRejects, SetOfAnUnknownKey) {
 
 TEST(ConfigRejects, SetWithoutEquals) {
   ExpectRejected("", {"--set hose.length_m", "expected dotted.key=value"}, {"hose.length_m"});
+}
+
+TEST(ConfigRejects, ProbeKeysOutOfRange) {
+  ExpectRejected("receiver: {probe_tip_radius_m: 0}",
+                 {"test.yaml:1", "receiver.probe_tip_radius_m = 0 m", "must be in (0, 0.5] m"});
+  ExpectRejected("receiver: {probe_shaft_radius_m: -0.1}",
+                 {"receiver.probe_shaft_radius_m = -0.1 m", "must be in (0, 0.5] m"});
+  ExpectRejected("receiver: {probe_shaft_length_m: 30}",
+                 {"receiver.probe_shaft_length_m = 30 m", "must be in [0, 20] m"});
+  ExpectRejected("receiver: {probe_axis: [1, 2]}",
+                 {"receiver.probe_axis: expected a list of 3 numbers"});
+}
+
+TEST(ConfigRejects, ProbeAxisZero) {
+  ExpectRejected("receiver: {probe_axis: [0, 0, 0]}",
+                 {"receiver.probe_axis = [0, 0, 0]", "must not be the zero vector"});
+}
+
+TEST(ConfigRejects, ProbeShaftThickerThanItsTip) {
+  ExpectRejected("receiver: {probe_shaft_radius_m: 0.05}",
+                 {"receiver.probe_shaft_radius_m = 0.05 m", "<= receiver.probe_tip_radius_m"});
+}
+
+TEST(ConfigRejects, DockingKeysOutOfRange) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"docking: {basket: {rim_radius_m: 0}}", "docking.basket.rim_radius_m = 0 m"},
+      {"docking: {basket: {rim_tube_radius_m: 1}}", "docking.basket.rim_tube_radius_m = 1 m"},
+      {"docking: {basket: {canopy_depth_m: -1}}", "docking.basket.canopy_depth_m = -1 m"},
+      {"docking: {basket: {throat_radius_m: 0}}", "docking.basket.throat_radius_m = 0 m"},
+      {"docking: {basket: {throat_depth_m: 0}}", "docking.basket.throat_depth_m = 0 m"},
+      {"docking: {basket: {capture_radius_m: -0.01}}", "docking.basket.capture_radius_m = -0.01 m"},
+      {"docking: {contact: {rim_stiffness_N_per_m: 0}}",
+       "docking.contact.rim_stiffness_N_per_m = 0 N/m"},
+      {"docking: {contact: {canopy_stiffness_N_per_m: -5}}",
+       "docking.contact.canopy_stiffness_N_per_m = -5 N/m"},
+      {"docking: {contact: {coupling_stiffness_N_per_m: 0}}",
+       "docking.contact.coupling_stiffness_N_per_m = 0 N/m"},
+      {"docking: {contact: {restitution: 0}}", "docking.contact.restitution = 0 (-)"},
+      {"docking: {contact: {restitution: 1.5}}", "docking.contact.restitution = 1.5 (-)"},
+      {"docking: {contact: {restitution_speed_mps: 0}}",
+       "docking.contact.restitution_speed_mps = 0 m/s"},
+      {"docking: {contact: {friction_coefficient: -0.1}}",
+       "docking.contact.friction_coefficient = -0.1 (mu)"},
+      {"docking: {latch: {min_closure_speed_mps: -1}}",
+       "docking.latch.min_closure_speed_mps = -1 m/s"},
+      {"docking: {latch: {max_closure_speed_mps: 0}}",
+       "docking.latch.max_closure_speed_mps = 0 m/s"},
+      {"docking: {latch: {disconnect_force_N: 0}}", "docking.latch.disconnect_force_N = 0 N"},
+      {"docking: {latch: {breakaway_force_N: -1}}", "docking.latch.breakaway_force_N = -1 N"},
+      {"docking: {latch: {breakaway_cone_deg: 90}}", "docking.latch.breakaway_cone_deg = 90 deg"},
+      {"docking: {approach_radius_m: 0}", "docking.approach_radius_m = 0 m"},
+      {"docking: {reel: {set_tension_N: 0}}", "docking.reel.set_tension_N = 0 N"},
+      {"docking: {reel: {response_time_s: 0}}", "docking.reel.response_time_s = 0 s"},
+      {"docking: {reel: {design_stiffness_N_per_m: 0}}",
+       "docking.reel.design_stiffness_N_per_m = 0 N/m"},
+      {"docking: {reel: {max_take_up_rate_mps: 0}}", "docking.reel.max_take_up_rate_mps = 0 m/s"},
+      {"docking: {reel: {max_pay_out_rate_mps: 0}}", "docking.reel.max_pay_out_rate_mps = 0 m/s"},
+      {"docking: {reel: {travel_m: 0}}", "docking.reel.travel_m = 0 m"},
+      {"docking: {reel: {slack_tension_N: -1}}", "docking.reel.slack_tension_N = -1 N"},
+      {"docking: {reel: {rearm_tension_N: 0}}", "docking.reel.rearm_tension_N = 0 N"},
+  };
+  for (const auto& [yaml, fragment] : cases) ExpectRejected(yaml, {"test.yaml:1", fragment});
+  ExpectRejected("docking: {basket: {rim_radius_mm: 400}}",
+                 {"unknown key 'docking.basket.rim_radius_mm'"});
+}
+
+TEST(ConfigRejects, DockingCrossFieldRules) {
+  ExpectRejected("docking: {basket: {throat_radius_m: 0.03}}",
+                 {"docking.basket.throat_radius_m = 0.03 m", "> receiver.probe_tip_radius_m"});
+  ExpectRejected("docking: {basket: {capture_radius_m: 0.03}}",
+                 {"docking.basket.capture_radius_m = 0.03 m",
+                  "<= docking.basket.throat_radius_m - receiver.probe_tip_radius_m = 0.02 m"});
+  ExpectRejected("docking: {basket: {rim_radius_m: 0.07}}",
+                 {"docking.basket.rim_radius_m = 0.07 m", "> docking.basket.throat_radius_m"});
+  ExpectRejected("docking: {latch: {max_closure_speed_mps: 0.5}}",
+                 {"docking.latch.max_closure_speed_mps = 0.5 m/s",
+                  "> docking.latch.min_closure_speed_mps = 1 m/s"});
+  ExpectRejected(
+      "docking: {latch: {breakaway_force_N: 1000}}",
+      {"docking.latch.breakaway_force_N = 1000 N", "> docking.latch.disconnect_force_N"});
+  ExpectRejected("docking: {approach_radius_m: 0.3}",
+                 {"docking.approach_radius_m = 0.3 m", "> docking.basket.rim_radius_m"});
+  ExpectRejected("docking: {reel: {travel_m: 40}}",
+                 {"docking.reel.travel_m = 40 m", "< hose.length_m = 30 m"});
+  ExpectRejected("docking: {reel: {slack_tension_N: 600}}",
+                 {"docking.reel.slack_tension_N = 600 N", "< docking.reel.rearm_tension_N"});
+  ExpectRejected("docking: {reel: {rearm_tension_N: 2000}}",
+                 {"docking.reel.rearm_tension_N = 2000 N", "<= docking.reel.set_tension_N"});
+  // the rule names the line of the key it blames
+  ExpectRejected("docking:\n  reel:\n    travel_m: 40\n", {"test.yaml:3"});
 }
 
 }  // namespace

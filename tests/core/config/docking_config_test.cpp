@@ -1,0 +1,47 @@
+#include "core/config/docking_config.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace aar {
+namespace {
+
+const std::string kDefaultConfig = std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml";
+/// The restitution relation is solved by bisection to round-off on O(1) values.
+constexpr double kRestitutionTol = 1e-12;
+
+TEST(DockingConfig, DefaultFileGivesUsableParams) {
+  const Config c = LoadConfig(kDefaultConfig);
+  const DockingParams p = DockingParamsFromConfig(c);
+  EXPECT_STREQ(CheckDockingParams(p), "");
+  EXPECT_EQ(p.contact.basket.rim_radius, c.docking.basket.rim_radius_m);
+  EXPECT_EQ(p.contact.basket.capture_radius, c.docking.basket.capture_radius_m);
+  EXPECT_EQ(p.latch.disconnect_force, c.docking.latch.disconnect_force_N);
+  EXPECT_EQ(p.approach_radius, c.docking.approach_radius_m);
+  // the damping reproduces the configured restitution at its speed
+  EXPECT_NEAR(HuntCrossleyRestitution(p.contact.damping, c.docking.contact.restitution_speed_mps),
+              c.docking.contact.restitution, kRestitutionTol);
+  const ProbeGeometry& probe = p.contact.probe_types[0];
+  EXPECT_NEAR(probe.axis_R.norm(), 1.0, 1e-15);
+  EXPECT_GT(probe.axis_R.x(), 0.99);
+  EXPECT_EQ(probe.tip_R, Vec3(5.6, -0.7, -0.9));
+}
+
+TEST(DockingConfig, ReelTravelsFromFullTrailInwards) {
+  const Config c = LoadConfig(kDefaultConfig, {"hose.length_m=25", "docking.reel.travel_m=4"});
+  const HoseReelParams r = HoseReelParamsFromConfig(c);
+  EXPECT_STREQ(CheckHoseReelParams(r), "");
+  EXPECT_EQ(r.max_length, 25.0);
+  EXPECT_EQ(r.min_length, 21.0);
+  EXPECT_EQ(r.set_tension, c.docking.reel.set_tension_N);
+}
+
+TEST(DockingConfig, UndampedRestitutionGivesNoDamping) {
+  const Config c = LoadConfig(kDefaultConfig, {"docking.contact.restitution=1"});
+  EXPECT_EQ(DockingParamsFromConfig(c).contact.damping, 0.0);
+}
+
+}  // namespace
+}  // namespace aar
