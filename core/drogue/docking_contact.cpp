@@ -340,6 +340,16 @@ int SolveImpulses(const DockingContactParams& params, const Bodies& b, double h,
   return sweeps;
 }
 
+/// The probes with a valid type and finite motion stay active; the others take no part.
+void KeepValidProbes(const DockingContactParams& params, Bodies& b) noexcept {
+  for (int i = 0; i < b.count; ++i) {
+    ProbeMotion& p = b.probes[static_cast<std::size_t>(i)];
+    const bool valid = p.type >= 0 && p.type < params.probe_type_count && p.p_AP.allFinite() &&
+                       p.v_AP.allFinite() && p.axis_A.allFinite() && p.w_AP_A.allFinite();
+    p.active = p.active && valid;
+  }
+}
+
 bool Finite(const BasketMotion& k) noexcept {
   return k.p_AD.allFinite() && k.R_AD.allFinite() && k.v_AD.allFinite() && k.w_AD_A.allFinite() &&
          k.a_free_AD.allFinite() && k.dw_free_A.allFinite() && k.mobility.allFinite();
@@ -429,6 +439,57 @@ BasketMobility RigidBasketMobility(double mass, const Vec3& cg_A,
   m.bottomLeftCorner<3, 3>() = mass * d;
   m.bottomRightCorner<3, 3>() = inertia_cg_A + mass * d.transpose() * d;
   return m.ldlt().solve(BasketMobility::Identity());
+}
+
+ContactForces ContactForcesAt(const DockingContactParams& params, const DockingContactState& state,
+                              const BasketMotion& basket, int probe_count,
+                              const std::array<ProbeMotion, kMaxDockingProbes>& probes) noexcept {
+  ContactForces out;
+  out.on_probe_A.fill(Vec3::Zero());
+  DockingContactState sides = state;  // the sides are read, not changed
+  Bodies b{basket, probes, std::clamp(probe_count, 0, kMaxDockingProbes)};
+  KeepValidProbes(params, b);
+  DockingContactWorkspace ws;
+  CollectContacts(params, sides, b, 0.0, -1, ws);
+  for (int c = 0; c < ws.contact_count; ++c) {
+    const ContactPoint& cp = ws.contacts[static_cast<std::size_t>(c)];
+    if (!(cp.depth > 0.0)) continue;
+    const Vec3& n = cp.normal_A;
+    const double rate = -n.dot(cp.u_A);  // approach rate
+    const double f_n = std::max(0.0, cp.stiffness * cp.depth * (1.0 + params.damping * rate));
+    const Vec3 slip = cp.u_A - n.dot(cp.u_A) * n;
+    const double slip_speed = slip.norm();
+    Vec3 f = f_n * n;
+    if (slip_speed > 0.0) {
+      const double f_t =
+          params.friction_coefficient * f_n * std::min(1.0, slip_speed / params.friction_speed);
+      f -= f_t * slip / slip_speed;
+    }
+    out.on_probe_A[static_cast<std::size_t>(cp.probe)] += f;
+    out.force_A -= f;
+    out.moment_A -= cp.r_A.cross(f);
+    out.power_W += f.dot(cp.u_A);
+    ++out.contacts;
+  }
+  const double f2 = out.force_A.squaredNorm();
+  if (f2 > 0.0) out.point_A = out.force_A.cross(out.moment_A) / f2;
+  return out;
+}
+
+void UpdateCanopySides(const DockingContactParams& params, DockingContactState& state,
+                       const BasketMotion& basket, int probe_count,
+                       const std::array<ProbeMotion, kMaxDockingProbes>& probes) noexcept {
+  Bodies b{basket, probes, std::clamp(probe_count, 0, kMaxDockingProbes)};
+  KeepValidProbes(params, b);
+  DockingContactWorkspace ws;
+  double thinnest = params.basket.rim_tube_radius;
+  for (int i = 0; i < b.count; ++i) {
+    const ProbeMotion& p = b.probes[static_cast<std::size_t>(i)];
+    if (!p.active) continue;
+    const ProbeGeometry& g = params.probe_types[static_cast<std::size_t>(p.type)];
+    thinnest = std::min({thinnest, g.tip_radius, g.shaft_radius});
+  }
+  CollectContacts(params, state, b, kMarginInSteps * params.substep_travel * thinnest, -1, ws);
 }
 
 const char* DockingContactStatusName(DockingContactStatus status) noexcept {

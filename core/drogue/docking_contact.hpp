@@ -229,6 +229,31 @@ struct DockingContactWorkspace {
   int contact_count = 0;                                     ///< contacts in use [-]
 };
 
+/// The instantaneous contact loads of the same surfaces and law, for a model that integrates
+/// the contact itself at an adaptive step (the nonlinear reference model): f_n = k \delta
+/// (1 + \alpha \dot\delta)_+ along each contact normal and f_t = -\mu f_n min(1, |v_t| /
+/// v_\varepsilon) \hat v_t, in A.
+struct ContactForces {
+  Vec3 force_A = Vec3::Zero();   ///< on the basket [N]
+  Vec3 moment_A = Vec3::Zero();  ///< on the basket about its coupling point [N m]
+  Vec3 point_A = Vec3::Zero();   ///< point of action F x M / |F|^2 from x_0 [m]
+  std::array<Vec3, kMaxDockingProbes> on_probe_A;  ///< on each probe (zeroed by the call) [N]
+  int contacts = 0;                                  ///< contacts acting [-]
+  double power_W = 0.0;  ///< power of the contact forces on the relative motion [W]
+};
+
+/// Contact loads at the pose and motion of `basket` and the first `probe_count` of `probes`
+/// (active ones only), the canopy sides taken from `state`. Real-time safe.
+ContactForces ContactForcesAt(const DockingContactParams& params, const DockingContactState& state,
+                              const BasketMotion& basket, int probe_count,
+                              const std::array<ProbeMotion, kMaxDockingProbes>& probes) noexcept;
+
+/// Holds or frees each probe's canopy side for the pose given (what StepDockingContact does
+/// every sub-step), for callers of ContactForcesAt between their steps. Real-time safe.
+void UpdateCanopySides(const DockingContactParams& params, DockingContactState& state,
+                       const BasketMotion& basket, int probe_count,
+                       const std::array<ProbeMotion, kMaxDockingProbes>& probes) noexcept;
+
 /// Integrates the probes' contacts with the basket over one frame of `dt` [s] from the motion in
 /// `in` (see the file comment); `state` carries the canopy sides. Stops at the first capture of
 /// a capture_armed probe whose tip centre crosses the latch plane within the capture radius at

@@ -437,5 +437,70 @@ TEST(DockingContact, StepAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0u);
 }
 
+TEST(ContactForcesAt, SeatPushIsTheSpringDamperLaw) {
+  // exact arithmetic on a few products
+  constexpr double kTol = 1e-12;
+  const DockingContactParams params = DefaultParams();
+  std::array<ProbeMotion, kMaxDockingProbes> probes{};
+  probes[0].active = true;
+  const double depth = 0.002;
+  probes[0].p_AP = Vec3(depth, 0.0, 0.0);  // 2 mm into the seat, on the axis
+  const DockingContactState state;
+  const ContactForces at_rest = ContactForcesAt(params, state, HeldBasket(), 1, probes);
+  const double f = params.coupling_stiffness * depth;
+  EXPECT_EQ(at_rest.contacts, 1);
+  EXPECT_LT((at_rest.force_A - Vec3(f, 0.0, 0.0)).norm(), kTol * f);
+  EXPECT_LT(at_rest.moment_A.norm(), kTol * f);
+  EXPECT_LT((at_rest.on_probe_A[0] + at_rest.force_A).norm(), kTol * f);
+  probes[0].v_AP = Vec3(0.7, 0.0, 0.0);  // still pushing in
+  const ContactForces moving = ContactForcesAt(params, state, HeldBasket(), 1, probes);
+  EXPECT_NEAR(moving.force_A.x(), f * (1.0 + params.damping * 0.7), kTol * f);
+  EXPECT_LT(moving.power_W, 0.0);  // the probe pushes against it
+}
+
+TEST(ContactForcesAt, AgreesWithTheStepOverAVeryShortFrame) {
+  // the step's sub-stepped impulse over h, divided by h, is the force law to O(h) (h = 1e-6 s,
+  // the relative change of the force over it is ~ rate h / depth = 1e-3)
+  constexpr double kTol = 2e-3;
+  const DockingContactParams params = DefaultParams();
+  DockingContactInputs in = RimStrike(params, 5.0, 1.0, -0.003);  // 3 mm into the rim
+  in.probes[0].v_AP = Vec3(1.0, 0.2, 0.0);                        // with some slip
+  const ContactForces f = ContactForcesAt(params, {}, in.basket, 1, in.probes);
+  const double h = 1e-6;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, h, *out);
+  EXPECT_LT((out->loads.force_A - f.force_A).norm(), kTol * f.force_A.norm());
+}
+
+TEST(ContactForcesAt, IntegratedFinelyItGivesTheClosedFormRebound) {
+  // RK4 at 10 us on a ~10 ms contact: O(1e-12) error per unit; the closed form is exact
+  constexpr double kTol = 1e-4;
+  const DockingContactParams params = DefaultParams();
+  const double mass = 1.0;
+  const double v0 = 2.0;
+  DockingContactInputs in = RimStrike(params, mass, v0, 0.001);
+  Vec3 x = in.probes[0].p_AP;
+  Vec3 v = in.probes[0].v_AP;
+  auto accel = [&](const Vec3& xx, const Vec3& vv) {
+    std::array<ProbeMotion, kMaxDockingProbes> p = in.probes;
+    p[0].p_AP = xx;
+    p[0].v_AP = vv;
+    return Vec3(ContactForcesAt(params, {}, in.basket, 1, p).on_probe_A[0] / mass);
+  };
+  const double h = 1e-5;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec3 k1v = accel(x, v), k1x = v;
+    const Vec3 k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v), k2x = v + 0.5 * h * k1v;
+    const Vec3 k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v), k3x = v + 0.5 * h * k2v;
+    const Vec3 k4v = accel(x + h * k3x, v + h * k3v), k4x = v + h * k3v;
+    x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+    v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+  const double expected = HuntCrossleyRestitution(params.damping, v0) * v0;
+  EXPECT_NEAR(-v.x() / expected, 1.0, kTol);
+}
+
 }  // namespace
 }  // namespace aar
