@@ -600,7 +600,16 @@ DockingContactStatus StepDockingContact(const DockingContactParams& params,
     // ends the frame at the crossing
     int capture = -1;
     double capture_fraction = 1.0;
-    {
+    bool in_throat = false;  // only a tip in the throat can reach the latch plane
+    for (int i = 0; i < b.count && !in_throat; ++i) {
+      const ProbeMotion& p = b.probes[static_cast<std::size_t>(i)];
+      if (!p.active) continue;
+      const ProbeGeometry& g = params.probe_types[static_cast<std::size_t>(p.type)];
+      const Vec3 c0 = ProbePose(b.basket, p, g).c_D;
+      in_throat = c0.x() < 0.0 && c0.x() > -(params.basket.throat_depth + g.tip_radius) &&
+                  std::hypot(c0.y(), c0.z()) <= params.basket.throat_radius;
+    }
+    if (in_throat) {
       Bodies next = b;
       AdvanceFree(next, h);
       for (int i = 0; i < b.count; ++i) {

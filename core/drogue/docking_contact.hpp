@@ -91,7 +91,7 @@ struct DockingContactParams {
   double damping = 1.0;                                     ///< Hunt-Crossley alpha [s/m]
   double friction_coefficient = 0.3;                        ///< Coulomb mu [-]
   double friction_speed = 0.01;                             ///< regularisation speed v_eps [m/s]
-  double substep_phase = 0.25;                              ///< largest omega h per sub-step [rad]
+  double substep_phase = 0.5;                               ///< largest omega h per sub-step [rad]
   double substep_travel = 0.25;            ///< largest travel per sub-step / smallest radius [-]
   int max_substeps = kMaxContactSubsteps;  ///< sub-steps per frame at most [-]
 };
@@ -234,11 +234,11 @@ struct DockingContactWorkspace {
 /// (1 + \alpha \dot\delta)_+ along each contact normal and f_t = -\mu f_n min(1, |v_t| /
 /// v_\varepsilon) \hat v_t, in A.
 struct ContactForces {
-  Vec3 force_A = Vec3::Zero();   ///< on the basket [N]
-  Vec3 moment_A = Vec3::Zero();  ///< on the basket about its coupling point [N m]
-  Vec3 point_A = Vec3::Zero();   ///< point of action F x M / |F|^2 from x_0 [m]
+  Vec3 force_A = Vec3::Zero();                     ///< on the basket [N]
+  Vec3 moment_A = Vec3::Zero();                    ///< on the basket about its coupling point [N m]
+  Vec3 point_A = Vec3::Zero();                     ///< point of action F x M / |F|^2 from x_0 [m]
   std::array<Vec3, kMaxDockingProbes> on_probe_A;  ///< on each probe (zeroed by the call) [N]
-  int contacts = 0;                                  ///< contacts acting [-]
+  int contacts = 0;                                ///< contacts acting [-]
   double power_W = 0.0;  ///< power of the contact forces on the relative motion [W]
 };
 

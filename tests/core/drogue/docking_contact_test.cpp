@@ -14,9 +14,10 @@ namespace aar {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-/// The acceptance for the impulse and rebound speed against the closed form; the
-/// discretisation error of the damping term is O((omega h)^2 / 12) = 0.5 % at the default
-/// sub-step phase of 0.25 rad, the spring's energy is exact, so 2 % has a margin of four.
+/// The acceptance for the impulse and rebound speed against the closed form. The spring's
+/// energy is exact (discrete gradient); only the damping term carries the midpoint rule's
+/// O((omega h)^2) error, at most (0.5 rad)^2 / 12 = 2 % of the dissipated energy at the default
+/// sub-step phase, which moves the rebound speed by less (measured at most 1.4 %, at 120 Hz).
 constexpr double kClosedFormTolerance = 0.02;
 /// Round-off of the work identity per sub-step, relative to the kinetic energy: the midpoint
 /// identity P (v- + v+)/2 = dKE is exact in exact arithmetic; each sub-step adds a few ulps of
