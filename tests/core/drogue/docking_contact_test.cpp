@@ -438,6 +438,77 @@ TEST(DockingContact, StepAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0u);
 }
 
+TEST(DockingContact, HandOverToAnImplicitHoseEndIsStableAtEveryRate) {
+  // The phase-2 coupling in miniature: the hose end as a mass-spring-damper along x (the held
+  // hose's catenary stiffness, aerodynamic damping), integrated implicitly (midpoint rule) at the
+  // frame rate with the frame's mean contact force and the first-moment position correction; a
+  // kinematic probe pushes into the seat and stops. Every rate must settle on the static
+  // equilibrium k_c delta = K x and agree with the others.
+  const DockingContactParams params = DefaultParams();
+  const double m = 29.5;
+  const double k_hose = 500.0;
+  const double c_hose = 2.0 * 0.3 * std::sqrt(k_hose * m);  // damping ratio 0.3
+  const double push = 0.3;                                  // [m/s] for 0.5 s
+  const Vec3 start(-0.01, 0.0, 0.0);
+  const double x_probe_end = start.x() + push * 0.5;
+  const double x_static = x_probe_end / (1.0 + k_hose / params.coupling_stiffness);
+  // settled: e^{-zeta omega t} at t = 6 s is 1e-3 of the 0.14 m travel, plus round-off
+  constexpr double kSettledTol = 2e-4;  // [m]
+  constexpr double kForceTol = 0.02;    // relative, the same residual on the force
+  std::vector<double> finals;
+  for (const double rate : kRates) {
+    const double dt = 1.0 / rate;
+    double x = 0.0;
+    double v = 0.0;
+    DockingContactInputs in;
+    in.basket = FreeBasket();
+    in.basket.mobility = RigidBasketMobility(m, Vec3::Zero(), Vec3(1.3, 1.0, 1.0).asDiagonal());
+    in.probe_count = 1;
+    ProbeMotion& p = in.probes[0];
+    p.active = true;
+    p.p_AP = start;
+    DockingContactState state;
+    auto ws = std::make_unique<DockingContactWorkspace>();
+    auto out = std::make_unique<DockingContactResult>();
+    double peak = 0.0;
+    double force = 0.0;
+    const int frames = static_cast<int>(std::round(6.0 / dt));
+    for (int f = 0; f < frames; ++f) {
+      const double t = f * dt;
+      in.basket.p_AD = Vec3(x, 0.0, 0.0);
+      in.basket.v_AD = Vec3(v, 0.0, 0.0);
+      in.basket.w_AD_A.setZero();
+      in.basket.R_AD.setIdentity();
+      in.basket.a_free_AD = Vec3((-k_hose * x - c_hose * v) / m, 0.0, 0.0);
+      p.v_AP = Vec3(t < 0.5 ? push : 0.0, 0.0, 0.0);
+      p.p_AP = start + Vec3(push * std::min(t, 0.5), 0.0, 0.0);
+      ASSERT_NE(StepDockingContact(params, state, *ws, in, dt, *out),
+                DockingContactStatus::kBadInput);
+      force = out->loads.force_A.x();
+      peak = std::max(peak, std::abs(force));
+      // implicit midpoint for m a + c v + k x = F over the frame, then the position correction
+      // (S - J dt / 2) / m that makes the impulse's timing within the frame exact
+      const double a11 = 1.0, a12 = -0.5 * dt;
+      const double a21 = 0.5 * dt * k_hose / m, a22 = 1.0 + 0.5 * dt * c_hose / m;
+      const double b1 = x + 0.5 * dt * v;
+      const double b2 = v + dt * (force - k_hose * 0.5 * x - c_hose * 0.5 * v) / m;
+      const double det = a11 * a22 - a12 * a21;
+      const double x_new = (b1 * a22 - a12 * b2) / det;
+      const double v_new = (a11 * b2 - a21 * b1) / det;
+      x = x_new + (out->loads.impulse_moment_A.x() - 0.5 * dt * out->loads.impulse_A.x()) / m;
+      v = v_new;
+    }
+    EXPECT_NEAR(x, x_static, kSettledTol) << rate << " Hz";
+    EXPECT_NEAR(force / (k_hose * x_static), 1.0, kForceTol) << rate << " Hz";
+    // no growth on the way: the largest force is the first impact's, below the undamped
+    // peak v sqrt(k_c m) raised by the damping factor (1 + alpha v)
+    EXPECT_LT(peak, push * std::sqrt(params.coupling_stiffness * m) * (1.0 + params.damping * push))
+        << rate << " Hz";
+    finals.push_back(x);
+  }
+  for (const double xf : finals) EXPECT_NEAR(xf, finals.back(), kSettledTol);
+}
+
 TEST(ContactForcesAt, SeatPushIsTheSpringDamperLaw) {
   // exact arithmetic on a few products
   constexpr double kTol = 1e-12;
