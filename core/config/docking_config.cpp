@@ -4,6 +4,10 @@
 #include <string>
 
 namespace aar {
+
+static_assert(kMaxDockingProbes == static_cast<int>(kMaxNodeReceivers),
+              "every tracked receiver has a probe slot in the contact model");
+
 namespace {
 
 Vec3 ToVec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
