@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/common/units.hpp"
+#include "core/config/docking_config.hpp"
 #include "core/config/receiver_table_file.hpp"
 
 namespace aar {
@@ -184,6 +185,7 @@ HoseSimParams HoseSimParamsFromConfig(const Config& config,
   p.reference_integrator.atol = config.reference.atol;
   p.probe_tip_R = Vec3(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
                        config.receiver.probe_tip_m[2]);
+  p.docking = DockingParamsFromConfig(config);
   return p;
 }
 

@@ -2,23 +2,23 @@
 
 namespace aar {
 
-const char* CouplingEventKindName(CouplingEventKind kind) noexcept {
+const char* DockingEventKindName(DockingEventKind kind) noexcept {
   switch (kind) {
-    case CouplingEventKind::kContact:
+    case DockingEventKind::kContact:
       return "contact";
-    case CouplingEventKind::kCapture:
+    case DockingEventKind::kCapture:
       return "capture";
-    case CouplingEventKind::kDisconnect:
+    case DockingEventKind::kDisconnect:
       return "disconnect";
-    case CouplingEventKind::kBreakaway:
+    case DockingEventKind::kBreakaway:
       return "breakaway";
-    case CouplingEventKind::kHoseWhipWarning:
+    case DockingEventKind::kHoseWhipWarning:
       return "hose_whip_warning";
   }
   return "contact";
 }
 
-bool CouplingEventBuffer::Push(const CouplingEvent& event) noexcept {
+bool DockingEventBuffer::Push(const DockingEvent& event) noexcept {
   if (count >= kMaxFrameEvents) {
     ++dropped;
     return false;
@@ -28,7 +28,7 @@ bool CouplingEventBuffer::Push(const CouplingEvent& event) noexcept {
   return true;
 }
 
-void CouplingEventBuffer::Clear() noexcept {
+void DockingEventBuffer::Clear() noexcept {
   count = 0;
   dropped = 0;
 }

@@ -16,7 +16,7 @@
 namespace aar {
 
 /// Kind of a coupling event (the order of aar::CouplingEventKind in idl/aar.idl).
-enum class CouplingEventKind : std::uint8_t {
+enum class DockingEventKind : std::uint8_t {
   kContact,          ///< a contact episode of a probe with the basket (rim, canopy, throat, seat)
   kCapture,          ///< the probe latched in the coupling: coupled
   kDisconnect,       ///< a back-out released the latch at the pull-out force
@@ -25,13 +25,13 @@ enum class CouplingEventKind : std::uint8_t {
 };
 
 /// Name of an event kind ("contact", "capture", ...).
-const char* CouplingEventKindName(CouplingEventKind kind) noexcept;
+const char* DockingEventKindName(DockingEventKind kind) noexcept;
 
 /// One docking event.
-struct CouplingEvent {
-  CouplingEventKind kind = CouplingEventKind::kContact;  ///< what happened
-  double time_s = 0.0;                                   ///< when (for a contact: its onset) [s]
-  std::uint32_t receiver_id = 0;                         ///< the receiver involved (0: none)
+struct DockingEvent {
+  DockingEventKind kind = DockingEventKind::kContact;  ///< what happened
+  double time_s = 0.0;                                 ///< when (for a contact: its onset) [s]
+  std::uint32_t receiver_id = 0;                       ///< the receiver involved (0: none)
   /// Closure speed [m/s]: contact, the approach speed along the surface normal at the onset;
   /// capture, the probe's speed into the coupling along the basket axis; release, the same
   /// (negative: backing out); whip warning, the rate at which the coupling closes on the root.
@@ -55,13 +55,13 @@ struct CouplingEvent {
 inline constexpr int kMaxFrameEvents = 32;
 
 /// The events of one frame, in the order they happened; a full buffer counts what it drops.
-struct CouplingEventBuffer {
-  std::array<CouplingEvent, kMaxFrameEvents> events{};  ///< events (count) [-]
-  int count = 0;                                        ///< events held [-]
-  int dropped = 0;                                      ///< events lost to a full buffer [-]
+struct DockingEventBuffer {
+  std::array<DockingEvent, kMaxFrameEvents> events{};  ///< events (count) [-]
+  int count = 0;                                       ///< events held [-]
+  int dropped = 0;                                     ///< events lost to a full buffer [-]
 
   /// Appends `event`; false (and counted in `dropped`) when full. Real-time safe.
-  bool Push(const CouplingEvent& event) noexcept;
+  bool Push(const DockingEvent& event) noexcept;
   /// Empties the buffer (the drop count too). Real-time safe.
   void Clear() noexcept;
 };

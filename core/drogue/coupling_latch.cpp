@@ -62,15 +62,15 @@ CaptureDecision DecideCapture(const CouplingLatchParams& p, double capture_radiu
 
 void LatchCapture(const CouplingLatchParams&, CouplingLatchState& state,
                   const CaptureInputs& capture, bool whip_risk,
-                  CouplingEventBuffer& events) noexcept {
+                  DockingEventBuffer& events) noexcept {
   state.coupled = true;
   state.probe = capture.probe;
   state.receiver_id = capture.receiver_id;
   state.coupled_since_s = capture.time_s;
   state.has_force = false;
   state.last_force_A.setZero();
-  CouplingEvent e;
-  e.kind = CouplingEventKind::kCapture;
+  DockingEvent e;
+  e.kind = DockingEventKind::kCapture;
   e.time_s = capture.time_s;
   e.receiver_id = capture.receiver_id;
   e.closure_speed_mps = capture.closure_mps;
@@ -80,13 +80,13 @@ void LatchCapture(const CouplingLatchParams&, CouplingLatchState& state,
   e.whip_risk = whip_risk;
   events.Push(e);
   if (whip_risk) {
-    e.kind = CouplingEventKind::kHoseWhipWarning;
+    e.kind = DockingEventKind::kHoseWhipWarning;
     events.Push(e);
   }
 }
 
 LatchRelease CheckLatchRelease(const CouplingLatchParams& p, CouplingLatchState& state,
-                               const ReleaseInputs& in, CouplingEventBuffer& events) noexcept {
+                               const ReleaseInputs& in, DockingEventBuffer& events) noexcept {
   if (!state.coupled) return LatchRelease::kNone;
   const Pull now = Resolve(in.force_on_probe_A, in.axis_A);
   const Pull before = Resolve(state.last_force_A, in.axis_A);
@@ -109,9 +109,9 @@ LatchRelease CheckLatchRelease(const CouplingLatchParams& p, CouplingLatchState&
                                 has_prev);
   }
   if (kind == LatchRelease::kNone) return kind;
-  CouplingEvent e;
-  e.kind = kind == LatchRelease::kDisconnect ? CouplingEventKind::kDisconnect
-                                             : CouplingEventKind::kBreakaway;
+  DockingEvent e;
+  e.kind = kind == LatchRelease::kDisconnect ? DockingEventKind::kDisconnect
+                                             : DockingEventKind::kBreakaway;
   e.time_s = in.time_s - (1.0 - fraction) * in.dt;
   e.receiver_id = state.receiver_id;
   e.closure_speed_mps = in.closure_mps;

@@ -2,7 +2,7 @@
 /// \file
 /// The coupling's latch as a state machine (DESIGN §4.11): free or coupled, with the capture
 /// decision when a probe's tip centre crosses the latch plane and the release decision from the
-/// force the coupling holds the probe with. Every transition is a CouplingEvent.
+/// force the coupling holds the probe with. Every transition is a DockingEvent.
 ///
 /// Capture (at a latch-plane crossing inside the throat, found by the contact model):
 ///   latched  iff  offset <= r_capture  and  v_closure >= v_min,
@@ -89,7 +89,7 @@ struct CaptureInputs {
 /// with a kCapture event and, above the closure window, a kHoseWhipWarning. Real-time safe.
 void LatchCapture(const CouplingLatchParams& params, CouplingLatchState& state,
                   const CaptureInputs& capture, bool whip_risk,
-                  CouplingEventBuffer& events) noexcept;
+                  DockingEventBuffer& events) noexcept;
 
 /// One frame of the coupled latch.
 struct ReleaseInputs {
@@ -104,6 +104,6 @@ struct ReleaseInputs {
 /// Checks the release rule on a coupled latch; on release the latch is free and a
 /// kDisconnect or kBreakaway event is pushed. Does nothing when not coupled. Real-time safe.
 LatchRelease CheckLatchRelease(const CouplingLatchParams& params, CouplingLatchState& state,
-                               const ReleaseInputs& in, CouplingEventBuffer& events) noexcept;
+                               const ReleaseInputs& in, DockingEventBuffer& events) noexcept;
 
 }  // namespace aar

@@ -8,7 +8,7 @@ namespace {
 
 /// Ends probe i's contact episode: its kContact event, with the duration up to `end_s`.
 void EndEpisode(ProbeEpisode& ep, double end_s, DockingCounters& counters,
-                CouplingEventBuffer& events) noexcept {
+                DockingEventBuffer& events) noexcept {
   if (!ep.in_contact) return;
   ep.contact.impulse_Ns = ep.impulse_A.norm();
   ep.contact.duration_s = end_s - ep.contact.time_s;
@@ -120,9 +120,9 @@ DockingContactStatus StepDocking(const DockingParams& params, DockingState& stat
       if (!ep.in_contact) {
         ep.in_contact = true;
         ep.impulse_A.setZero();
-        CouplingEvent& e = ep.contact;
-        e = CouplingEvent{};
-        e.kind = CouplingEventKind::kContact;
+        DockingEvent& e = ep.contact;
+        e = DockingEvent{};
+        e.kind = DockingEventKind::kContact;
         e.time_s = in.time_s + rep.first_time_s;
         e.receiver_id = in.receiver_ids[ii];
         e.closure_speed_mps = rep.first_closure_speed_mps;

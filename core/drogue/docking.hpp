@@ -66,7 +66,7 @@ struct DockingInputs {
 struct ProbeEpisode {
   std::uint32_t receiver_id = 0;  ///< receiver of the slot (a change resets the slot)
   bool in_contact = false;        ///< a contact episode is running
-  CouplingEvent contact;          ///< the running episode (its kContact event when it ends)
+  DockingEvent contact;           ///< the running episode (its kContact event when it ends)
   Vec3 impulse_A = Vec3::Zero();  ///< its impulse so far [N s]
   bool in_approach = false;       ///< the tip is within the approach radius
   bool captured = false;          ///< this approach ended in a capture
@@ -113,7 +113,7 @@ struct DockingOutputs {
   /// Coupled: where the coupling is held, the latched tip centre at the frame start (in the
   /// frame of the capture: at the crossing) [m].
   Vec3 p_hold_A = Vec3::Zero();
-  CouplingEventBuffer events;  ///< this frame's events, in order
+  DockingEventBuffer events;  ///< this frame's events, in order
 };
 
 /// One docking frame of `dt` [s] (see the file comment). Returns the contact step's status; on

@@ -60,7 +60,7 @@ HoseReelState HoseReelAtTrail(const HoseReelParams& params) noexcept {
 }
 
 HoseReelStatus StepHoseReel(const HoseReelParams& p, HoseReelState& state, const HoseReelInputs& in,
-                            double dt, HoseReelOutputs& out, CouplingEventBuffer& events) noexcept {
+                            double dt, HoseReelOutputs& out, DockingEventBuffer& events) noexcept {
   out = HoseReelOutputs{};
   const double k = in.tension_stiffness_N_per_m;
   if (!(std::isfinite(dt) && dt > 0.0 && std::isfinite(in.tension_root_N) && std::isfinite(k) &&
@@ -112,8 +112,8 @@ HoseReelStatus StepHoseReel(const HoseReelParams& p, HoseReelState& state, const
     state.peak_tension = std::max(state.peak_tension, in.tension_root_N);
     slack = in.tension_root_N < p.slack_tension || in.push_in_rate_mps > p.max_take_up_rate;
     if (slack && !state.warned) {
-      CouplingEvent e;
-      e.kind = CouplingEventKind::kHoseWhipWarning;
+      DockingEvent e;
+      e.kind = DockingEventKind::kHoseWhipWarning;
       e.time_s = in.time_s;
       e.receiver_id = in.receiver_id;
       e.closure_speed_mps = in.push_in_rate_mps;

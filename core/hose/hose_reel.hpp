@@ -97,6 +97,6 @@ struct HoseReelOutputs {
 /// One reel frame of `dt` [s]; a whip warning goes to `events`. Real-time safe.
 HoseReelStatus StepHoseReel(const HoseReelParams& params, HoseReelState& state,
                             const HoseReelInputs& in, double dt, HoseReelOutputs& out,
-                            CouplingEventBuffer& events) noexcept;
+                            DockingEventBuffer& events) noexcept;
 
 }  // namespace aar

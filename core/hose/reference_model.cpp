@@ -159,11 +159,12 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
   const Vec3 end_frame_load =
       m_end * (g_A - FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, x0, v0));
   const Vec3 f_total = force[static_cast<std::size_t>(n_)] + end_frame_load + aero.force +
-                       basket_gravity_inertia - m * omega.cross(omega.cross(d));
+                       basket_gravity_inertia - m * omega.cross(omega.cross(d)) +
+                       in.contact_force_A;
   const Mat3 inertia_x0 = BasketInertiaA(params_.inertia_cg_D, axis) +
                           m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
-  const Vec3 moment =
-      aero.moment_x0 + d.cross(basket_gravity_inertia) - omega.cross(inertia_x0 * omega);
+  const Vec3 moment = aero.moment_x0 + d.cross(basket_gravity_inertia) -
+                      omega.cross(inertia_x0 * omega) + in.contact_moment_A;
   Eigen::Matrix<double, 3, 2> p;
   p.col(0) = NormalInVerticalPlane(axis);
   p.col(1) = axis.cross(p.col(0));

@@ -86,11 +86,13 @@ struct ReferenceModelParams {
 struct ReferenceLoadsInput {
   /// Air velocity relative to A's translating origin, in A, at the segment midpoints [m/s].
   std::array<Vec3, kMaxReferenceSegments> air_A{};
-  Vec3 air_basket_A = Vec3::Zero();  ///< the same at the coupling point [m/s]
-  Vec3 a_origin_A = Vec3::Zero();    ///< acceleration of A's origin, in A [m/s^2]
-  Vec3 w_A = Vec3::Zero();           ///< angular velocity of A, in A [rad/s]
-  Vec3 dw_A = Vec3::Zero();          ///< its rate [rad/s^2]
-  double density = 0.0;              ///< air density [kg/m^3]
+  Vec3 air_basket_A = Vec3::Zero();      ///< the same at the coupling point [m/s]
+  Vec3 a_origin_A = Vec3::Zero();        ///< acceleration of A's origin, in A [m/s^2]
+  Vec3 w_A = Vec3::Zero();               ///< angular velocity of A, in A [rad/s]
+  Vec3 dw_A = Vec3::Zero();              ///< its rate [rad/s^2]
+  double density = 0.0;                  ///< air density [kg/m^3]
+  Vec3 contact_force_A = Vec3::Zero();   ///< contact or coupling force on the basket at x0 [N]
+  Vec3 contact_moment_A = Vec3::Zero();  ///< contact moment on the basket about x0 [N m]
 };
 
 /// Air velocity [m/s] at `count` points [m] (in A), written to `air_A`; false on failure.

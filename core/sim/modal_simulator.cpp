@@ -10,6 +10,7 @@
 
 #include "core/atmosphere/isa.hpp"
 #include "core/common/realtime_check.hpp"
+#include "core/drogue/basket_body.hpp"
 #include "core/solver/imex_integrator.hpp"
 
 namespace aar {
@@ -30,6 +31,144 @@ void ModalRhs(double, const double* y, double* g, void* user) noexcept {
   Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
   out.head(n).setZero();
   out.tail(n).noalias() = hose.mass_inverse() * ws->remainder.head(n);
+}
+
+/// A 6-vector of a force (or impulse) and a moment about the coupling point.
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
+/// Runs the frame's docking step for the receiver of `in` against the basket of `shape` (the
+/// frame start) and adds the contact and coupling loads to loads.frame_forces; the docking state
+/// after the frame is left in ws.docking_next, the loads in `wrench` and the first moments of the
+/// impulse in `moments`. Returns whether any load acts.
+bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,
+                  const SimInputs& in, const HoseFrame& frame, Wrench& wrench,
+                  Wrench& moments) noexcept {
+  const ModalModel& hose = model.hose();
+  const DockingParams& docking = model.docking();
+  const ModalDockingState& ds = state.docking;
+  const bool coupled = ds.report.phase == DockingPhase::kCoupled;
+  wrench.setZero();
+  moments.setZero();
+  ws.docking_next = ds.docking;
+  ws.docking_out.events.Clear();
+  if (!in.receiver_present && ds.report.phase == DockingPhase::kFree) {
+    ws.docking_out.phase = DockingPhase::kFree;
+    ws.docking_out.coupled_receiver_id = 0;
+    ws.docking_out.captured = false;
+    ws.docking_out.release = LatchRelease::kNone;
+    return false;
+  }
+  const int n = model.size();
+  const double dt = model.dt();
+  const ModalShape& shape = ws.shape;
+  DockingInputs& di = ws.docking_in;
+  BasketMotion& b = di.basket;
+  b.p_AD = shape.x0;
+  b.R_AD = BasketAxesA(shape.axis_D);
+  b.v_AD = shape.x0_dot;
+  b.w_AD_A = shape.omega_D;
+  b.mobility = coupled ? model.held_mobility() : model.mobility();
+  di.time_s = state.time_s;
+  di.probe_count = 1;
+  di.probes[0] = in.receiver_present
+                     ? ProbeMotionInA(in.receiver, frame, docking.contact.probe_types[0], 0)
+                     : ProbeMotion{};
+  di.receiver_ids[0] = in.receiver_present ? in.receiver_id : 0;
+  di.coupling_force_on_probe_A = ds.coupling_force_on_probe_A;
+  const ProbeMotion& probe = di.probes[0];
+  const bool near = coupled || (probe.active && ProbeNearBasket(docking, probe, b.p_AD,
+                                                                (probe.v_AP - b.v_AD).norm(), dt));
+  if (near) {
+    // the basket's free accelerations: q ddot = M^-1 (R - K q - C q dot) (ws.shape is scratch
+    // from here on)
+    const double* q = state.y.data();
+    const Eigen::Map<const Eigen::VectorXd> qv(q, n);
+    const Eigen::Map<const Eigen::VectorXd> vv(q + n, n);
+    hose.Remainder(q, q + n, ws.loads, ws.shape, ws.remainder.data());
+    ws.acceleration.head(n).noalias() = ws.remainder.head(n);
+    ws.acceleration.head(n).noalias() -= hose.stiffness() * qv;
+    ws.acceleration.head(n).noalias() -= hose.damping() * vv;
+    ws.remainder.head(n) = hose.mass_inverse() * ws.acceleration.head(n);
+    const Wrench a6 = model.basket_jacobian() * ws.remainder.head(n);
+    b.a_free_AD = a6.head<3>();
+    b.dw_free_A = a6.tail<3>();
+  } else {
+    b.a_free_AD.setZero();
+    b.dw_free_A.setZero();
+  }
+  StepDocking(docking, ws.docking_next, ws.docking, di, dt, ws.docking_out);
+  const DockingOutputs& out = ws.docking_out;
+  const ContactLoads& cl = out.loads;
+  bool acts = false;
+  if (cl.impulse_A.squaredNorm() > 0.0 || cl.angular_impulse_A.squaredNorm() > 0.0) {
+    wrench.head<3>() = cl.force_A;
+    wrench.tail<3>() = cl.moment_A;
+    moments.head<3>() = cl.impulse_moment_A;
+    moments.tail<3>() = cl.angular_impulse_moment_A;
+    acts = true;
+  }
+  if (acts) {
+    ws.loads.frame_forces.head(n).noalias() += model.basket_jacobian().transpose() * wrench;
+  }
+  return acts;
+}
+
+/// While the probe stays latched over the whole frame: the coupling spring's constant force over
+/// the frame, solved implicitly from the frame's discrete response (core/sim/sim_docking.hpp) and
+/// added to ws.y_next by superposition; added to `wrench` too.
+void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
+                         ModalSimWorkspace& ws, Wrench& wrench) noexcept {
+  const DockingOutputs& out = ws.docking_out;
+  const ProbeMotion& probe = ws.docking_in.probes[0];
+  if (out.phase != DockingPhase::kCoupled || out.captured || !probe.active) return;
+  const ModalDockingState& ds = state.docking;
+  const int n = model.size();
+  const double dt = model.dt();
+  const double t_end = state.time_s + dt;
+  Vec3 offset, rate;
+  CouplingOffsetAt(ds.coupling_offset_A, t_end - ds.capture_time_s, offset, rate);
+  const Vec3 hold_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt + offset;
+  const Vec3 hold_velocity_end = probe.v_AP + probe.a_AP * dt + rate;
+  const auto phi_t = model.basket_jacobian().topRows<3>();
+  const Vec3 x_free = model.hose().PointAt(ws.y_next.data(), model.hose().length());
+  const Vec3 v_free = phi_t * ws.y_next.tail(n);
+  const Mat3 g_tt = model.mobility().topLeftCorner<3, 3>();
+  const Vec3 force =
+      ImplicitCouplingForce(CouplingSpringFor(model.docking(), g_tt), ws.force_response_x,
+                            ws.force_response_v, x_free, v_free, hold_end, hold_velocity_end);
+  ws.y_next.noalias() += ws.force_response * force;
+  wrench.head<3>() += force;
+}
+
+/// Takes the docking step's results into `state` after an accepted step; `shape` is the hose at
+/// the frame's end, `wrench` the loads the step applied.
+void CommitDocking(const ModalSimModel& model, ModalSimState& state, const ModalSimWorkspace& ws,
+                   const ModalShape& shape, const Wrench& wrench) noexcept {
+  ModalDockingState& ds = state.docking;
+  const DockingOutputs& out = ws.docking_out;
+  const double dt = model.dt();
+  const bool was_coupled = ds.report.phase == DockingPhase::kCoupled;
+  ds.docking = ws.docking_next;
+  SimDockingReport& r = ds.report;
+  r.phase = out.phase;
+  r.coupled_receiver_id = out.phase == DockingPhase::kCoupled ? out.coupled_receiver_id : 0;
+  r.contact_force_A = wrench.head<3>();
+  r.events = out.events;
+  r.counters = ds.docking.counters;
+  const ProbeMotion& probe = ws.docking_in.probes[0];
+  const Vec3 probe_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt;
+  if (out.captured) {
+    ds.coupling_offset_A = shape.x0 - probe_end;
+    ds.capture_time_s = state.time_s + dt;
+    ds.coupling_force_on_probe_A.setZero();
+  } else if (out.phase == DockingPhase::kCoupled && was_coupled) {
+    // the coupling's force on the probe: the spring's on the basket, reversed (contact of the
+    // latched probe does not act: it is held)
+    const ContactLoads& cl = out.loads;
+    ds.coupling_force_on_probe_A = -(wrench.head<3>() - cl.force_A);
+  } else {
+    ds.coupling_force_on_probe_A.setZero();
+  }
 }
 
 /// The filters at the model's own point (so that a new model is not re-linearised at once).
@@ -145,6 +284,28 @@ ModalSimModel::ModalSimModel(const HoseSimParams& params, const LinearisationPoi
       a_steady_A_(Vec3(0.0, 0.0, kStandardGravity) - point.apparent_gravity_A),
       a_(hose_.FirstOrderMatrix()) {
   BuildDescription(revision);
+  BuildBasketResponse();
+}
+
+void ModalSimModel::BuildBasketResponse() {
+  // x_0 and theta are linear in q, so their rates at q = 0 for unit rates are Phi's columns
+  auto shape = std::make_unique<ModalShape>();
+  const CoordinateVector zero = CoordinateVector::Zero(n_);
+  phi_ = BasketJacobian::Zero(6, n_);
+  for (int j = 0; j < n_; ++j) {
+    CoordinateVector rate = zero;
+    rate(j) = 1.0;
+    hose_.Shape(zero.data(), rate.data(), *shape, false);
+    phi_.col(j).head<3>() = shape->x0_dot;
+    phi_.col(j).tail<3>() = shape->omega_D;
+  }
+  response_ = hose_.mass_inverse() * phi_.transpose();
+  mobility_ = phi_ * response_;
+  const Mat3 g_tt = mobility_.topLeftCorner<3, 3>();
+  const Eigen::Matrix<double, 3, 3> g_rt = mobility_.bottomLeftCorner<3, 3>();
+  held_mobility_.setZero();
+  held_mobility_.bottomRightCorner<3, 3>() =
+      mobility_.bottomRightCorner<3, 3>() - g_rt * g_tt.inverse() * g_rt.transpose();
 }
 
 void ModalSimModel::BuildDescription(std::uint32_t revision) {
@@ -243,6 +404,7 @@ std::vector<LinearMode> ModalSimModel::Modes() const {
 ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
     : y_next(ModalStateVector::Zero(2 * model.size())),
       remainder(CoordinateVector::Zero(kMaxModalCoordinates)),
+      acceleration(CoordinateVector::Zero(kMaxModalCoordinates)),
       model_(&model) {
   // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
   loads = model.hose().steady_air();
@@ -251,6 +413,28 @@ ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
   ip.implicit_table = model.params().integrator.implicit_table;
   ip.explicit_table = model.params().integrator.explicit_table;
   integrator = std::make_unique<ImexIntegrator>(model.first_order_matrix(), &ModalRhs, this, ip);
+  // the response to a constant force at the coupling point: one step from rest in steady air
+  // per direction (the remainder is of second order in a displacement this small)
+  constexpr double kProbeForce = 100.0;  // [N]
+  const int n = model.size();
+  force_response =
+      Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 2 * kMaxModalCoordinates, 3>::Zero(2 * n, 3);
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+    wrench(i) = kProbeForce;
+    loads.frame_forces.setZero();
+    loads.frame_forces.head(n) = model.basket_jacobian().transpose() * wrench;
+    y_next.setZero();
+    if (integrator->Step(0.0, y_next.data()) != IntegratorStatus::kOk) {
+      throw std::runtime_error("the modal integrator failed on the coupling's unit response");
+    }
+    force_response.col(i) = y_next / kProbeForce;
+  }
+  loads = model.hose().steady_air();
+  y_next.setZero();
+  const auto phi_t = model.basket_jacobian().topRows<3>();
+  force_response_x = phi_t * force_response.topRows(n);
+  force_response_v = phi_t * force_response.bottomRows(n);
 }
 
 ModalSimWorkspace::~ModalSimWorkspace() = default;
@@ -298,7 +482,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
   o.hose_length_m = hose.params().steady.length;
   o.tension_root_N = hose.RootTension(q);
-  o.coupling = CouplingState::kFree;
+  PublishDocking(state.docking.report, o);
 }
 
 SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& ws,
@@ -341,8 +525,10 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
     loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - model.a_steady_A();
     loads.w_A = frame.w_A;
     loads.dw_A = frame.dw_A;
-    hose.FrameAndContactForces(shape, loads, loads.frame_forces.data());
     loads.density = Isa(model.params().atmosphere, in.tanker.pressure_altitude_m).density;
+    hose.FrameAndContactForces(shape, loads, loads.frame_forces.data());
+    Wrench wrench, moments;
+    const bool docking_loads = DockingStage(model, state, ws, in, frame, wrench, moments);
     ws.y_next = state.y;
     const IntegratorStatus st = ws.integrator->Step(state.time_s, ws.y_next.data());
     if (st != IntegratorStatus::kOk) {
@@ -350,6 +536,16 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
           st == IntegratorStatus::kNonFinite ? SimStatus::kNonFinite : SimStatus::kSolverFailure;
       return state.status;
     }
+    if (docking_loads) {
+      // the impulse's timing within the frame: the held mean force moves the basket by
+      // G J dt / 2 by the frame's end, the sub-stepped contact by G S (docs/docking.md)
+      Wrench impulse;
+      impulse.head<3>() = ws.docking_out.loads.impulse_A;
+      impulse.tail<3>() = ws.docking_out.loads.angular_impulse_A;
+      ws.y_next.head(n).noalias() +=
+          model.basket_response() * (moments - 0.5 * model.dt() * impulse);
+    }
+    CouplingSpringStage(model, state, ws, wrench);
     hose.Shape(ws.y_next.data(), ws.y_next.data() + n, shape);
     const double excursion = (shape.x0 - hose.steady().p_drogue_A).norm();
     const double rotation = std::hypot(ws.y_next(n - 2), ws.y_next(n - 1));
@@ -359,6 +555,9 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
       return state.status;
     }
     state.y = ws.y_next;
+    CommitDocking(model, state, ws, shape, wrench);
+  } else {
+    state.docking.report.events.Clear();
   }
   environment.Advance(frame, state.environment);
   UpdateFilter(model, in.tanker, frame, state.filter);
@@ -377,6 +576,7 @@ void AdoptModalState(const ModalSimModel& to_model, ModalSimState& to, ModalSimW
   to.filter = from.filter;
   to.frame_A = from.frame_A;
   to.status = from.status;
+  to.docking = from.docking;
   const double* y_prev = from.y.data();
   double* y = to.y.data();
   to_model.hose().AdoptCoordinates(from_model.hose(), y_prev, y_prev + from_model.size(), y,

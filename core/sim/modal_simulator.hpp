@@ -21,6 +21,7 @@
 #include "core/hose/modal_model.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/linearisation_point.hpp"
+#include "core/sim/sim_docking.hpp"
 #include "core/sim/sim_params.hpp"
 #include "core/sim/simulator.hpp"
 
@@ -61,6 +62,22 @@ struct LinearMode {
 /// The first-order state y = (q, q dot) (2n, capped) [m, rad, m/s, rad/s].
 using ModalStateVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxModalCoordinates, 1>;
 
+/// The map from the coordinate rates q dot to the basket's (v_0, omega) at its coupling point, in
+/// A (6 x n) [m/s or rad/s per unit rate].
+using BasketJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxModalCoordinates>;
+/// The coordinates' instantaneous response M^-1 Phi^T to a force and moment at the coupling point
+/// (n x 6).
+using BasketResponse = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxModalCoordinates, 6>;
+
+/// The docking part of the integrated state (a copyable value).
+struct ModalDockingState {
+  DockingState docking;                           ///< contact, latch, episodes, counters
+  SimDockingReport report;                        ///< what the last step reports
+  Vec3 coupling_offset_A = Vec3::Zero();          ///< coupling point less tip centre at capture [m]
+  double capture_time_s = 0.0;                    ///< when that offset was taken [s]
+  Vec3 coupling_force_on_probe_A = Vec3::Zero();  ///< the spring's pull on the probe, last step [N]
+};
+
 /// The whole integrated state: a copyable value. Its sizes are fixed by the model that made it
 /// (ModalSimModel::MakeState), so assigning between states of one configuration allocates nothing.
 struct ModalSimState {
@@ -71,6 +88,7 @@ struct ModalSimState {
   FlightConditionFilter filter;  ///< the measured flight condition (filtered)
   HoseFrame frame_A;             ///< frame A of the last step (where the outputs place the hose)
   SimStatus status = SimStatus::kOk;  ///< outcome of the last step
+  ModalDockingState docking;          ///< probe contact and coupling
 };
 
 /// The immutable part of a modal simulator (see the file comment). Construction is not real-time
@@ -103,6 +121,18 @@ class ModalSimModel {
   [[nodiscard]] int size() const noexcept { return n_; }
   /// Steady exit acceleration contained in the point's apparent gravity, in A [m/s^2].
   [[nodiscard]] const Vec3& a_steady_A() const noexcept { return a_steady_A_; }
+  /// Docking parameters.
+  [[nodiscard]] const DockingParams& docking() const noexcept { return params_.docking; }
+  /// Phi: q dot to the basket's (v_0, omega) (exact: x_0 and theta are linear in q).
+  [[nodiscard]] const BasketJacobian& basket_jacobian() const noexcept { return phi_; }
+  /// P = M^-1 Phi^T (n x 6).
+  [[nodiscard]] const BasketResponse& basket_response() const noexcept { return response_; }
+  /// The basket's mobility G = Phi M^-1 Phi^T at the coupling point, the exact instantaneous
+  /// response of the modal basket (its mass and the hose's participation at the end are in M).
+  [[nodiscard]] const BasketMobility& mobility() const noexcept { return mobility_; }
+  /// The mobility with the coupling point held (zero translation; rotation about x_0: the Schur
+  /// complement G_rr - G_rt G_tt^-1 G_tr).
+  [[nodiscard]] const BasketMobility& held_mobility() const noexcept { return held_mobility_; }
 
   /// A state at rest at the steady state, time 0, filters at this model's point (allocates: the
   /// turbulence history). Not real-time safe.
@@ -118,6 +148,7 @@ class ModalSimModel {
 
  private:
   void BuildDescription(std::uint32_t revision);
+  void BuildBasketResponse();
 
   HoseSimParams params_;
   LinearisationPoint point_;
@@ -127,6 +158,10 @@ class ModalSimModel {
   Vec3 a_steady_A_ = Vec3::Zero();
   Eigen::MatrixXd a_;
   HoseDescriptionData description_;
+  BasketJacobian phi_;
+  BasketResponse response_;
+  BasketMobility mobility_ = BasketMobility::Zero();
+  BasketMobility held_mobility_ = BasketMobility::Zero();
 };
 
 /// Scratch of one stepping thread for one model: the integrator's memory and every buffer of a
@@ -153,6 +188,17 @@ class ModalSimWorkspace {
   std::array<Vec3, kMaxFlowPoints> points{};       ///< where the air is sampled, in A [m]
   std::array<Vec3, kMaxFlowPoints> air_samples{};  ///< the air there, in A [m/s]
   EnvironmentWorkspace environment;                ///< the flow field's scratch
+  CoordinateVector acceleration;                   ///< q ddot without contact (n)
+  DockingInputs docking_in;                        ///< the docking step's inputs
+  DockingState docking_next;                       ///< the docking state after the step
+  DockingWorkspace docking;                        ///< its scratch
+  DockingOutputs docking_out;                      ///< its outputs
+  /// The state's one-frame response to a constant unit force at the coupling point along A's
+  /// x, y, z (2n x 3), from the integrator at rest: the linear model's exact discrete response
+  /// [m/N, m/(s N)].
+  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 2 * kMaxModalCoordinates, 3> force_response;
+  Mat3 force_response_x = Mat3::Zero();  ///< D_x: of the coupling point's position [m/N]
+  Mat3 force_response_v = Mat3::Zero();  ///< D_v: of its velocity [m/(s N)]
 
  private:
   const ModalSimModel* model_;

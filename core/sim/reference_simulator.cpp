@@ -19,6 +19,7 @@
 #include "core/hose/reference_model.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
+#include "core/sim/sim_docking.hpp"
 #include "core/solver/sundials_handles.hpp"
 
 namespace aar {
@@ -68,6 +69,10 @@ struct ReferenceSimulatorImpl {
       throw std::runtime_error("reference model of " + p.source + ": no static equilibrium");
     }
     BuildProjection();
+    // the coupling spring against the end node and the basket
+    const double end_mass =
+        p.modal.steady.drogue.mass + 0.5 * p.modal.steady.linear_density * model.segment_length();
+    spring = CouplingSpringFor(p.docking, Mat3::Identity() / end_mass);
     y = y_rest;
     loads.air_A.fill(Vec3::Zero());
     BuildIntegrator();
@@ -84,10 +89,150 @@ struct ReferenceSimulatorImpl {
     return p;
   }
 
-  static int Rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* user) noexcept {
+  static int Rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void* user) noexcept {
     auto* self = static_cast<ReferenceSimulatorImpl*>(user);
+    if (self->docking_active) self->DockingLoads(t, N_VGetArrayPointer(yv));
     self->model.Derivative(N_VGetArrayPointer(yv), self->loads, N_VGetArrayPointer(ydot));
     return 0;
+  }
+
+  /// The basket of state `yy` as the contact model sees it (mobility unused by ContactForcesAt).
+  BasketMotion BasketOf(const double* yy) const noexcept {
+    BasketMotion b;
+    const int segments = model.segments();
+    b.p_AD = model.Node(yy, segments);
+    b.v_AD = model.NodeVelocity(yy, segments);
+    b.R_AD = BasketAxesA(model.Axis(yy));
+    b.w_AD_A = model.AngularVelocity(yy);
+    return b;
+  }
+
+  /// The probe of the frame at time `t` (its motion from the frame start, constant acceleration).
+  ProbeMotion ProbeAt(double t) const noexcept {
+    ProbeMotion p = probe;
+    const double tau = t - frame_start_s;
+    p.p_AP = probe.p_AP + probe.v_AP * tau + 0.5 * probe.a_AP * tau * tau;
+    p.v_AP = probe.v_AP + probe.a_AP * tau;
+    return p;
+  }
+
+  /// The hold point of the coupling and its velocity at time `t`.
+  void HoldAt(double t, const ProbeMotion& p, Vec3& hold, Vec3& hold_velocity) const noexcept {
+    Vec3 offset, rate;
+    CouplingOffsetAt(coupling_offset_A, t - capture_time_s, offset, rate);
+    hold = p.p_AP + offset;
+    hold_velocity = p.v_AP + rate;
+  }
+
+  /// The contact (free) or coupling spring (coupled) loads at time `t` and state `yy`, into
+  /// `loads`: evaluated at every stage, so that ARKODE's adaptive step resolves the contact.
+  void DockingLoads(double t, const double* yy) noexcept {
+    const BasketMotion b = BasketOf(yy);
+    probes[0] = ProbeAt(t);
+    if (latch.coupled) {
+      Vec3 hold, hold_velocity;
+      HoldAt(t, probes[0], hold, hold_velocity);
+      loads.contact_force_A = CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity);
+      loads.contact_moment_A.setZero();
+    } else {
+      const ContactForces f = ContactForcesAt(params.docking.contact, contact_state, b, 1, probes);
+      loads.contact_force_A = f.force_A;
+      loads.contact_moment_A = f.moment_A;
+    }
+  }
+
+  /// Before a frame: the probe of `in` at the frame start; docking_active when it can reach the
+  /// basket within the frame or is latched.
+  void BeginDocking(const SimInputs& in, const HoseFrame& frame, double dt) noexcept {
+    loads.contact_force_A.setZero();
+    loads.contact_moment_A.setZero();
+    report.events.Clear();
+    frame_start_s = time_s;
+    if (!in.receiver_present) {
+      docking_active = false;
+      probe = ProbeMotion{};
+      return;
+    }
+    probe = ProbeMotionInA(in.receiver, frame, params.docking.contact.probe_types[0], 0);
+    receiver_id = in.receiver_id;
+    const BasketMotion b = BasketOf(y.data());
+    const bool was_active = docking_active;
+    docking_active = latch.coupled || ProbeNearBasket(params.docking, probe, b.p_AD,
+                                                      (probe.v_AP - b.v_AD).norm(), dt);
+    if (docking_active && !was_active) {
+      previous_tip_x_D = (b.R_AD.transpose() * (probe.p_AP - b.p_AD)).x();
+    }
+    probes[0] = probe;
+    UpdateCanopySides(params.docking.contact, contact_state, b, 1, probes);
+  }
+
+  /// After an accepted frame ending at `t_end`: contact phase, capture at the latch-plane
+  /// crossing (DecideCapture on the crossing's offset and closure), release by the coupling's
+  /// force (CheckLatchRelease), the events and counters.
+  void EndDocking(double t_end, double dt) noexcept {
+    if (!docking_active) {
+      report.phase = latch.coupled ? DockingPhase::kCoupled : DockingPhase::kFree;
+      report.contact_force_A.setZero();
+      return;
+    }
+    const CouplingLatchParams& lp = params.docking.latch;
+    const BasketGeometry& geometry = params.docking.contact.basket;
+    const BasketMotion b = BasketOf(y.data());
+    const ProbeMotion p = ProbeAt(t_end);
+    probes[0] = p;
+    const Vec3 axis = b.R_AD.col(0);
+    const Vec3 tip_D = b.R_AD.transpose() * (p.p_AP - b.p_AD);
+    const double closure = (p.v_AP - b.v_AD).dot(axis);
+    if (latch.coupled) {
+      Vec3 hold, hold_velocity;
+      HoldAt(t_end, p, hold, hold_velocity);
+      const Vec3 force = CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity);
+      report.contact_force_A = force;
+      ReleaseInputs r;
+      r.time_s = t_end;
+      r.dt = dt;
+      r.force_on_probe_A = -force;
+      r.axis_A = axis;
+      r.closure_mps = closure;
+      r.p_coupling_A = b.p_AD;
+      const LatchRelease release = CheckLatchRelease(lp, latch, r, report.events);
+      if (release == LatchRelease::kDisconnect) ++report.counters.disconnects;
+      if (release == LatchRelease::kBreakaway) ++report.counters.breakaways;
+      if (release != LatchRelease::kNone) rearm_blocked = true;
+    } else {
+      const ContactForces f = ContactForcesAt(params.docking.contact, contact_state, b, 1, probes);
+      report.contact_force_A = f.force_A;
+      const bool touching = f.contacts > 0;
+      if (touching && !in_contact) ++report.counters.contacts;
+      in_contact = touching;
+      const bool crossed = previous_tip_x_D < 0.0 && tip_D.x() >= 0.0;
+      const double offset = std::hypot(tip_D.y(), tip_D.z());
+      if (crossed && !rearm_blocked && offset < geometry.throat_radius) {
+        const CaptureDecision decision =
+            DecideCapture(lp, geometry.capture_radius, offset, closure);
+        if (decision.latched) {
+          CaptureInputs ci;
+          ci.probe = 0;
+          ci.receiver_id = receiver_id;
+          ci.time_s = t_end;
+          ci.offset_m = offset;
+          ci.closure_mps = closure;
+          ci.p_A = p.p_AP;
+          ci.p_coupling_A = b.p_AD;
+          LatchCapture(lp, latch, ci, decision.whip_risk, report.events);
+          ++report.counters.captures;
+          if (decision.whip_risk) ++report.counters.whip_warnings;
+          coupling_offset_A = b.p_AD - p.p_AP;
+          capture_time_s = t_end;
+          in_contact = false;
+        }
+      }
+    }
+    if (rearm_blocked && tip_D.x() < -geometry.throat_depth) rearm_blocked = false;
+    previous_tip_x_D = tip_D.x();
+    report.phase = latch.coupled ? DockingPhase::kCoupled
+                                 : (in_contact ? DockingPhase::kContact : DockingPhase::kFree);
+    report.coupled_receiver_id = latch.coupled ? latch.receiver_id : 0;
   }
 
   void BuildIntegrator() {
@@ -172,7 +317,7 @@ struct ReferenceSimulatorImpl {
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + omega));
     o.hose_length_m = params.modal.steady.length;
     o.tension_root_N = model.RootTension(yy);
-    o.coupling = CouplingState::kFree;
+    PublishDocking(report, o);
   }
 
   SimStatus Step(const SimInputs& in) noexcept {
@@ -201,6 +346,8 @@ struct ReferenceSimulatorImpl {
       loads.w_A = frame.w_A;
       loads.dw_A = frame.dw_A;
       loads.density = Isa(params.atmosphere, in.tanker.pressure_altitude_m).density;
+      BeginDocking(in, frame, dt);
+      const DockingSnapshot before = SaveDocking();
       double* yv = N_VGetArrayPointer(y_nv);
       std::copy(y.begin(), y.end(), yv);
       double t_reached = time_s;
@@ -222,13 +369,16 @@ struct ReferenceSimulatorImpl {
       if (status != SimStatus::kOk) {
         std::copy(y.begin(), y.end(), yv);
         ARKStepReset(arkode, time_s, y_nv);
+        RestoreDocking(before);
         outputs.status = status;
         return status;
       }
       std::copy(yv, yv + n, y.begin());
+      EndDocking(t_end, dt);
     } else {
       std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_nv));
       ARKStepReset(arkode, t_end, y_nv);
+      report.events.Clear();
     }
     environment.Advance(frame, state_env);
     time_s = t_end;
@@ -238,7 +388,32 @@ struct ReferenceSimulatorImpl {
     return outputs.status;
   }
 
+  /// What a rejected frame restores of the docking (the contact state is only read by it).
+  struct DockingSnapshot {
+    CouplingLatchState latch;
+    bool in_contact = false;
+    bool rearm_blocked = false;
+    double previous_tip_x_D = 0.0;
+  };
+  DockingSnapshot SaveDocking() const noexcept {
+    return {latch, in_contact, rearm_blocked, previous_tip_x_D};
+  }
+  void RestoreDocking(const DockingSnapshot& s) noexcept {
+    latch = s.latch;
+    in_contact = s.in_contact;
+    rearm_blocked = s.rearm_blocked;
+    previous_tip_x_D = s.previous_tip_x_D;
+    docking_active = false;
+  }
+
   void Reset() {
+    latch = CouplingLatchState{};
+    contact_state = DockingContactState{};
+    report = SimDockingReport{};
+    in_contact = false;
+    rearm_blocked = false;
+    previous_tip_x_D = -1.0;
+    docking_active = false;
     y = y_rest;
     time_s = 0.0;
     frame_count = 0;
@@ -279,6 +454,21 @@ struct ReferenceSimulatorImpl {
   std::array<Eigen::VectorXd, 3> components, rates, coefficients, coefficient_rates;
   SimOutputs outputs;
   ReferenceIntegratorStats stats_base;
+  // docking (core/sim/sim_docking.hpp): the frame's probe, the contact's canopy sides, the latch
+  bool docking_active = false;
+  double frame_start_s = 0.0;
+  ProbeMotion probe;
+  std::array<ProbeMotion, kMaxDockingProbes> probes{};
+  std::uint32_t receiver_id = 0;
+  DockingContactState contact_state;
+  CouplingLatchState latch;
+  CouplingSpring spring;
+  Vec3 coupling_offset_A = Vec3::Zero();
+  double capture_time_s = 0.0;
+  bool in_contact = false;
+  bool rearm_blocked = false;
+  double previous_tip_x_D = -1.0;
+  SimDockingReport report;
   // owners in creation order: members die in reverse order, so ARKStep goes first and the
   // context, which everything was made from, last
   sundials::Context context_owner;

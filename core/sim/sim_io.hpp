@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "core/common/frames.hpp"
+#include "core/drogue/docking.hpp"
 #include "core/hose/basis.hpp"
 
 namespace aar {
@@ -79,6 +80,10 @@ struct SimOutputs {
   double hose_length_m = 0.0;                     ///< deployed length [m]
   double tension_root_N = 0.0;                    ///< tension at the root [N]
   CouplingState coupling = CouplingState::kFree;  ///< docking state [-]
+  std::uint32_t coupled_receiver_id = 0;          ///< the latched receiver (0: none)
+  Vec3 contact_force_A = Vec3::Zero();  ///< mean contact and coupling force on the basket, in A [N]
+  DockingEventBuffer coupling_events;   ///< the docking events of the last step, in order
+  DockingCounters docking;              ///< docking history since reset
 };
 
 /// Largest number of samples of the hose description along s.

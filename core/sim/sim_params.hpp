@@ -10,6 +10,7 @@
 
 #include "core/atmosphere/isa.hpp"
 #include "core/common/frames.hpp"
+#include "core/drogue/docking.hpp"
 #include "core/flow/flow_field.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/hose/reference_model.hpp"
@@ -67,6 +68,7 @@ struct HoseSimParams {
   ReferenceModelParams reference;         ///< the lumped-mass reference model
   ReferenceIntegratorParams reference_integrator;  ///< its integration
   Vec3 probe_tip_R = Vec3(5.6, -0.7, -0.9);        ///< receiver's probe tip in R [m]
+  DockingParams docking;  ///< probe and basket contact, latch (docs/docking.md)
 };
 
 }  // namespace aar

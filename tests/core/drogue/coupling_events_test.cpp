@@ -6,15 +6,15 @@ namespace aar {
 namespace {
 
 TEST(CouplingEvents, BufferKeepsOrderAndCountsWhatItDrops) {
-  CouplingEventBuffer buffer;
+  DockingEventBuffer buffer;
   for (int i = 0; i < kMaxFrameEvents; ++i) {
-    CouplingEvent e;
+    DockingEvent e;
     e.time_s = i;
     EXPECT_TRUE(buffer.Push(e));
   }
   EXPECT_EQ(buffer.count, kMaxFrameEvents);
-  EXPECT_FALSE(buffer.Push(CouplingEvent{}));
-  EXPECT_FALSE(buffer.Push(CouplingEvent{}));
+  EXPECT_FALSE(buffer.Push(DockingEvent{}));
+  EXPECT_FALSE(buffer.Push(DockingEvent{}));
   EXPECT_EQ(buffer.dropped, 2);
   for (int i = 0; i < kMaxFrameEvents; ++i) {
     EXPECT_EQ(buffer.events[static_cast<std::size_t>(i)].time_s, i);
@@ -25,13 +25,13 @@ TEST(CouplingEvents, BufferKeepsOrderAndCountsWhatItDrops) {
 }
 
 TEST(CouplingEvents, KindNamesFollowTheIdlOrder) {
-  EXPECT_EQ(static_cast<int>(CouplingEventKind::kContact), 0);
-  EXPECT_EQ(static_cast<int>(CouplingEventKind::kHoseWhipWarning), 4);
-  EXPECT_STREQ(CouplingEventKindName(CouplingEventKind::kContact), "contact");
-  EXPECT_STREQ(CouplingEventKindName(CouplingEventKind::kCapture), "capture");
-  EXPECT_STREQ(CouplingEventKindName(CouplingEventKind::kDisconnect), "disconnect");
-  EXPECT_STREQ(CouplingEventKindName(CouplingEventKind::kBreakaway), "breakaway");
-  EXPECT_STREQ(CouplingEventKindName(CouplingEventKind::kHoseWhipWarning), "hose_whip_warning");
+  EXPECT_EQ(static_cast<int>(DockingEventKind::kContact), 0);
+  EXPECT_EQ(static_cast<int>(DockingEventKind::kHoseWhipWarning), 4);
+  EXPECT_STREQ(DockingEventKindName(DockingEventKind::kContact), "contact");
+  EXPECT_STREQ(DockingEventKindName(DockingEventKind::kCapture), "capture");
+  EXPECT_STREQ(DockingEventKindName(DockingEventKind::kDisconnect), "disconnect");
+  EXPECT_STREQ(DockingEventKindName(DockingEventKind::kBreakaway), "breakaway");
+  EXPECT_STREQ(DockingEventKindName(DockingEventKind::kHoseWhipWarning), "hose_whip_warning");
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 CouplingLatchState Coupled() {
   CouplingLatchState s;
   CouplingLatchParams p;
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   CaptureInputs c;
   c.receiver_id = 7;
   LatchCapture(p, s, c, false, events);
@@ -40,7 +40,7 @@ TEST(CouplingLatch, CaptureWindowAndRadiusAreInclusive) {
 TEST(CouplingLatch, CaptureCouplesAndRaisesTheWhipRiskAboveTheWindow) {
   const CouplingLatchParams p;
   CouplingLatchState s;
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   CaptureInputs c;
   c.probe = 2;
   c.receiver_id = 12;
@@ -52,10 +52,10 @@ TEST(CouplingLatch, CaptureCouplesAndRaisesTheWhipRiskAboveTheWindow) {
   EXPECT_EQ(s.probe, 2);
   EXPECT_EQ(s.receiver_id, 12u);
   ASSERT_EQ(events.count, 2);
-  EXPECT_EQ(events.events[0].kind, CouplingEventKind::kCapture);
+  EXPECT_EQ(events.events[0].kind, DockingEventKind::kCapture);
   EXPECT_TRUE(events.events[0].whip_risk);
   EXPECT_EQ(events.events[0].offset_m, 0.004);
-  EXPECT_EQ(events.events[1].kind, CouplingEventKind::kHoseWhipWarning);
+  EXPECT_EQ(events.events[1].kind, DockingEventKind::kHoseWhipWarning);
   EXPECT_EQ(events.events[1].time_s, 3.25);
   EXPECT_EQ(events.events[1].closure_speed_mps, 3.0);
 }
@@ -65,14 +65,14 @@ TEST(CouplingLatch, CaptureCouplesAndRaisesTheWhipRiskAboveTheWindow) {
 struct RampResult {
   int frame = 0;
   LatchRelease kind = LatchRelease::kNone;
-  CouplingEvent event;
+  DockingEvent event;
 };
 
 RampResult Ramp(const CouplingLatchParams& p, const Vec3& direction, double rate, double dt) {
   CouplingLatchState s = Coupled();
   RampResult out;
   for (int f = 1; f < 100000; ++f) {
-    CouplingEventBuffer events;
+    DockingEventBuffer events;
     ReleaseInputs in;
     in.time_s = f * dt;
     in.dt = dt;
@@ -101,7 +101,7 @@ TEST(CouplingLatch, BackOutDisconnectsWithinOneFrameOfThePullOutForce) {
       EXPECT_GE(ramp * (r.frame * dt), p.disconnect_force);
       EXPECT_LT(ramp * ((r.frame - 1) * dt), p.disconnect_force);
       EXPECT_NEAR(r.event.time_s, t_cross, kTimeTol);
-      EXPECT_EQ(r.event.kind, CouplingEventKind::kDisconnect);
+      EXPECT_EQ(r.event.kind, DockingEventKind::kDisconnect);
       EXPECT_EQ(r.event.receiver_id, 7u);
       EXPECT_GE(r.event.force_N, p.disconnect_force);
     }
@@ -143,7 +143,7 @@ TEST(CouplingLatch, ExcessiveForceBreaksAwayInAnyDirection) {
   // a jump from nothing to beyond the threshold releases in that frame, at the crossing of the
   // interpolated force
   CouplingLatchState s = Coupled();
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   ReleaseInputs in;
   in.dt = 0.02;
   in.time_s = 1.0;
@@ -157,7 +157,7 @@ TEST(CouplingLatch, ExcessiveForceBreaksAwayInAnyDirection) {
 TEST(CouplingLatch, FreeLatchIgnoresForces) {
   const CouplingLatchParams p;
   CouplingLatchState s;
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   ReleaseInputs in;
   in.force_on_probe_A = Vec3(1e6, 0.0, 0.0);
   EXPECT_EQ(CheckLatchRelease(p, s, in, events), LatchRelease::kNone);

@@ -44,7 +44,7 @@ DockingInputs OneProbe(const Vec3& p, const Vec3& v, std::uint32_t id = 2) {
 /// Runs docking frames; the probes and the basket continue from the step's local model, the
 /// basket is held at the latched tip once coupled. Collects every event.
 struct DockingRun {
-  std::vector<CouplingEvent> events;
+  std::vector<DockingEvent> events;
   DockingState state;
   DockingInputs last;
   DockingPhase phase = DockingPhase::kFree;
@@ -65,9 +65,9 @@ void RunDocking(const DockingParams& params, DockingInputs in, double dt, double
     const DockingContactStatus status = StepDocking(params, run.state, *ws, in, dt, *out);
     EXPECT_NE(status, DockingContactStatus::kBadInput);
     for (int e = 0; e < out->events.count; ++e) {
-      const CouplingEvent& ev = out->events.events[static_cast<std::size_t>(e)];
+      const DockingEvent& ev = out->events.events[static_cast<std::size_t>(e)];
       run.events.push_back(ev);
-      if (ev.kind == CouplingEventKind::kContact && !run.first_contact_ended) {
+      if (ev.kind == DockingEventKind::kContact && !run.first_contact_ended) {
         run.first_contact_ended = true;
         run.after_first_contact = ws->result.basket_end;
       }
@@ -100,14 +100,14 @@ void RunDocking(const DockingParams& params, DockingInputs in, double dt, double
   run.last = in;
 }
 
-int Count(const DockingRun& run, CouplingEventKind kind) {
+int Count(const DockingRun& run, DockingEventKind kind) {
   int n = 0;
-  for (const CouplingEvent& e : run.events) n += e.kind == kind ? 1 : 0;
+  for (const DockingEvent& e : run.events) n += e.kind == kind ? 1 : 0;
   return n;
 }
 
-const CouplingEvent* Find(const DockingRun& run, CouplingEventKind kind) {
-  for (const CouplingEvent& e : run.events) {
+const DockingEvent* Find(const DockingRun& run, DockingEventKind kind) {
+  for (const DockingEvent& e : run.events) {
     if (e.kind == kind) return &e;
   }
   return nullptr;
@@ -141,16 +141,16 @@ TEST(Docking, CaptureMatrixFollowsTheWindowAndTheCaptureRadius) {
         const bool latched = offset <= g.capture_radius && v >= latch.min_closure_speed;
         const bool whip = latched && v > latch.max_closure_speed;
         EXPECT_EQ(run.state.latch.coupled, latched) << rate << " Hz, " << offset << " m, " << v;
-        EXPECT_EQ(Count(run, CouplingEventKind::kCapture), latched ? 1 : 0);
-        EXPECT_EQ(Count(run, CouplingEventKind::kHoseWhipWarning), whip ? 1 : 0);
-        if (const CouplingEvent* c = Find(run, CouplingEventKind::kCapture)) {
+        EXPECT_EQ(Count(run, DockingEventKind::kCapture), latched ? 1 : 0);
+        EXPECT_EQ(Count(run, DockingEventKind::kHoseWhipWarning), whip ? 1 : 0);
+        if (const DockingEvent* c = Find(run, DockingEventKind::kCapture)) {
           EXPECT_NEAR(c->closure_speed_mps, v, kCrossingTol);
           EXPECT_NEAR(c->offset_m, offset, kCrossingTol);
           EXPECT_EQ(c->whip_risk, whip);
           EXPECT_NEAR(c->time_s, -start.x() / v, kCrossingTol);
         } else {
           // too slow or off centre: the seat stopped the tip, a contact
-          EXPECT_EQ(Count(run, CouplingEventKind::kContact), 1) << offset << " m, " << v;
+          EXPECT_EQ(Count(run, DockingEventKind::kContact), 1) << offset << " m, " << v;
           EXPECT_EQ(run.events.front().location, BasketFeature::kSeat);
         }
       }
@@ -166,9 +166,9 @@ TEST(Docking, OffCentreHitsOnlyDeflectTheBasket) {
     const DockingInputs in = OneProbe(Vec3(g.rim_x() - 0.2, offset, 0.0), Vec3(2.0, 0.0, 0.0));
     RunDocking(params, in, 1.0 / 100.0, 0.5, run, NoForce);
     EXPECT_FALSE(run.state.latch.coupled) << offset;
-    EXPECT_EQ(Count(run, CouplingEventKind::kCapture), 0);
-    ASSERT_GE(Count(run, CouplingEventKind::kContact), 1);
-    const CouplingEvent* c = Find(run, CouplingEventKind::kContact);
+    EXPECT_EQ(Count(run, DockingEventKind::kCapture), 0);
+    ASSERT_GE(Count(run, DockingEventKind::kContact), 1);
+    const DockingEvent* c = Find(run, DockingEventKind::kContact);
     EXPECT_EQ(c->location, offset == g.rim_radius ? BasketFeature::kRim : BasketFeature::kCanopy);
     EXPECT_GT(c->impulse_Ns, 0.0);
     EXPECT_GT(c->force_N, 0.0);
@@ -211,7 +211,7 @@ TEST(Docking, BackOutDisconnectsAndTheProbeMustLeaveBeforeItCanLatchAgain) {
   DockingRun run;
   RunDocking(params, OneProbe(Vec3(g.rim_x() - 0.3, 0.0, 0.0), Vec3(v, 0.0, 0.0)), dt, t_ramp + 1.0,
              run, force);
-  const CouplingEvent* d = Find(run, CouplingEventKind::kDisconnect);
+  const DockingEvent* d = Find(run, DockingEventKind::kDisconnect);
   ASSERT_NE(d, nullptr);
   const double t_cross = t_ramp + params.latch.disconnect_force / ramp;
   // released in the frame whose force first reached the threshold, the event at the crossing
@@ -220,7 +220,7 @@ TEST(Docking, BackOutDisconnectsAndTheProbeMustLeaveBeforeItCanLatchAgain) {
   EXPECT_EQ(run.state.latch.coupled, false);
   EXPECT_EQ(run.state.counters.disconnects, 1u);
   // the probe kept pushing forward into the (now free) throat: no second capture
-  EXPECT_EQ(Count(run, CouplingEventKind::kCapture), 1);
+  EXPECT_EQ(Count(run, DockingEventKind::kCapture), 1);
   EXPECT_FALSE(run.state.latch.coupled);
   EXPECT_TRUE(run.state.episodes[0].rearm_blocked);
 }
@@ -239,10 +239,10 @@ TEST(Docking, FirstCaptureWinsAndTheOtherProbeOnlyTouches) {
   RunDocking(params, in, 1.0 / 50.0, 1.0, run, NoForce);
   ASSERT_TRUE(run.state.latch.coupled);
   EXPECT_EQ(run.state.latch.receiver_id, 5u);
-  EXPECT_EQ(Count(run, CouplingEventKind::kCapture), 1);
+  EXPECT_EQ(Count(run, DockingEventKind::kCapture), 1);
   bool other_touched = false;
-  for (const CouplingEvent& e : run.events) {
-    if (e.kind == CouplingEventKind::kContact && e.receiver_id == 6) other_touched = true;
+  for (const DockingEvent& e : run.events) {
+    if (e.kind == DockingEventKind::kContact && e.receiver_id == 6) other_touched = true;
   }
   EXPECT_TRUE(other_touched);
 }

@@ -39,7 +39,7 @@ TEST(HoseReel, RelaxesTheTensionWithItsResponseTimeAtAnyFrameRate) {
     const double dt = 1.0 / rate;
     HoseReelState s = HoseReelAtTrail(p);
     const double push = -e0 / hose.k;  // the probe has pushed in so much, at once
-    CouplingEventBuffer events;
+    DockingEventBuffer events;
     const int frames = static_cast<int>(std::round(0.3 / dt));
     for (int f = 0; f < frames; ++f) {
       HoseReelInputs in;
@@ -65,7 +65,7 @@ TEST(HoseReel, RateLimitThenExponentialMatchesThePiecewiseSolution) {
   for (const double rate : {50.0, 1000.0}) {
     const double dt = 1.0 / rate;
     HoseReelState s = HoseReelAtTrail(p);
-    CouplingEventBuffer events;
+    DockingEventBuffer events;
     const double t0 = p.set_tension + e0;
     const int frames = static_cast<int>(std::round(0.6 / dt));
     for (int f = 0; f < frames; ++f) {
@@ -86,7 +86,7 @@ TEST(HoseReel, RateLimitThenExponentialMatchesThePiecewiseSolution) {
 
 TEST(HoseReel, FreeTrailRestsOnItsStopAndTheTakeUpStopHolds) {
   const HoseReelParams p;
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   HoseReelState s = HoseReelAtTrail(p);
   HoseReelInputs in;
   in.tension_root_N = 1461.0;          // the free trail's root tension (aar_sim steady)
@@ -113,7 +113,7 @@ struct PushIn {
   double worst = 0.0;
   double peak = 0.0;
   bool slack = false;
-  std::vector<CouplingEvent> events;
+  std::vector<DockingEvent> events;
 };
 
 PushIn RunPushIn(const HoseReelParams& p, double speed, double duration, double hold, double dt,
@@ -133,7 +133,7 @@ PushIn RunPushIn(const HoseReelParams& p, double speed, double duration, double 
     in.coupled = true;
     in.push_in_rate_mps = v;
     in.receiver_id = 2;
-    CouplingEventBuffer events;
+    DockingEventBuffer events;
     HoseReelOutputs out;
     StepHoseReel(p, s, in, dt, out, events);
     for (int e = 0; e < events.count; ++e) r.events.push_back(events.events[std::size_t(e)]);
@@ -164,8 +164,8 @@ TEST(HoseReel, PushInFasterThanTheReelRaisesOneWhipWarning) {
   const double speed = 2.5;  // the fast_closure scenario's closure
   const PushIn r = RunPushIn(p, speed, 1.5 / speed, 1.0, 0.01, 0.0);
   ASSERT_EQ(r.events.size(), 1u);
-  const CouplingEvent& e = r.events[0];
-  EXPECT_EQ(e.kind, CouplingEventKind::kHoseWhipWarning);
+  const DockingEvent& e = r.events[0];
+  EXPECT_EQ(e.kind, DockingEventKind::kHoseWhipWarning);
   EXPECT_EQ(e.time_s, 0.0);  // detected in the first frame from the closure rate
   EXPECT_EQ(e.closure_speed_mps, speed);
   EXPECT_EQ(e.receiver_id, 2u);
@@ -175,7 +175,7 @@ TEST(HoseReel, PushInFasterThanTheReelRaisesOneWhipWarning) {
 TEST(HoseReel, LowTensionAloneIsSlackAndTheWarningReArms) {
   const HoseReelParams p;
   HoseReelState s = HoseReelAtTrail(p);
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   HoseReelOutputs out;
   HoseReelInputs in;
   in.coupled = true;
@@ -202,7 +202,7 @@ TEST(HoseReel, LowTensionAloneIsSlackAndTheWarningReArms) {
 TEST(HoseReel, BadInputIsRejectedAndChangesNothing) {
   const HoseReelParams p;
   HoseReelState s = HoseReelAtTrail(p);
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   HoseReelOutputs out;
   HoseReelInputs in;
   in.tension_root_N = std::numeric_limits<double>::quiet_NaN();
@@ -234,7 +234,7 @@ TEST(HoseReel, ChecksRejectEachBadValue) {
 TEST(HoseReel, StepAllocatesNothing) {
   const HoseReelParams p;
   HoseReelState s = HoseReelAtTrail(p);
-  CouplingEventBuffer events;
+  DockingEventBuffer events;
   HoseReelOutputs out;
   HoseReelInputs in;
   in.coupled = true;

@@ -21,6 +21,7 @@
 #include "core/sim/scenario_run.hpp"
 #include "core/solver/imex_integrator.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/docking_run.hpp"
 #include "tests/support/test_config.hpp"
 
 namespace aar {
@@ -497,6 +498,190 @@ TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
   EXPECT_EQ(b.outputs().hose_length_m, 28.0);
   EXPECT_EQ(b.description().length_m, 28.0);
   EXPECT_EQ(b.description().revision, 2u);
+}
+
+// ---- docking: the receiver's probe against the modal basket (docs/docking.md) ----
+
+using test::Approach;
+using test::DockingRun;
+using test::EventLog;
+
+TEST(ModalDocking, ACentredApproachInTheWindowCapturesWithoutAJump) {
+  // issue acceptance: across the capture the basket may not move by more than 1 mm beyond the
+  // probe's own motion in that frame
+  constexpr double kJump = 1e-3;      // [m]
+  constexpr double kClosure = 1.5;    // mid window (1.0 to 2.6 m/s) [m/s]
+  constexpr double kCentring = 2e-3;  // offset after 1 s: 15 mm e^{-5} and the spring [m]
+  for (const char* rate : {"node.rate_hz=50", "node.rate_hz=100", "node.rate_hz=1000"}) {
+    SCOPED_TRACE(rate);
+    DockingRun run({"node.publish_rate_hz=50", rate});
+    EventLog log;
+    const Vec3 x0 = TrailLateralDrop(run.sim().outputs().p_AD);
+    const Vec3 axis = TrailLateralDrop(run.axis_A());
+    std::printf(
+        "steady coupling point (trail, lateral, drop) %.4f %.4f %.4f m, axis %.4f %.4f %.4f\n",
+        x0.x(), x0.y(), x0.z(), axis.x(), axis.y(), axis.z());
+    const std::int64_t capture = Approach(run, log, kClosure, Vec3::Zero());
+    ASSERT_GE(capture, 0);
+    const DockingEvent* e = log.First(DockingEventKind::kCapture);
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->receiver_id, DockingRun::kReceiverId);
+    EXPECT_NEAR(e->closure_speed_mps, kClosure, 0.1 * kClosure);
+    EXPECT_FALSE(e->whip_risk);
+    EXPECT_EQ(run.sim().outputs().coupled_receiver_id, DockingRun::kReceiverId);
+    // the probe holds where it was at the end of the capture frame (with no reel, the modal
+    // model's fixed length cannot take a push-in: docs/docking.md), for 2 s
+    const Vec3 v = kClosure * run.axis_A();
+    Vec3 tip = run.tip_A() + v * run.dt();
+    Vec3 x0_before = run.sim().outputs().p_AD;
+    Vec3 tip_before = run.tip_A();
+    double worst = 0.0;
+    const std::int64_t push = 0;
+    const std::int64_t hold = std::lround(2.0 / run.dt());
+    for (std::int64_t k = 0; k < push + hold; ++k) {
+      const bool moving = k < push;
+      ASSERT_EQ(run.Step(tip, moving ? v : Vec3::Zero()), SimStatus::kOk);
+      const Vec3 x0_now = run.sim().outputs().p_AD;
+      worst = std::max(worst, (x0_now - x0_before).norm() - (tip - tip_before).norm());
+      x0_before = x0_now;
+      tip_before = tip;
+      if (moving && k + 1 < push) tip += v * run.dt();
+      EXPECT_EQ(run.sim().outputs().coupling, CouplingState::kCoupled) << k;
+    }
+    std::printf(
+        "capture at %s: basket beyond the probe's motion %.3f mm, tip to coupling %.3f mm\n", rate,
+        worst * 1e3, (run.sim().outputs().p_AD - tip).norm() * 1e3);
+    EXPECT_LE(worst, kJump);
+    EXPECT_LT((run.sim().outputs().p_AD - tip).norm(), kCentring);
+  }
+}
+
+/// Captures centred at 1.5 m/s and holds the probe 0.5 s.
+void CaptureAndHold(DockingRun& run, EventLog& log) {
+  ASSERT_GE(Approach(run, log, 1.5, Vec3::Zero()), 0);
+  const Vec3 tip = run.tip_A() + 1.5 * run.axis_A() * run.dt();
+  for (std::int64_t k = 0; k < std::lround(0.5 / run.dt()); ++k) {
+    ASSERT_EQ(run.Step(tip, Vec3::Zero()), SimStatus::kOk);
+    log.Take(run.sim().outputs(), k);
+  }
+  ASSERT_EQ(run.sim().outputs().coupling, CouplingState::kCoupled);
+}
+
+/// Moves the coupled probe towards `v_A`, speeding up at `acceleration` [m/s^2] (1: a pilot's
+/// back-out, not a step in speed), until the latch lets go or `max_s` passes; returns the frame
+/// of the release (-1: none). `forces` gets the coupling's force on the probe of every frame.
+std::int64_t PullOut(DockingRun& run, EventLog& log, const Vec3& v_A, double max_s,
+                     std::vector<Vec3>& forces, double acceleration = 1.0) {
+  Vec3 tip = run.tip_A();
+  const double speed = v_A.norm();
+  for (std::int64_t k = 0; k < std::lround(max_s / run.dt()); ++k) {
+    const double t = static_cast<double>(k + 1) * run.dt();
+    const Vec3 v = v_A * (std::min(speed, acceleration * t) / speed);
+    tip += v * run.dt();
+    EXPECT_EQ(run.Step(tip, v), SimStatus::kOk) << k;
+    log.Take(run.sim().outputs(), k);
+    forces.push_back(-run.sim().outputs().contact_force_A);
+    if (run.sim().outputs().coupling != CouplingState::kCoupled) return k;
+  }
+  return -1;
+}
+
+TEST(ModalDocking, ABackOutDisconnectsAtThePullOutForceWithinOneFrame) {
+  for (const char* rate : {"node.rate_hz=50", "node.rate_hz=1000"}) {
+    SCOPED_TRACE(rate);
+    DockingRun run({"node.publish_rate_hz=50", rate});
+    EventLog log;
+    CaptureAndHold(run, log);
+    const DockingParams& p = run.params().docking;
+    std::vector<Vec3> forces;
+    const std::int64_t release = PullOut(run, log, -0.5 * run.axis_A(), 3.0, forces);
+    ASSERT_GE(release, 0);
+    const DockingEvent* e = log.First(DockingEventKind::kDisconnect);
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(log.Count(DockingEventKind::kBreakaway), 0);
+    EXPECT_EQ(e->receiver_id, DockingRun::kReceiverId);
+    EXPECT_GE(e->force_N, p.latch.disconnect_force);
+    EXPECT_LT(e->force_N, p.latch.breakaway_force);
+    // the first frame whose pull (along the axis, towards the tanker) reached the threshold: the
+    // latch sees it at the next frame's start, so it lets go in that frame, not later
+    std::int64_t crossing = -1;
+    for (std::size_t k = 0; k < forces.size(); ++k) {
+      if (forces[k].dot(run.axis_A()) >= p.latch.disconnect_force) {
+        crossing = static_cast<std::int64_t>(k);
+        break;
+      }
+    }
+    ASSERT_GE(crossing, 0);
+    EXPECT_EQ(release, crossing + 1);
+    std::printf(
+        "disconnect at %s: at %.0f N (threshold %.0f N), %.0f N the frame before\n", rate,
+        e->force_N, p.latch.disconnect_force,
+        crossing > 0 ? forces[static_cast<std::size_t>(crossing - 1)].dot(run.axis_A()) : 0.0);
+  }
+}
+
+TEST(ModalDocking, AViolentDropBackBreaksAway) {
+  // the receiver drops back at 1.5 m/s and sideways at 1 m/s within one frame: the coupling has
+  // to take the basket along at once, a pull far above the 4500 N weak link
+  DockingRun run;
+  EventLog log;
+  CaptureAndHold(run, log);
+  const Vec3 across = (run.axis_A().cross(Vec3::UnitZ())).normalized();
+  std::vector<Vec3> forces;
+  constexpr double kStep = 1e6;  // a step in speed [m/s^2]
+  ASSERT_GE(PullOut(run, log, 1.0 * across - 1.5 * run.axis_A(), 1.0, forces, kStep), 0);
+  EXPECT_EQ(log.Count(DockingEventKind::kBreakaway), 1);
+  EXPECT_EQ(log.Count(DockingEventKind::kDisconnect), 0);
+  EXPECT_EQ(run.sim().outputs().docking.breakaways, 1U);
+  const DockingEvent* e = log.First(DockingEventKind::kBreakaway);
+  ASSERT_NE(e, nullptr);
+  EXPECT_GE(e->force_N, run.params().docking.latch.breakaway_force);
+  std::printf("breakaway: %.0f N at %.0f deg from the axis\n", e->force_N,
+              e->angle_rad / kDegToRad);
+}
+
+TEST(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
+  // the tip aimed at the rim tube (rim radius across the axis) at 1.5 m/s
+  DockingRun run;
+  EventLog log;
+  const double rim = run.params().docking.contact.basket.rim_radius;
+  const Vec3 start = run.sim().outputs().p_AD;
+  const std::int64_t capture = Approach(run, log, 1.5, Vec3(0.0, rim, 0.0), 1.5, 1.0, 1.5);
+  const double moved = (run.sim().outputs().p_AD - start).norm();
+  EXPECT_EQ(capture, -1);
+  ASSERT_GE(log.Count(DockingEventKind::kContact), 1);
+  EXPECT_EQ(log.First(DockingEventKind::kContact)->location, BasketFeature::kRim);
+  EXPECT_GT(log.First(DockingEventKind::kContact)->impulse_Ns, 0.0);
+  EXPECT_EQ(run.sim().outputs().docking.captures, 0U);
+  // at rest without contact (steady flight, no bow wave): whatever moved it is the strike
+  constexpr double kMoved = 1e-3;  // [m]
+  EXPECT_GT(moved, kMoved);
+  std::printf("rim strike: basket moved %.3f m, impulse %.2f N s\n", moved,
+              log.First(DockingEventKind::kContact)->impulse_Ns);
+}
+
+TEST(ModalDocking, TooSlowAClosureDoesNotLatch) {
+  // 0.5 m/s, below the 1 m/s window: the seat stops the tip, no capture
+  DockingRun run;
+  EventLog log;
+  EXPECT_EQ(Approach(run, log, 0.5, Vec3::Zero(), 1.0, 1.0, 3.0), -1);
+  EXPECT_EQ(log.Count(DockingEventKind::kCapture), 0);
+  EXPECT_EQ(run.sim().outputs().docking.captures, 0U);
+}
+
+TEST(ModalDocking, ContactCaptureAndReleaseAllocateNothing) {
+  DockingRun run;
+  EventLog log;
+  log.events.reserve(64);
+  log.frames.reserve(64);
+  // one step first: the simulator's own start-up is not the docking's
+  ASSERT_EQ(run.Step(run.OnAxis(3.0), Vec3::Zero()), SimStatus::kOk);
+  std::vector<Vec3> forces;
+  forces.reserve(1024);
+  test::AllocationCounter counter;
+  CaptureAndHold(run, log);
+  ASSERT_GE(PullOut(run, log, -0.5 * run.axis_A(), 3.0, forces), 0);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 
@@ -18,6 +19,7 @@
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/relinearising_simulator.hpp"
 #include "core/sim/scenario.hpp"
+#include "tests/support/docking_run.hpp"
 #include "tests/support/test_config.hpp"
 
 namespace aar {
@@ -247,6 +249,57 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ModalVersusReference,
                                            ScenarioCase{"approach", 11.0},
                                            ScenarioCase{"turbulence", 6.0}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// ---- docking: the probe against the reference basket, integrated at the adaptive step ----
+
+/// Reference docking runs at the comparison runs' segment count.
+test::DockingRun ReferenceDockingRun() {
+  return test::DockingRun({"reference.segments=" + std::to_string(kTestSegments)},
+                          HoseModelKind::kReference);
+}
+
+TEST(ReferenceDocking, ACentredApproachCapturesAndABackOutDisconnects) {
+  test::DockingRun run = ReferenceDockingRun();
+  test::EventLog log;
+  ASSERT_GE(test::Approach(run, log, 1.5, Vec3::Zero()), 0);
+  const DockingEvent* found = log.First(DockingEventKind::kCapture);
+  ASSERT_NE(found, nullptr);
+  const DockingEvent capture = *found;  // a copy: the log grows below
+  EXPECT_EQ(capture.receiver_id, test::DockingRun::kReceiverId);
+  EXPECT_FALSE(capture.whip_risk);
+  // hold 0.5 s, then back out at 0.5 m/s
+  Vec3 tip = run.tip_A() + 1.5 * run.axis_A() * run.dt();
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_EQ(run.Step(tip, Vec3::Zero()), SimStatus::kOk);
+    log.Take(run.sim().outputs(), k);
+    ASSERT_EQ(run.sim().outputs().coupling, CouplingState::kCoupled) << k;
+  }
+  const Vec3 v = -0.5 * run.axis_A();
+  for (int k = 0; k < 300 && run.sim().outputs().coupling == CouplingState::kCoupled; ++k) {
+    tip += v * run.dt();
+    ASSERT_EQ(run.Step(tip, v), SimStatus::kOk);
+    log.Take(run.sim().outputs(), k);
+  }
+  const DockingEvent* release = log.First(DockingEventKind::kDisconnect);
+  ASSERT_NE(release, nullptr);
+  EXPECT_GE(release->force_N, run.params().docking.latch.disconnect_force);
+  EXPECT_EQ(run.sim().outputs().docking.disconnects, 1U);
+  std::printf("reference: capture at %.3f s (%.2f m/s), disconnect at %.3f s at %.0f N\n",
+              capture.time_s, capture.closure_speed_mps, release->time_s, release->force_N);
+}
+
+TEST(ReferenceDocking, ARimStrikeMovesTheBasketWithoutCapture) {
+  test::DockingRun run = ReferenceDockingRun();
+  test::EventLog log;
+  const Vec3 start = run.sim().outputs().p_AD;
+  const double rim = run.params().docking.contact.basket.rim_radius;
+  EXPECT_EQ(test::Approach(run, log, 1.5, Vec3(0.0, rim, 0.0), 1.5, 1.0, 1.5), -1);
+  EXPECT_GE(run.sim().outputs().docking.contacts, 1U);
+  EXPECT_EQ(run.sim().outputs().docking.captures, 0U);
+  // at rest without contact: whatever moved it is the strike
+  constexpr double kMoved = 1e-3;  // [m]
+  EXPECT_GT((run.sim().outputs().p_AD - start).norm(), kMoved);
+}
 
 }  // namespace
 }  // namespace aar

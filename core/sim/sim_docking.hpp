@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// What both hose simulators share to dock (docs/docking.md, "Integration"): the receiver's probe
+/// in the hose frame A, the coupling state the outputs report, and the coupling spring that holds
+/// the basket's coupling point at the latched probe.
+///
+/// Coupling spring. While latched, the coupling point x_0 is tied to the hold point p_h (the
+/// probe's tip centre plus the capture offset, which the latch centres, CouplingOffsetAt) by a
+/// stiff spring-damper F = k (p_h - x_0) + c (v_h - v_0) acting on the basket at x_0. The modal
+/// model holds F constant over the frame and solves it implicitly from the frame's exact discrete
+/// response to it (ImplicitCouplingForce: the end state is the state without the spring plus
+/// D_x F, D_v F, the linear model's one-step response to a unit force at x_0, so the spring law
+/// holds at the frame's end: backward Euler of the spring on the integrator's own map, stable at
+/// every frame rate for any k, including the hose's stiff axial modes that a rigid-body
+/// prediction G dt^2 / 2 gets wrong by orders of magnitude); the reference model evaluates it at
+/// every stage of its adaptive integration (CouplingForceAt). c is critical for the basket's
+/// effective mass at the end, 2 sqrt(k m_e). Valid while the probe stays within a few centimetres
+/// of the coupling point (the release thresholds, 1800 N and 4500 N at 3e5 N/m, stretch it by 6 and
+/// 15 mm). Real-time safe.
+
+#include "core/common/frames.hpp"
+#include "core/drogue/docking.hpp"
+#include "core/sim/hose_environment.hpp"
+#include "core/sim/sim_io.hpp"
+
+namespace aar {
+
+/// Speed at which the latch centres the nozzle: the capture offset between coupling point and tip
+/// centre closes at this rate [m/s] (ASSUMPTION: a 15 mm capture offset centred in 0.6 s; at
+/// 50 Hz it moves the hold point by 0.5 mm per frame, half the 1 mm no-jump allowance).
+inline constexpr double kCouplingCentringSpeed_mps = 0.025;
+
+/// The hold point's offset from the tip centre [m] and its rate [m/s], `since_s` [s] after it
+/// was `offset0_A` [m]: it closes along itself at kCouplingCentringSpeed_mps, then stays zero.
+/// Real-time safe.
+void CouplingOffsetAt(const Vec3& offset0_A, double since_s, Vec3& offset_A, Vec3& rate_A) noexcept;
+
+/// The probe of `receiver` (geometry `probe`, slot type `type`) at the frame start in the hose
+/// frame A of `frame`: tip centre, velocity and acceleration relative to A, axis and angular
+/// velocity (docs/docking.md, "Inputs"; the probe's own rotational acceleration is left out, and
+/// so are A's own angular acceleration terms in a_AP). Kinematic (inverse mass 0). Real-time safe.
+ProbeMotion ProbeMotionInA(const AircraftKinematics& receiver, const HoseFrame& frame,
+                           const ProbeGeometry& probe, int type) noexcept;
+
+/// The coupling state reported for a docking phase (one to one). Real-time safe.
+CouplingState CouplingStateOf(DockingPhase phase) noexcept;
+
+/// Whether a probe at `probe` may touch the basket at coupling point `p_AD` within a frame of `dt`
+/// [s] moving at relative speed `relative_speed_mps` [m/s]: the tip centre within the basket's
+/// reach (approach radius, canopy and throat depth, the shaft's length and the frame's travel)
+/// [-]. Real-time safe.
+bool ProbeNearBasket(const DockingParams& params, const ProbeMotion& probe, const Vec3& p_AD,
+                     double relative_speed_mps, double dt) noexcept;
+
+/// The coupling spring's stiffness k [N/m] and damping c [N s/m] for a basket whose translational
+/// mobility at the coupling point is `g_tt` [1/kg] (c critical for m_e = 3 / trace(g_tt)).
+struct CouplingSpring {
+  double stiffness = 3.0e5;  ///< k [N/m]
+  double damping = 0.0;      ///< c [N s/m]
+};
+
+/// The spring of `params` (docking.contact.coupling_stiffness) for mobility `g_tt`. Real-time
+/// safe.
+CouplingSpring CouplingSpringFor(const DockingParams& params, const Mat3& g_tt) noexcept;
+
+/// The constant force [N] on the basket over a frame that satisfies the spring law at the frame's
+/// end, where x_0 = x_free + D_x F and v_0 = v_free + D_v F (the coupling point's position and
+/// velocity at the end without the spring, and their response to a constant unit force [m/N,
+/// m/(s N)]); `hold_end`, `hold_velocity_end` the hold point and its velocity there (all in A).
+/// For a rigid body of mobility G over dt: D_x = G dt^2 / 2, D_v = G dt. Real-time safe.
+Vec3 ImplicitCouplingForce(const CouplingSpring& spring, const Mat3& d_x, const Mat3& d_v,
+                           const Vec3& x_free_end, const Vec3& v_free_end, const Vec3& hold_end,
+                           const Vec3& hold_velocity_end) noexcept;
+
+/// The spring's force [N] on the basket at coupling point `p_AD` moving at `v_AD`, held at `hold`
+/// moving at `hold_velocity` (in A). Real-time safe.
+Vec3 CouplingForceAt(const CouplingSpring& spring, const Vec3& p_AD, const Vec3& v_AD,
+                     const Vec3& hold, const Vec3& hold_velocity) noexcept;
+
+/// The docking results a simulator publishes, carried in its state between steps (a value).
+struct SimDockingReport {
+  DockingPhase phase = DockingPhase::kFree;  ///< after the last step
+  std::uint32_t coupled_receiver_id = 0;     ///< latched receiver (0: none)
+  Vec3 contact_force_A = Vec3::Zero();       ///< mean contact and coupling force on the basket [N]
+  DockingEventBuffer events;                 ///< the last step's events
+  DockingCounters counters;                  ///< history
+};
+
+/// Copies `report` into the docking fields of `outputs` (coupling, events, counters). Real-time
+/// safe.
+void PublishDocking(const SimDockingReport& report, SimOutputs& outputs) noexcept;
+
+}  // namespace aar

@@ -1,0 +1,139 @@
+#include "core/sim/sim_docking.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace aar {
+namespace {
+
+/// Sums of a few products of O(1..1e5) values: round-off far below this [m, m/s, N].
+constexpr double kRoundOff = 1e-9;
+
+HoseFrame LevelFrame() {
+  HoseFrame f;
+  f.p_WH = Vec3(100.0, 20.0, -3000.0);
+  f.v_WH = Vec3(110.0, 0.0, 0.0);
+  return f;
+}
+
+TEST(ProbeMotionInA, TipOfAReceiverFlyingWithTheFrame) {
+  const HoseFrame frame = LevelFrame();
+  ProbeGeometry probe;
+  probe.tip_R = Vec3(5.6, -0.7, -0.9);
+  probe.axis_R = Vec3::UnitX();
+  AircraftKinematics r;
+  r.p_WB = frame.p_WH + Vec3(-40.0, 1.0, 8.0);
+  r.v_WB = frame.v_WH + Vec3(1.5, 0.0, 0.0);
+  const ProbeMotion m = ProbeMotionInA(r, frame, probe, 0);
+  EXPECT_TRUE(m.active);
+  EXPECT_EQ(m.inverse_mass, 0.0);
+  EXPECT_LT((m.p_AP - Vec3(-34.4, 0.3, 7.1)).norm(), kRoundOff);
+  EXPECT_LT((m.v_AP - Vec3(1.5, 0.0, 0.0)).norm(), kRoundOff);
+  EXPECT_LT((m.axis_A - Vec3::UnitX()).norm(), kRoundOff);
+}
+
+TEST(ProbeMotionInA, ATurningFrameAndAYawingReceiver) {
+  // A turns at w about z: a tip at rest in W moves at -w x p in A; the receiver's yaw rate moves
+  // its tip at w_R x tip
+  HoseFrame frame = LevelFrame();
+  frame.w_A = Vec3(0.0, 0.0, 0.1);
+  ProbeGeometry probe;
+  probe.tip_R = Vec3(5.0, 0.0, 0.0);
+  AircraftKinematics r;
+  r.p_WB = frame.p_WH + Vec3(-45.0, 0.0, 0.0);
+  r.v_WB = frame.v_WH;
+  r.w_WB_B = Vec3(0.0, 0.0, 0.2);
+  const ProbeMotion m = ProbeMotionInA(r, frame, probe, 0);
+  const Vec3 expected_v = Vec3(0.0, 1.0, 0.0) - frame.w_A.cross(Vec3(-40.0, 0.0, 0.0));
+  EXPECT_LT((m.v_AP - expected_v).norm(), kRoundOff);
+  EXPECT_LT((m.w_AP_A - Vec3(0.0, 0.0, 0.1)).norm(), kRoundOff);
+}
+
+TEST(CouplingStateOf, MapsEveryPhase) {
+  EXPECT_EQ(CouplingStateOf(DockingPhase::kFree), CouplingState::kFree);
+  EXPECT_EQ(CouplingStateOf(DockingPhase::kContact), CouplingState::kContact);
+  EXPECT_EQ(CouplingStateOf(DockingPhase::kCoupled), CouplingState::kCoupled);
+}
+
+TEST(ProbeNearBasket, TheReachAndTheFramesTravel) {
+  DockingParams params;
+  ProbeMotion probe;
+  probe.active = true;
+  const BasketGeometry& b = params.contact.basket;
+  const ProbeGeometry& g = params.contact.probe_types[0];
+  const double reach = params.approach_radius + b.canopy_depth + b.throat_depth +
+                       b.rim_tube_radius + g.shaft_length + g.tip_radius;
+  probe.p_AP = Vec3(-(reach - 0.01), 0.0, 0.0);
+  EXPECT_TRUE(ProbeNearBasket(params, probe, Vec3::Zero(), 0.0, 0.01));
+  probe.p_AP = Vec3(-(reach + 0.01), 0.0, 0.0);
+  EXPECT_FALSE(ProbeNearBasket(params, probe, Vec3::Zero(), 0.0, 0.01));
+  // 2 m/s over 0.01 s brings it 2 cm nearer
+  EXPECT_TRUE(ProbeNearBasket(params, probe, Vec3::Zero(), 2.0, 0.01));
+}
+
+TEST(ImplicitCouplingForce, SatisfiesTheSpringLawAtTheFramesEnd) {
+  DockingParams params;
+  const Mat3 g_tt = Vec3(1.0 / 30.0, 1.0 / 40.0, 1.0 / 25.0).asDiagonal();
+  const CouplingSpring spring = CouplingSpringFor(params, g_tt);
+  EXPECT_EQ(spring.stiffness, params.contact.coupling_stiffness);
+  EXPECT_NEAR(spring.damping, 2.0 * std::sqrt(spring.stiffness * 3.0 / g_tt.trace()), kRoundOff);
+  const Vec3 p(0.01, -0.02, 0.005), v(0.3, 0.1, -0.2), a(1.0, 0.0, 2.0);
+  const Vec3 hold(0.0, 0.0, 0.0), hold_v(1.5, 0.0, 0.0);
+  for (const double dt : {0.02, 0.01, 0.001}) {
+    const Vec3 x_free = p + v * dt + 0.5 * a * dt * dt;
+    const Vec3 v_free = v + a * dt;
+    const Vec3 f = ImplicitCouplingForce(spring, 0.5 * dt * dt * g_tt, dt * g_tt, x_free, v_free,
+                                         hold, hold_v);
+    const Vec3 x_end = p + v * dt + 0.5 * (a + g_tt * f) * dt * dt;
+    const Vec3 v_end = v + (a + g_tt * f) * dt;
+    const Vec3 law = CouplingForceAt(spring, x_end, v_end, hold, hold_v);
+    EXPECT_LT((f - law).norm(), kRoundOff * spring.stiffness) << dt;
+  }
+}
+
+TEST(ImplicitCouplingForce, HoldsARigidBasketAtEveryRateWithoutGrowth) {
+  // a free 30 kg point at the coupling point, 2 cm off the hold point: the implicit spring pulls
+  // it in without overshoot growth at 50 to 1000 Hz (backward Euler of a critically damped
+  // oscillator: |amplification| < 1 for every omega dt)
+  DockingParams params;
+  const Mat3 g_tt = Mat3::Identity() / 30.0;
+  const CouplingSpring spring = CouplingSpringFor(params, g_tt);
+  constexpr double kStart = 0.02;    // [m]
+  constexpr double kSettled = 1e-6;  // after 1 s: e^{-omega t} with omega = 100 rad/s [m]
+  for (const double dt : {0.02, 0.01, 0.001}) {
+    Vec3 x(kStart, 0.0, 0.0), v = Vec3::Zero();
+    double largest = 0.0;
+    for (int k = 0; k < static_cast<int>(std::lround(1.0 / dt)); ++k) {
+      const Vec3 f = ImplicitCouplingForce(spring, 0.5 * dt * dt * g_tt, dt * g_tt, x + v * dt, v,
+                                           Vec3::Zero(), Vec3::Zero());
+      x += v * dt + 0.5 * g_tt * f * dt * dt;
+      v += g_tt * f * dt;
+      largest = std::max(largest, x.norm());
+    }
+    EXPECT_LE(largest, kStart) << dt;
+    EXPECT_LT(x.norm(), kSettled) << dt;
+  }
+}
+
+TEST(PublishDocking, CopiesTheReport) {
+  SimDockingReport r;
+  r.phase = DockingPhase::kCoupled;
+  r.coupled_receiver_id = 7;
+  r.contact_force_A = Vec3(1.0, 2.0, 3.0);
+  DockingEvent e;
+  e.kind = DockingEventKind::kCapture;
+  r.events.Push(e);
+  r.counters.captures = 1;
+  SimOutputs o;
+  PublishDocking(r, o);
+  EXPECT_EQ(o.coupling, CouplingState::kCoupled);
+  EXPECT_EQ(o.coupled_receiver_id, 7U);
+  EXPECT_EQ(o.contact_force_A, r.contact_force_A);
+  ASSERT_EQ(o.coupling_events.count, 1);
+  EXPECT_EQ(o.coupling_events.events[0].kind, DockingEventKind::kCapture);
+  EXPECT_EQ(o.docking.captures, 1U);
+}
+
+}  // namespace
+}  // namespace aar
