@@ -36,8 +36,9 @@ void ModalRhs(double, const double* y, double* g, void* user) noexcept {
 /// A 6-vector of a force (or impulse) and a moment about the coupling point.
 using Wrench = Eigen::Matrix<double, 6, 1>;
 
-/// Runs the frame's docking step for the receiver of `in` against the basket of `shape` (the
-/// frame start) and adds the contact and coupling loads to loads.frame_forces; the docking state
+/// Runs the frame's docking step for the receiver of `in` against the basket of ws.shape (the
+/// frame start) and adds the contact loads to loads.frame_forces (the coupling spring follows
+/// the integrator step, CouplingSpringStage); the docking state
 /// after the frame is left in ws.docking_next, the loads in `wrench` and the first moments of the
 /// impulse in `moments`. Returns whether any load acts.
 bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,

@@ -1,6 +1,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -170,7 +171,8 @@ int RunRun(const RunOptions& options) {
   if (ec) throw InputError(options.out + ": cannot create the folder: " + ec.message());
   std::ofstream history(options.out + "/history.csv");
   std::ofstream coefficients(options.out + "/coefficients.csv");
-  if (!history || !coefficients) {
+  std::ofstream events(options.out + "/events.csv");
+  if (!history || !coefficients || !events) {
     throw InputError(options.out + ": cannot write the time histories");
   }
   std::fprintf(stderr, "aar_sim run: %s (%s), %.1f s at %.0f Hz\n", scenario.source.c_str(),
@@ -186,7 +188,11 @@ int RunRun(const RunOptions& options) {
   history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
              "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
              "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
-             "probe_drop_m\n";
+             "probe_drop_m,coupling\n";
+  events.precision(10);
+  events << "time_s,kind,receiver,closure_speed_mps,force_N,location,impulse_Ns,offset_m,"
+            "whip_risk,p_trail_m,p_lateral_m,p_drop_m\n";
+  std::array<std::int64_t, 5> event_counts{};
   WriteCoefficientHeader(coefficients, first);
   Progress progress(ScenarioFrames(scenario, sim.dt()));
   double lateral_min = steady_tld.y(), lateral_max = steady_tld.y();
@@ -206,7 +212,17 @@ int RunRun(const RunOptions& options) {
                 << tld.z() << ',' << o.p_WD.x() << ',' << o.p_WD.y() << ',' << o.p_WD.z() << ','
                 << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ',' << o.tension_root_N
                 << ',' << SimStatusName(o.status) << ',' << (in.receiver_present ? 1 : 0) << ','
-                << probe_tld.x() << ',' << probe_tld.y() << ',' << probe_tld.z() << '\n';
+                << probe_tld.x() << ',' << probe_tld.y() << ',' << probe_tld.z() << ','
+                << static_cast<int>(o.coupling) << '\n';
+        for (int i = 0; i < o.coupling_events.count; ++i) {
+          const DockingEvent& e = o.coupling_events.events[static_cast<std::size_t>(i)];
+          ++event_counts[static_cast<std::size_t>(e.kind)];
+          const Vec3 p = TrailLateralDrop(e.p_A);
+          events << e.time_s << ',' << DockingEventKindName(e.kind) << ',' << e.receiver_id << ','
+                 << e.closure_speed_mps << ',' << e.force_N << ',' << BasketFeatureName(e.location)
+                 << ',' << e.impulse_Ns << ',' << e.offset_m << ',' << (e.whip_risk ? 1 : 0) << ','
+                 << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+        }
         WriteCoefficientRow(coefficients, o);
         progress.Update(k + 1, o.sim_time_s);
         if (o.status != SimStatus::kOk && first_rejected < 0) {
@@ -216,6 +232,7 @@ int RunRun(const RunOptions& options) {
       });
   history.close();
   coefficients.close();
+  events.close();
   const auto* relinearising = dynamic_cast<const RelinearisingSimulator*>(&sim);
   // a rejected step ends the valid part of the run: the summary says so, and only that
   const bool complete = first_rejected < 0;
@@ -245,6 +262,13 @@ int RunRun(const RunOptions& options) {
   j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
   j["model_revision"] = sim.outputs().model_revision;
   j["final_state_hash"] = FinalStateHash(sim);
+  nlohmann::json counts;
+  for (int k = 0; k < static_cast<int>(event_counts.size()); ++k) {
+    counts[DockingEventKindName(static_cast<DockingEventKind>(k))] =
+        event_counts[static_cast<std::size_t>(k)];
+  }
+  j["events"] = counts;
+  j["missed_approaches"] = sim.outputs().docking.missed_approaches;
   std::ofstream(options.out + "/summary.json") << j.dump(2) << "\n";
   if (options.plot) WritePlot(options.out, scenario.description, any_receiver);
   std::fprintf(stderr,

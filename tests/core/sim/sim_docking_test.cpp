@@ -116,6 +116,20 @@ TEST(ImplicitCouplingForce, HoldsARigidBasketAtEveryRateWithoutGrowth) {
   }
 }
 
+TEST(CouplingOffsetAt, ClosesAtTheCentringSpeedThenStays) {
+  const Vec3 offset0(0.012, 0.0, -0.009);  // 15 mm
+  const double closes_in = offset0.norm() / kCouplingCentringSpeed_mps;
+  Vec3 offset, rate;
+  CouplingOffsetAt(offset0, 0.5 * closes_in, offset, rate);
+  EXPECT_LT((offset - 0.5 * offset0).norm(), kRoundOff);
+  EXPECT_LT((rate + kCouplingCentringSpeed_mps * offset0.normalized()).norm(), kRoundOff);
+  CouplingOffsetAt(offset0, 2.0 * closes_in, offset, rate);
+  EXPECT_EQ(offset, Vec3::Zero());
+  EXPECT_EQ(rate, Vec3::Zero());
+  CouplingOffsetAt(offset0, 0.0, offset, rate);
+  EXPECT_EQ(offset, offset0);
+}
+
 TEST(PublishDocking, CopiesTheReport) {
   SimDockingReport r;
   r.phase = DockingPhase::kCoupled;

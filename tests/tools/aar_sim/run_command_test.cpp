@@ -142,5 +142,54 @@ TEST(AarSimRun, TheProgressLineShowsTheRealTimeFactor) {
   EXPECT_GT(factor, 1.0) << r.err.substr(at, x - at);  // the modal model runs far faster
 }
 
+/// What one docking scenario must show in `aar_sim run` (summary.json's event counts).
+struct DockingScenarioCase {
+  const char* scenario;   ///< file in config/scenarios/
+  const char* model;      ///< --model
+  bool events_checked;    ///< the counts below are checked
+  int contacts_at_least;  ///< contact events [-]
+  int captures;           ///< capture events [-]
+  int disconnects;        ///< disconnect events [-]
+  int breakaways;         ///< breakaway events [-]
+  int missed_approaches;  ///< missed approaches [-]
+};
+
+class AarSimDockingScenario : public ::testing::TestWithParam<DockingScenarioCase> {};
+
+TEST_P(AarSimDockingScenario, RunsAndShowsItsEvents) {
+  const DockingScenarioCase& c = GetParam();
+  const std::string dir = std::string(AAR_BINARY_DIR) + "/run_" + c.scenario + "_" + c.model;
+  // the reference at the comparison runs' 20 segments (tests/core/sim/reference_simulator_test)
+  const auto r = test::RunCommand(kSim + " run --config " + kDefault + " --scenario " + kScenarios +
+                                  c.scenario + ".yaml --model " + c.model +
+                                  " --set reference.segments=20 --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = Summary(dir);
+  EXPECT_EQ(j["rejected_steps"], 0);
+  EXPECT_TRUE(std::ifstream(dir + "/events.csv").good());
+  if (!c.events_checked) return;
+  const auto& e = j["events"];
+  EXPECT_GE(e["contact"].get<int>(), c.contacts_at_least);
+  EXPECT_EQ(e["capture"].get<int>(), c.captures);
+  EXPECT_EQ(e["disconnect"].get<int>(), c.disconnects);
+  EXPECT_EQ(e["breakaway"].get<int>(), c.breakaways);
+  EXPECT_EQ(j["missed_approaches"].get<int>(), c.missed_approaches);
+}
+
+// the reference runs every scenario, but in dock.yaml it does not capture (not yet explained:
+// docs/validation.md), so only the modal events are checked here; the reference captures and
+// disconnects in tests/core/sim/reference_simulator_test.cpp (ReferenceDocking)
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, AarSimDockingScenario,
+    ::testing::Values(DockingScenarioCase{"dock", "modal", true, 0, 1, 1, 0, 0},
+                      DockingScenarioCase{"dock", "reference", false, 0, 0, 0, 0, 0},
+                      DockingScenarioCase{"rim_hit", "modal", true, 1, 0, 0, 0, 1},
+                      DockingScenarioCase{"rim_hit", "reference", false, 0, 0, 0, 0, 0},
+                      DockingScenarioCase{"miss", "modal", true, 0, 0, 0, 0, 1},
+                      DockingScenarioCase{"miss", "reference", false, 0, 0, 0, 0, 0}),
+    [](const ::testing::TestParamInfo<DockingScenarioCase>& p) {
+      return std::string(p.param.scenario) + "_" + p.param.model;
+    });
+
 }  // namespace
 }  // namespace aar
