@@ -327,7 +327,8 @@ TEST(Scenario, EveryShippedScenarioLoadsAndItsOverridesApply) {
     EXPECT_TRUE(in.tanker.p_WB.allFinite());
     ++count;
   }
-  EXPECT_EQ(count, 6);  // straight, approach, gust, turn15, speed_change, turbulence
+  // straight, approach, gust, turn15, speed_change, turbulence, dock, rim_hit, miss
+  EXPECT_EQ(count, 9);
 }
 
 TEST(Scenario, TurbulenceAndSpeedChangeCarryTheirConfigOverrides) {
