@@ -37,6 +37,26 @@ HoseFrame HoseEnvironment::Frame(const AircraftKinematics& tanker,
   return f;
 }
 
+HoseFrame FrameAfter(const HoseFrame& frame, double dt) noexcept {
+  HoseFrame f = frame;
+  f.p_WH = frame.p_WH + dt * frame.v_WH + 0.5 * dt * dt * frame.a_WH;
+  f.v_WH = frame.v_WH + dt * frame.a_WH;
+  // A turned over the step at its mean rate w + dw dt / 2 (exact for a steady roll-in of the
+  // heading rate about A's fixed vertical axis), the tanker at its rate
+  const Vec3 turn_A = dt * (frame.w_A + 0.5 * dt * frame.dw_A);
+  const double angle_A = turn_A.norm();
+  if (angle_A > 0.0) f.R_WA = frame.R_WA * Mat3(Eigen::AngleAxisd(angle_A, turn_A / angle_A));
+  const Vec3 turn_W = dt * frame.w_WT_W;
+  const double angle_W = turn_W.norm();
+  const Mat3 R_WT = frame.R_WA * frame.R_TA.transpose();
+  const Mat3 R_WT_after =
+      angle_W > 0.0 ? Mat3(Eigen::AngleAxisd(angle_W, turn_W / angle_W) * R_WT) : R_WT;
+  f.R_TA = R_WT_after.transpose() * f.R_WA;
+  f.w_A = frame.w_A + dt * frame.dw_A;
+  f.heading_rate = f.w_A.z();
+  return f;
+}
+
 bool HoseEnvironment::Air(const SimInputs& inputs, const HoseFrame& frame,
                           const EnvironmentState& state, EnvironmentWorkspace& workspace,
                           std::span<const Vec3> p_A, std::span<Vec3> air_A,

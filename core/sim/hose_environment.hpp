@@ -92,6 +92,12 @@ class HoseEnvironment {
   EnvironmentParams params_;
 };
 
+/// Frame A `dt` [s] after `frame`: the exit moved on with its acceleration held
+/// (p + v dt + a dt^2 / 2, v + a dt), A turned at its angular velocity and that at its rate held,
+/// the motion a step integrates the hose in. The outputs of a step place the hose in it, so that
+/// every world quantity of a step is at its end. Real-time safe.
+[[nodiscard]] HoseFrame FrameAfter(const HoseFrame& frame, double dt) noexcept;
+
 /// True when every value of `k` is finite (a step's input check). Real-time safe.
 bool KinematicsFinite(const AircraftKinematics& k) noexcept;
 

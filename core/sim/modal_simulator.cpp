@@ -370,7 +370,8 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
   UpdateFilter(model, in.tanker, frame, state.filter);
   state.time_s += model.dt();
   ++state.frame;
-  state.frame_A = frame;
+  // the outputs place the hose in frame A at the end of the step, the instant they are stamped
+  state.frame_A = FrameAfter(frame, model.dt());
   state.status = SimStatus::kOk;
   return state.status;
 }

@@ -69,7 +69,8 @@ struct ModalSimState {
   ModalStateVector y;            ///< (q, q dot) [m, rad, m/s, rad/s]
   EnvironmentState environment;  ///< rates of the previous frame, turbulence
   FlightConditionFilter filter;  ///< the measured flight condition (filtered)
-  HoseFrame frame_A;             ///< frame A of the last step (where the outputs place the hose)
+  /// frame A at the end of the last step (FrameAfter): where the outputs place the hose
+  HoseFrame frame_A;
   SimStatus status = SimStatus::kOk;  ///< outcome of the last step
 };
 

@@ -233,7 +233,8 @@ struct ReferenceSimulatorImpl {
     environment.Advance(frame, state_env);
     time_s = t_end;
     ++frame_count;
-    UpdateOutputs(frame);
+    // frame A at the end of the step, the instant the outputs are stamped
+    UpdateOutputs(FrameAfter(frame, dt));
     outputs.status = SimStatus::kOk;
     return outputs.status;
   }

@@ -60,7 +60,10 @@ struct DirectionCoefficients {
   std::array<double, kMaxModesPerDirection> c_dot{};  ///< dc_k/dt [m/s]
 };
 
-/// Everything the simulator publishes after a step.
+/// Everything the simulator publishes after a step. Every quantity is at the end of the step,
+/// the instant sim_time_s: the hose and basket in W are placed from the exit and frame A of that
+/// instant (the inputs of the step's start carried on over the step, FrameAfter), so that a
+/// picture of the tanker at sim_time_s and of the hose fit together.
 struct SimOutputs {
   double sim_time_s = 0.0;            ///< time at the end of the step [s]
   std::uint64_t frame = 0;            ///< steps taken since reset [-]

@@ -52,6 +52,43 @@ void FlyStraight(ModalSimulator& sim, const Config& config, int frames) {
   }
 }
 
+TEST(ModalSimulator, EveryWorldOutputIsAtTheEndOfTheStep) {
+  // the gust's heave pulse (0.3 m over 2 s): after the step from t to t + dt with the inputs of
+  // t, the outputs stamped t + dt place the hose from the exit of t + dt. FrameAfter carries the
+  // exit on with the acceleration of t: the rest is the jerk's dt^3/6 in position (the pulse's
+  // third derivative A/2 (2 pi/T)^3 = 4.7 m/s^3) and dt^2/2 in velocity, plus the rounding at
+  // 3048 m
+  constexpr double kJerk = 4.7;  // [m/s^3]
+  const Scenario scenario = LoadScenario(kScenarios + "gust.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  ModalSimulator sim(HoseSimParamsFromConfig(config));
+  const double dt = sim.dt();
+  const double position_tol = kJerk * dt * dt * dt / 6.0 + 16.0 * kEps * 3048.0;
+  const double velocity_tol = kJerk * dt * dt / 2.0 + 16.0 * kEps * 110.0;
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  const HoseEnvironment& environment = sim.sim_model().environment();
+  const EnvironmentState fresh = environment.MakeState();
+  double worst_p = 0.0, worst_v = 0.0, worst_basket = 0.0;
+  for (int k = 0; k < 800; ++k) {  // through the pulse (5 to 7 s)
+    ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, geometry, k * dt)), SimStatus::kOk);
+    const SimOutputs& o = sim.outputs();
+    // the clock adds dt per frame: one rounding of t per frame
+    ASSERT_NEAR(o.sim_time_s, (k + 1) * dt, (k + 1) * kEps * o.sim_time_s);
+    const HoseFrame at_stamp =
+        environment.Frame(ScenarioInputsAt(scenario, geometry, o.sim_time_s).tanker, fresh);
+    worst_p = std::max(worst_p, (o.p_WH - at_stamp.p_WH).norm());
+    worst_v = std::max(worst_v, (o.v_WH - at_stamp.v_WH).norm());
+    EXPECT_LT((o.q_WA.toRotationMatrix() - at_stamp.R_WA).norm(), 4.0 * kEps);
+    // and the basket from the same exit and frame as its position relative to it
+    worst_basket = std::max(worst_basket, (o.p_WD - (o.p_WH + o.q_WA * o.p_AD)).norm());
+  }
+  std::printf("[measured] exit at the stamp within %.2e m, %.2e m/s; basket from it %.2e m\n",
+              worst_p, worst_v, worst_basket);
+  EXPECT_LT(worst_p, position_tol);
+  EXPECT_LT(worst_v, velocity_tol);
+  EXPECT_LT(worst_basket, 16.0 * kEps * 3048.0);
+}
+
 TEST(ModalSimulator, StaysAtTheSteadyStateInSteadyFlight) {
   // the linearisation point is an exact equilibrium of the modal forces, and the air the hose
   // sees in steady flight is the one the steady state was solved in (free stream and the

@@ -59,6 +59,31 @@ TEST(ReferenceSimulator, StaysPutFromItsEquilibrium) {
   EXPECT_NEAR(ref.outputs().tension_root_N, tension, kTensionBound);
 }
 
+TEST(ReferenceSimulator, ItsWorldOutputsAreAtTheEndOfTheStep) {
+  // level flight at V: the outputs stamped t + dt place the exit where the tanker's is at t + dt
+  // (one frame's flight, V dt = 1.1 m, ahead of the inputs of t), to the rounding at 3048 m
+  constexpr double kRoundingTol = 16.0 * std::numeric_limits<double>::epsilon() * 3048.0;
+  const Config config = ConfigWithSegments(kTestSegments);
+  ReferenceSimulator ref(HoseSimParamsFromConfig(config));
+  const SimInputs level = SteadyFlightInputs(FlightConditionFromConfig(config));
+  const HoseEnvironment environment(HoseSimParamsFromConfig(config).environment);
+  const EnvironmentState fresh = environment.MakeState();
+  for (int k = 0; k < 10; ++k) {
+    SimInputs in = level;
+    in.tanker.p_WB += level.tanker.v_WB * (k * ref.dt());
+    ASSERT_EQ(ref.Step(in), SimStatus::kOk);
+    SimInputs at_stamp = level;
+    at_stamp.tanker.p_WB += level.tanker.v_WB * ref.outputs().sim_time_s;
+    const Vec3 exit = environment.Frame(at_stamp.tanker, fresh).p_WH;
+    EXPECT_NEAR((ref.outputs().p_WH - exit).norm(), 0.0, kRoundingTol) << k;
+    EXPECT_NEAR(
+        (ref.outputs().p_WD - (ref.outputs().p_WH + ref.outputs().q_WA * ref.outputs().p_AD))
+            .norm(),
+        0.0, kRoundingTol)
+        << k;
+  }
+}
+
 TEST(ReferenceSimulator, ItsSteadyLoadsHoldItsEquilibrium) {
   // the air of SteadyLoads() at the equilibrium is the air the static solve balanced: the
   // accelerations there are its residual (6e-10 m/s^2), with every flow field on
