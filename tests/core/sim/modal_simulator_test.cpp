@@ -1,5 +1,6 @@
 #include "core/sim/modal_simulator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/SVD>
 
+#include "core/common/format.hpp"
 #include "core/common/units.hpp"
 #include "core/config/config.hpp"
 #include "core/config/model_params.hpp"
@@ -87,6 +89,54 @@ TEST(ModalSimulator, EveryWorldOutputIsAtTheEndOfTheStep) {
   EXPECT_LT(worst_p, position_tol);
   EXPECT_LT(worst_v, velocity_tol);
   EXPECT_LT(worst_basket, 16.0 * kEps * 3048.0);
+}
+
+TEST(ModalSimulator, TheBasketIsWhereverTheFrameRateIsAtCommonTimes) {
+  // one scenario (the gust's 0.3 m heave pulse, 10 s) at 50, 100 and 200 Hz: the basket's world
+  // position at the times the runs share (every 20 ms). Every world output is at the end of
+  // its step, so what is left is the integration's: the inputs are held over each frame from its
+  // start, a delay of dt/2 on average (first order in dt), so two runs differ by
+  // (dt_a - dt_b)/2 times the basket's speed relative to the exit; the IMEX scheme's own error
+  // is of higher order. The bound takes twice that (the 200 Hz run's largest relative speed).
+  // A row placing the basket from the exit of the step's start would differ by V (dt_a - dt_b),
+  // 1.65 m between 50 and 200 Hz
+  constexpr double kSeconds = 10.0;
+  constexpr double kCommonStep = 0.02;  // [s]
+  const Scenario scenario = LoadScenario(kScenarios + "gust.yaml");
+  struct Run {
+    double rate_hz;
+    std::vector<Vec3> p_WD;  // at every common time
+    double max_speed_AD = 0.0;
+  };
+  std::vector<Run> runs = {{50.0, {}}, {100.0, {}}, {200.0, {}}};
+  for (Run& run : runs) {
+    const std::string rate = FormatNumber(run.rate_hz);
+    const Config config = LoadConfigForScenario(
+        kDefaultConfig, scenario, {"node.rate_hz=" + rate, "node.publish_rate_hz=" + rate});
+    ModalSimulator sim(HoseSimParamsFromConfig(config));
+    const double dt = sim.dt();
+    const auto per_common = static_cast<int>(std::lround(kCommonStep / dt));
+    const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+    Vec3 previous = sim.outputs().p_AD;
+    for (int k = 0; k * dt < kSeconds; ++k) {
+      ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, geometry, k * dt)), SimStatus::kOk);
+      run.max_speed_AD = std::max(run.max_speed_AD, (sim.outputs().p_AD - previous).norm() / dt);
+      previous = sim.outputs().p_AD;
+      if ((k + 1) % per_common == 0) run.p_WD.push_back(sim.outputs().p_WD);
+    }
+  }
+  const Run& fine = runs[2];
+  for (std::size_t r = 0; r < 2; ++r) {
+    ASSERT_EQ(runs[r].p_WD.size(), fine.p_WD.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < fine.p_WD.size(); ++i) {
+      worst = std::max(worst, (runs[r].p_WD[i] - fine.p_WD[i]).norm());
+    }
+    const double tol = 2.0 * 0.5 * (1.0 / runs[r].rate_hz - 1.0 / fine.rate_hz) * fine.max_speed_AD;
+    std::printf("[measured] basket in W, %g Hz against 200 Hz: %.3e m (bound %.3e m)\n",
+                runs[r].rate_hz, worst, tol);
+    EXPECT_LT(worst, tol) << runs[r].rate_hz;
+  }
 }
 
 TEST(ModalSimulator, StaysAtTheSteadyStateInSteadyFlight) {
