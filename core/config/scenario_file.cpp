@@ -40,12 +40,15 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
     t.Number("true_airspeed_mps", sc.tanker_airspeed_mps, "m/s", Closed(20.0, 340.0));
     t.Number("alpha_deg", sc.tanker_alpha_rad, "deg", Closed(-10.0, 20.0), kDegToRad);
     t.List("segments", sc.segments, kMaxScenarioSegments, [&](Reader& s, TankerSegment& seg) {
-      s.Require("kind", "straight|turn|speed_change|vertical_gust");
+      s.Require("kind", "straight|turn|speed_change|vertical_gust|heave|sway|lateral_offset");
       s.Enum("kind", seg.kind,
              {{"straight", TankerSegment::Kind::kStraight},
               {"turn", TankerSegment::Kind::kTurn},
               {"speed_change", TankerSegment::Kind::kSpeedChange},
-              {"vertical_gust", TankerSegment::Kind::kVerticalGust}});
+              {"vertical_gust", TankerSegment::Kind::kVerticalGust},
+              {"heave", TankerSegment::Kind::kHeave},
+              {"sway", TankerSegment::Kind::kSway},
+              {"lateral_offset", TankerSegment::Kind::kLateralOffset}});
       s.Require("duration_s", "a number in s");
       s.Number("duration_s", seg.duration_s, "s", {0.0, kMaxScenarioDuration_s, true, false});
       switch (seg.kind) {
@@ -67,6 +70,22 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
           s.Number("gust_amplitude_m", seg.gust_amplitude_m, "m", Closed(-50.0, 50.0));
           s.Require("gust_period_s", "a number in s");
           s.Number("gust_period_s", seg.gust_period_s, "s", {0.0, 600.0, true, false});
+          break;
+        case TankerSegment::Kind::kHeave:
+        case TankerSegment::Kind::kSway:
+          s.Require("amplitude_m", "a number in m");
+          s.Number("amplitude_m", seg.amplitude_m, "m", Closed(-50.0, 50.0));
+          s.Require("frequency_hz", "a number in Hz");
+          s.Number("frequency_hz", seg.frequency_hz, "Hz", {0.0, 10.0, true, false});
+          s.Require("cycles", "a whole number");
+          s.Integer("cycles", seg.cycles, 1, 1000000);
+          s.Number("ramp_cycles", seg.ramp_cycles, "cycles", schema::Positive());
+          break;
+        case TankerSegment::Kind::kLateralOffset:
+          s.Require("offset_m", "a number in m");
+          s.Number("offset_m", seg.offset_m, "m", Closed(-50.0, 50.0));
+          s.Require("ramp_s", "a number in s");
+          s.Number("ramp_s", seg.ramp_s, "s", {0.0, kMaxScenarioDuration_s, true, false});
           break;
         case TankerSegment::Kind::kStraight:
           break;

@@ -25,6 +25,15 @@ constexpr double kMaxSpeedChangeAcceleration = 3.0;
 /// Largest heave acceleration of a gust pulse [m/s^2]: a transport's gust load factor increment
 /// stays within about +-1 g.
 constexpr double kMaxHeaveAcceleration = kStandardGravity;
+/// Largest acceleration of a heave, sway or lateral offset [m/s^2]: a transport's limit
+/// manoeuvring load factor is 2.5 (CS 25.337), 1.5 g above level flight.
+constexpr double kMaxExcursionAcceleration = 1.5 * kStandardGravity;
+/// Highest heave or sway frequency [Hz]: five samples a cycle at the 50 Hz of the slowest host.
+constexpr double kMaxExcursionFrequency = 10.0;
+/// Largest heave or sway amplitude and lateral offset [m].
+constexpr double kMaxExcursion = 50.0;
+/// Samples of an envelope's rise where its peak acceleration is sought [-].
+constexpr int kEnvelopeSamples = 512;
 
 /// Gauss-Legendre nodes on [0, 1] and weights (5 points, exact to degree 9).
 constexpr std::array<double, 5> kGaussNodes = {0.0469100770306680, 0.2307653449471585, 0.5,
@@ -53,6 +62,7 @@ struct TankerMotion {
   double bank_rate = 0.0;      ///< phi_dot [rad/s]
   double bank_accel = 0.0;     ///< phi_ddot [rad/s^2]
   double airspeed_mps = 0.0;   ///< true airspeed V [m/s]
+  bool still_air = false;      ///< air data from the velocity (heave, sway, lateral offset)
 };
 
 Vec3 Horizontal(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad), 0.0}; }
@@ -335,6 +345,74 @@ TankerMotion VerticalGust(const TankerSegment& s, const TankerPlan::Start& start
   return m;
 }
 
+/// Straight and level tau [s] into the segment, the reference point moved by h [m] along the
+/// unit vector `direction` at the rate h_dot [m/s] and acceleration h_ddot [m/s^2].
+TankerMotion Displaced(const TankerPlan::Start& start, double tau, const Vec3& direction, double h,
+                       double h_dot, double h_ddot) {
+  TankerMotion m = Straight(start, tau);
+  m.p_W += h * direction;
+  m.v_W += h_dot * direction;
+  m.a_W = h_ddot * direction;
+  m.still_air = true;
+  return m;
+}
+
+/// A displacement and its first two derivatives.
+struct Excursion {
+  double h = 0.0;       ///< [m]
+  double h_dot = 0.0;   ///< [m/s]
+  double h_ddot = 0.0;  ///< [m/s^2]
+};
+
+/// The heave or sway h = A e(tau) sin(2 pi f tau) of segment `s`, tau [s] into it.
+Excursion Sinusoid(const TankerSegment& s, double tau) {
+  const double total = s.cycles / s.frequency_hz;
+  if (!(tau >= 0.0 && tau < total)) return {};
+  const double ramp = s.ramp_cycles / s.frequency_hz;
+  const double k = std::numbers::pi / ramp;
+  // the envelope rises over the first ramp and falls as its mirror image over the last
+  double e = 1.0, de = 0.0, dde = 0.0;
+  const bool rising = tau < ramp;
+  if (rising || tau > total - ramp) {
+    const double u = rising ? tau : total - tau;
+    const double sign = rising ? 1.0 : -1.0;
+    e = 0.5 * (1.0 - std::cos(k * u));
+    de = sign * 0.5 * k * std::sin(k * u);
+    dde = 0.5 * k * k * std::cos(k * u);
+  }
+  const double w = 2.0 * std::numbers::pi * s.frequency_hz;
+  const double sn = std::sin(w * tau);
+  const double cs = std::cos(w * tau);
+  const double a = s.amplitude_m;
+  return {a * e * sn, a * (de * sn + e * w * cs),
+          a * (dde * sn + 2.0 * de * w * cs - e * w * w * sn)};
+}
+
+/// The lateral offset d S(tau / T_r) of segment `s`, S(u) = 10u^3 - 15u^4 + 6u^5.
+Excursion Offset(const TankerSegment& s, double tau) {
+  const double u = std::clamp(tau / s.ramp_s, 0.0, 1.0);
+  const double d = s.offset_m;
+  const double t = s.ramp_s;
+  return {d * u * u * u * (10.0 - 15.0 * u + 6.0 * u * u),
+          d * 30.0 * u * u * (1.0 - u) * (1.0 - u) / t,
+          d * 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (t * t)};
+}
+
+/// Right of the track at `heading` [rad], horizontal.
+Vec3 RightOf(double heading_rad) { return {-std::sin(heading_rad), std::cos(heading_rad), 0.0}; }
+
+/// Largest |h''| of a heave or sway [m/s^2]: A w^2 between the ramps, the rise sampled (the
+/// fall is its mirror image).
+double SinusoidPeakAcceleration(const TankerSegment& s) {
+  const double w = 2.0 * std::numbers::pi * s.frequency_hz;
+  double peak = std::abs(s.amplitude_m) * w * w;
+  const double ramp = s.ramp_cycles / s.frequency_hz;
+  for (int i = 0; i <= kEnvelopeSamples; ++i) {
+    peak = std::max(peak, std::abs(Sinusoid(s, ramp * i / kEnvelopeSamples).h_ddot));
+  }
+  return peak;
+}
+
 /// The tanker at tau [s] into segment `s` that starts at `start`.
 TankerMotion SegmentAt(const TankerSegment& s, const TankerPlan::Start& start,
                        const TankerPlan::RollTable& roll_in, const TankerPlan::RollTable& roll_out,
@@ -346,6 +424,18 @@ TankerMotion SegmentAt(const TankerSegment& s, const TankerPlan::Start& start,
       return SpeedChange(s, start, tau);
     case TankerSegment::Kind::kVerticalGust:
       return VerticalGust(s, start, tau);
+    case TankerSegment::Kind::kHeave: {
+      const Excursion x = Sinusoid(s, tau);
+      return Displaced(start, tau, Vec3::UnitZ(), x.h, x.h_dot, x.h_ddot);
+    }
+    case TankerSegment::Kind::kSway: {
+      const Excursion x = Sinusoid(s, tau);
+      return Displaced(start, tau, RightOf(start.heading_rad), x.h, x.h_dot, x.h_ddot);
+    }
+    case TankerSegment::Kind::kLateralOffset: {
+      const Excursion x = Offset(s, tau);
+      return Displaced(start, tau, RightOf(start.heading_rad), x.h, x.h_dot, x.h_ddot);
+    }
     case TankerSegment::Kind::kStraight:
       break;
   }
@@ -519,6 +609,67 @@ void CheckScenario(const Scenario& sc) {
         }
         break;
       }
+      case TankerSegment::Kind::kHeave:
+      case TankerSegment::Kind::kSway: {
+        if (!(std::isfinite(s.amplitude_m) && std::abs(s.amplitude_m) <= kMaxExcursion)) {
+          fail(name + ".amplitude_m", name + ".amplitude_m = " + FormatNumber(s.amplitude_m) +
+                                          " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
+                                          FormatNumber(kMaxExcursion) + "] m");
+        }
+        if (!(s.frequency_hz > 0.0 && s.frequency_hz <= kMaxExcursionFrequency)) {
+          fail(name + ".frequency_hz", name + ".frequency_hz = " + FormatNumber(s.frequency_hz) +
+                                           " Hz: must be in (0, " +
+                                           FormatNumber(kMaxExcursionFrequency) + "] Hz");
+        }
+        if (!(s.cycles >= 1)) {
+          fail(name + ".cycles", name + ".cycles = " + std::to_string(s.cycles) + ": must be >= 1");
+        }
+        if (!(s.ramp_cycles > 0.0 && s.ramp_cycles <= 0.5 * s.cycles)) {
+          fail(name + ".ramp_cycles",
+               name + ".ramp_cycles = " + FormatNumber(s.ramp_cycles) +
+                   ": must be > 0 and <= cycles / 2 = " + FormatNumber(0.5 * s.cycles) +
+                   " (the rise and the fall may not overlap)");
+        }
+        const double length = s.cycles / s.frequency_hz;
+        if (!(length <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
+          fail(name + ".duration_s",
+               name + ".duration_s = " + FormatNumber(s.duration_s) +
+                   " s: must be >= cycles / frequency_hz = " + FormatNumber(length) + " s");
+        }
+        const double peak = SinusoidPeakAcceleration(s);
+        if (!(peak <= kMaxExcursionAcceleration)) {
+          fail(name + ".amplitude_m",
+               name + ".amplitude_m = " + FormatNumber(s.amplitude_m) + " m at " +
+                   FormatNumber(s.frequency_hz) + " Hz (ramp_cycles " +
+                   FormatNumber(s.ramp_cycles) + ") accelerates the tanker by " +
+                   FormatNumber(peak) + " m/s^2: must be <= " +
+                   FormatNumber(kMaxExcursionAcceleration) + " m/s^2 (1.5 g)");
+        }
+        break;
+      }
+      case TankerSegment::Kind::kLateralOffset: {
+        if (!(std::isfinite(s.offset_m) && std::abs(s.offset_m) <= kMaxExcursion)) {
+          fail(name + ".offset_m", name + ".offset_m = " + FormatNumber(s.offset_m) +
+                                       " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
+                                       FormatNumber(kMaxExcursion) + "] m");
+        }
+        if (!(s.ramp_s > 0.0 && s.ramp_s <= s.duration_s)) {
+          fail(name + ".ramp_s",
+               name + ".ramp_s = " + FormatNumber(s.ramp_s) +
+                   " s: must be > 0 s and <= duration_s = " + FormatNumber(s.duration_s) + " s");
+        }
+        // S'' peaks at 10 / sqrt(3) where u = (3 - sqrt 3) / 6
+        const double peak = std::abs(s.offset_m) * 10.0 / std::sqrt(3.0) / (s.ramp_s * s.ramp_s);
+        if (!(peak <= kMaxExcursionAcceleration)) {
+          fail(name + ".ramp_s",
+               name + ".ramp_s = " + FormatNumber(s.ramp_s) + " s: the offset of " +
+                   FormatNumber(s.offset_m) +
+                   " m accelerates the tanker by 10 |d| / (sqrt(3) T^2) = " + FormatNumber(peak) +
+                   " m/s^2: must be <= " + FormatNumber(kMaxExcursionAcceleration) +
+                   " m/s^2 (1.5 g)");
+        }
+        break;
+      }
       case TankerSegment::Kind::kStraight:
         break;
     }
@@ -643,6 +794,13 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geo
   tk.true_airspeed_mps = m.airspeed_mps;
   tk.alpha_rad = alpha;
   tk.beta_rad = 0.0;
+  if (m.still_air) {
+    // the air data of the velocity through still air, the attitude unchanged
+    const Vec3 v_T = R_WT.transpose() * m.v_W;
+    tk.true_airspeed_mps = v_T.norm();
+    tk.alpha_rad = std::atan2(v_T.z(), v_T.x());
+    tk.beta_rad = std::asin(v_T.y() / tk.true_airspeed_mps);
+  }
   tk.pressure_altitude_m = -m.p_W.z();
 
   const ReceiverPath& path = scenario.receiver;

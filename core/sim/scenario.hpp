@@ -29,13 +29,26 @@
 ///  - vertical gust: straight and level; the reference point heaves by
 ///    \f$z = \tfrac{A}{2}(1 - \cos(2\pi\tau/T_g))\f$ for \f$\tau < T_g\f$ (peak A at T_g/2),
 ///    attitude and air data unchanged (a prescribed root excitation, not a gust-response model).
+///  - heave / sway: straight and level; the reference point moves down (heave) or to the right of
+///    the track (sway) by \f$h = A\,e(\tau) \sin(2\pi f \tau)\f$ for the segment's N cycles
+///    \f$\tau < N/f\f$, then flies on on its track. The envelope e rises as
+///    \f$(1 - \cos(\pi\tau/T_r))/2\f$ over the first \f$T_r\f$ = ramp_cycles / f and falls
+///    as its mirror image over the last, so that h, its velocity and acceleration start and end
+///    at zero (a smooth start and end).
+///  - lateral offset: straight and level; the reference point moves to the right of the track by
+///    \f$d\,S(\tau/T_r)\f$ over the ramp \f$T_r\f$, \f$S(u) = 10u^3 - 15u^4 + 6u^5\f$ (the
+///    quintic with zero rate and acceleration at both ends), and stays offset.
+///  Heave, sway and lateral offset move the tanker through still air: attitude unchanged, the
+///  air data those of its velocity (TAS \f$|v|\f$, alpha and beta of v in T), so that the
+///  hose meets the relative wind of the exit's motion (as `aar_sim response` with still air).
 /// Attitude: \f$R_{WT} = R_z(\psi) R_x(\phi) R_y(\alpha)\f$ (heading, bank about the horizontal
 /// velocity, the scenario's angle of attack as pitch above the velocity), so the air-relative
 /// velocity in T has exactly angle of attack alpha and zero sideslip, as the air data say; in
 /// straight flight this is Euler (0, alpha, psi). \f$\omega_W = \dot\psi e_z + \dot\phi R_z(\psi)
 /// e_x\f$, w_WB_B = R_WT^T omega_W. In a bank the body x axis points atan(tan(alpha) sin(phi))
 /// inside the track, and frame A (horizontal projection of body x) turns with it.
-/// Air data: TAS V, alpha, beta 0, pressure altitude -p_W.z().
+/// Air data: TAS V, alpha, beta 0, pressure altitude -p_W.z() (heave, sway and lateral offset:
+/// those of the velocity, above).
 ///
 /// Receiver: the probe tip P moves in frame A along straight lines between the waypoints
 /// (velocity in A piecewise constant, jumping at a waypoint; held before the first and after the
@@ -71,10 +84,13 @@ struct ScenarioGeometry {
 struct TankerSegment {
   /// What the tanker does during the segment.
   enum class Kind {
-    kStraight,     ///< straight and level at constant speed
-    kTurn,         ///< coordinated level turn: roll in at a rate, hold the bank, roll out
-    kSpeedChange,  ///< level, constant acceleration to a new true airspeed
-    kVerticalGust  ///< straight and level; the tanker's reference point heaves (1 - cos) pulse
+    kStraight,      ///< straight and level at constant speed
+    kTurn,          ///< coordinated level turn: roll in at a rate, hold the bank, roll out
+    kSpeedChange,   ///< level, constant acceleration to a new true airspeed
+    kVerticalGust,  ///< straight and level; the tanker's reference point heaves (1 - cos) pulse
+    kHeave,         ///< straight and level; a smoothly started sinusoid down, in still air
+    kSway,          ///< straight and level; a smoothly started sinusoid right, in still air
+    kLateralOffset  ///< straight and level; a smooth move right of the track by an offset
   };
   Kind kind = Kind::kStraight;   ///< type
   double duration_s = 0.0;       ///< length of the segment [s]
@@ -86,6 +102,12 @@ struct TankerSegment {
   double target_airspeed_mps = 0.0;  ///< kSpeedChange: speed at the end [m/s]
   double gust_amplitude_m = 0.0;     ///< kVerticalGust: peak heave, down > 0 [m]
   double gust_period_s = 0.0;        ///< kVerticalGust: pulse length [s]
+  double amplitude_m = 0.0;          ///< kHeave (down > 0), kSway (right > 0): amplitude A [m]
+  double frequency_hz = 0.0;         ///< kHeave, kSway: frequency f [Hz]
+  int cycles = 0;                    ///< kHeave, kSway: whole cycles N [-]
+  double ramp_cycles = 1.0;          ///< kHeave, kSway: cycles of the envelope's rise and fall [-]
+  double offset_m = 0.0;             ///< kLateralOffset: offset d, right of the track > 0 [m]
+  double ramp_s = 0.0;               ///< kLateralOffset: time of the move T_r [s]
 };
 
 /// The receiver's path: the probe tip relative to the hose exit in frame A, as (trail, lateral,

@@ -249,6 +249,52 @@ TEST(ScenarioRejects, GustTooViolent) {
       {"s.yaml:5", "tanker.segments[1].gust_period_s = 1 s", "m/s^2", "(1 g)"});
 }
 
+TEST(ScenarioRejects, HeaveWithoutFrequency) {
+  ExpectRejected(WithSegment("{kind: heave, duration_s: 10, amplitude_m: 0.5, cycles: 3}"),
+                 {"s.yaml:5", "missing key 'tanker.segments[1].frequency_hz'"});
+}
+
+TEST(ScenarioRejects, HeaveFrequencyOutOfRange) {
+  ExpectRejected(
+      WithSegment("{kind: heave, duration_s: 10, amplitude_m: 0.01, frequency_hz: 20, cycles: 3}"),
+      {"s.yaml:5", "frequency_hz", "20", "Hz"});
+}
+
+TEST(ScenarioRejects, SwayCyclesLongerThanTheSegment) {
+  ExpectRejected(
+      WithSegment("{kind: sway, duration_s: 10, amplitude_m: 0.5, frequency_hz: 0.3, cycles: 6}"),
+      {"s.yaml:5", "tanker.segments[1].duration_s = 10 s", "cycles / frequency_hz = 20 s"});
+}
+
+TEST(ScenarioRejects, SwayRampOverlappingItsFall) {
+  ExpectRejected(WithSegment("{kind: sway, duration_s: 10, amplitude_m: 0.5, frequency_hz: 1, "
+                             "cycles: 4, ramp_cycles: 3}"),
+                 {"s.yaml:5", "tanker.segments[1].ramp_cycles = 3", "<= cycles / 2 = 2"});
+}
+
+TEST(ScenarioRejects, HeaveTooViolent) {
+  // 0.5 m at 1 Hz: A w^2 = 19.7 m/s^2 above 1.5 g
+  ExpectRejected(
+      WithSegment("{kind: heave, duration_s: 10, amplitude_m: 0.5, frequency_hz: 1, cycles: 5}"),
+      {"s.yaml:5", "tanker.segments[1].amplitude_m = 0.5 m", "m/s^2", "(1.5 g)"});
+}
+
+TEST(ScenarioRejects, LateralOffsetRampLongerThanTheSegment) {
+  ExpectRejected(WithSegment("{kind: lateral_offset, duration_s: 5, offset_m: 2, ramp_s: 6}"),
+                 {"s.yaml:5", "tanker.segments[1].ramp_s = 6 s", "<= duration_s = 5 s"});
+}
+
+TEST(ScenarioRejects, LateralOffsetTooFast) {
+  // 10 |d| / (sqrt(3) T^2) = 10 x 20 / (1.73 x 1) = 115 m/s^2
+  ExpectRejected(WithSegment("{kind: lateral_offset, duration_s: 5, offset_m: 20, ramp_s: 1}"),
+                 {"s.yaml:5", "tanker.segments[1].ramp_s = 1 s", "m/s^2", "(1.5 g)"});
+}
+
+TEST(ScenarioRejects, LateralOffsetWithoutOffset) {
+  ExpectRejected(WithSegment("{kind: lateral_offset, duration_s: 5, ramp_s: 2}"),
+                 {"s.yaml:5", "missing key 'tanker.segments[1].offset_m'"});
+}
+
 TEST(ScenarioRejects, ReceiverWithoutWaypoints) {
   ExpectRejected("receiver:\n  id: 3", {"s.yaml:2", "missing key 'receiver.waypoints'"});
 }
@@ -835,6 +881,110 @@ TEST(ScenarioTanker, GustPulseIsConsistent) {
   EXPECT_EQ(after.p_WB.z(), z0);
   EXPECT_EQ(after.v_WB.z(), 0.0);
   EXPECT_EQ(after.pressure_altitude_m, -z0);
+}
+
+/// A scenario of a straight second, `segment`, and straight flight after it, at 105 m/s.
+Scenario ExcursionScenario(const std::string& segment) {
+  return LoadScenarioFromString(
+      "duration_s: 60\ntanker:\n  true_airspeed_mps: 105\n  heading_deg: 30\n  segments:\n"
+      "    - {kind: straight, duration_s: 1}\n    - " +
+          segment + "\n",
+      "s.yaml");
+}
+
+/// The tanker of `sc` at t [s] with the shipped geometry.
+AircraftKinematics TankerOf(const Scenario& sc, double t) {
+  return ScenarioInputsAt(sc, ScenarioGeometry{}, t).tanker;
+}
+
+/// Where a tanker at 105 m/s heading 30 deg would be at t [s] without the excursion [m].
+Vec3 OnTrack(const Scenario& sc, double t) {
+  return sc.tanker_start_W +
+         105.0 * t * Vec3(std::cos(sc.tanker_heading_rad), std::sin(sc.tanker_heading_rad), 0.0);
+}
+
+TEST(ScenarioTanker, HeaveAndSwayAreSmoothlyStartedSinusoidsThroughStillAir) {
+  // 0.25 m at 1 Hz (A w^2 = 9.9 m/s^2, the case a 1 g gust cannot make), 6 cycles, one-cycle
+  // rise and fall. Central differences over h = 1e-4 s: truncation h^2/6 |h'''| with
+  // |h'''| <= A (w + pi)^3 = 240 m/s^3, rounding 4 eps |p| / h with |p| <= 4000 m
+  constexpr double kH = 1.0e-4;
+  constexpr double kTolV = kH * kH / 6.0 * 240.0 + 4.0 * kEps * 4000.0 / kH;
+  constexpr double kTolA = kH * kH / 6.0 * 2400.0 + 4.0 * kEps * 110.0 / kH;  // |h''''| ~ 10 x
+  constexpr double kTolPosition = 8.0 * kEps * 4000.0;  // a few roundings at |p| = 4000 m
+  constexpr double kTolAngle = 64.0 * kEps;  // the roundings of v turned into T, relative [rad]
+  constexpr double kAmplitude = 0.25;
+  const double w = 2.0 * std::numbers::pi;
+  for (const bool heave : {true, false}) {
+    SCOPED_TRACE(heave ? "heave" : "sway");
+    const Scenario sc =
+        ExcursionScenario(std::string("{kind: ") + (heave ? "heave" : "sway") +
+                          ", duration_s: 8, amplitude_m: 0.25, frequency_hz: 1, cycles: 6}");
+    const Vec3 direction =
+        heave ? Vec3::UnitZ()
+              : Vec3(-std::sin(sc.tanker_heading_rad), std::cos(sc.tanker_heading_rad), 0.0);
+    // away from the joints of the envelope (tau = 0, 1, 5, 6), where the jerk jumps and a central
+    // difference of v errs by h |jump| / 4; continuity there is checked below
+    for (double tau : {0.3, 0.77, 2.25, 4.6, 5.5, 5.9}) {
+      SCOPED_TRACE(tau);
+      const double t = 1.0 + tau;
+      const AircraftKinematics now = TankerOf(sc, t);
+      const AircraftKinematics after = TankerOf(sc, t + kH);
+      const AircraftKinematics before = TankerOf(sc, t - kH);
+      EXPECT_LE(((after.p_WB - before.p_WB) / (2.0 * kH) - now.v_WB).norm(), kTolV);
+      EXPECT_LE(((after.v_WB - before.v_WB) / (2.0 * kH) - now.a_WB).norm(), kTolA);
+      // the excursion lies along its direction only; the envelope is 1 between the ramps
+      const double h = (now.p_WB - OnTrack(sc, t)).dot(direction);
+      EXPECT_NEAR((now.p_WB - OnTrack(sc, t) - h * direction).norm(), 0.0, kTolPosition);
+      if (tau >= 1.0 && tau <= 5.0) {
+        EXPECT_NEAR(h, kAmplitude * std::sin(w * tau), kTolPosition);
+      }
+      // still air: the air data are the velocity's in T, the attitude unchanged
+      const double h_dot = now.v_WB.dot(direction);
+      EXPECT_NEAR(now.true_airspeed_mps, std::hypot(105.0, h_dot), kTolV);
+      if (heave) {
+        EXPECT_NEAR(now.alpha_rad, sc.tanker_alpha_rad + std::atan2(h_dot, 105.0), kTolAngle);
+        EXPECT_NEAR(now.beta_rad, 0.0, kTolAngle);
+      } else {
+        EXPECT_NEAR(now.alpha_rad, sc.tanker_alpha_rad, kTolAngle);
+        EXPECT_NEAR(now.beta_rad, std::atan2(h_dot, 105.0), kTolAngle);
+      }
+      EXPECT_EQ(now.q_WB.coeffs(), TankerOf(sc, 0.5).q_WB.coeffs());
+    }
+    // a smooth start and end: position, velocity and acceleration leave and return to the track
+    for (double t : {1.0, 7.0, 8.5}) {
+      const AircraftKinematics k = TankerOf(sc, t);
+      EXPECT_NEAR((k.p_WB - OnTrack(sc, t)).norm(), 0.0, kTolPosition) << t;
+      EXPECT_NEAR(k.v_WB.dot(direction), 0.0, kTolV) << t;
+      EXPECT_NEAR(k.a_WB.norm(), 0.0, kTolA) << t;
+    }
+  }
+}
+
+TEST(ScenarioTanker, LateralOffsetMovesTheTrackSideways) {
+  // 3 m right over 6 s (peak 10 |d| / (sqrt 3 T^2) = 0.48 m/s^2), then straight on the new track
+  constexpr double kTolPosition = 8.0 * kEps * 4000.0;  // a few roundings at |p| = 4000 m
+  constexpr double kH = 1.0e-4;
+  // |S'''| d / T^3 <= 60 x 3 / 216 = 0.83 m/s^3; rounding 4 eps |p| / h
+  constexpr double kTolV = kH * kH / 6.0 * 0.83 + 4.0 * kEps * 4000.0 / kH;
+  constexpr double kTolAngle = 64.0 * kEps;  // the roundings of v turned into T, relative [rad]
+  const Scenario sc =
+      ExcursionScenario("{kind: lateral_offset, duration_s: 10, offset_m: 3, ramp_s: 6}");
+  const Vec3 right(-std::sin(sc.tanker_heading_rad), std::cos(sc.tanker_heading_rad), 0.0);
+  const Vec3 track(std::cos(sc.tanker_heading_rad), std::sin(sc.tanker_heading_rad), 0.0);
+  for (double t : {1.0, 2.0, 4.0, 6.9}) {
+    const AircraftKinematics now = TankerOf(sc, t);
+    const AircraftKinematics after = TankerOf(sc, t + kH);
+    const AircraftKinematics before = TankerOf(sc, t - kH);
+    EXPECT_LE(((after.p_WB - before.p_WB) / (2.0 * kH) - now.v_WB).norm(), kTolV) << t;
+  }
+  // halfway: S(1/2) = 1/2
+  EXPECT_NEAR((TankerOf(sc, 4.0).p_WB - OnTrack(sc, 4.0)).dot(right), 1.5, kTolPosition);
+  for (double t : {7.0, 11.0, 30.0}) {  // the rest of the segment and the straight after it
+    const AircraftKinematics k = TankerOf(sc, t);
+    EXPECT_NEAR((k.p_WB - OnTrack(sc, t) - 3.0 * right).norm(), 0.0, kTolPosition) << t;
+    EXPECT_NEAR((k.v_WB - 105.0 * track).norm(), 0.0, kTolV) << t;
+    EXPECT_NEAR(k.beta_rad, 0.0, kTolAngle) << t;
+  }
 }
 
 TEST(ScenarioTanker, UnpreparedScenarioFliesStraight) {
