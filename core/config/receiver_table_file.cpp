@@ -146,13 +146,8 @@ bool SameValue(double a, double b) {
   return std::abs(a - b) <= kCaseMatchTolerance * std::max(1.0, std::max(std::abs(a), std::abs(b)));
 }
 
-}  // namespace
-
-ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::string& origin) {
-  Reader reader(text, origin);
-  ReceiverFlowTableData data;
-
-  // header: magic word and version
+/// The magic word, the version and the frame line.
+void ReadPreamble(Reader& reader) {
   Line line;
   if (!reader.Next(line)) {
     throw reader.Error(reader.end_line(), "aar_flow_table", "truncated: empty file");
@@ -171,8 +166,11 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
   if (line.fields.front() != "frame" || line.fields.size() != 2 || line.fields[1] != "R") {
     throw reader.Error(line.number, "frame", "expected 'frame R'");
   }
+}
 
-  // grid
+/// The grid's corner, spacing and points into `data`; returns the number of nodes [-] and sets
+/// `points_line_number` to the line of the points.
+std::size_t ReadGrid(Reader& reader, ReceiverFlowTableData& data, int& points_line_number) {
   const std::vector<double> box_min = reader.Numbers("box_min_m", 3);
   const Line spacing_line = reader.Require("spacing_m");
   for (int d = 0; d < 3; ++d) data.box_min_R[d] = box_min[static_cast<std::size_t>(d)];
@@ -209,35 +207,51 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
     throw reader.Error(points_line.number, "points", "grid of more than 1e7 nodes");
   }
 
-  // flight-condition axes
+  points_line_number = points_line.number;
+  return static_cast<std::size_t>(nodes);
+}
+
+/// The flight-condition axes into `data` (angles in rad), their values as written in
+/// `alphas_deg`, `betas_deg` [deg]; returns the number of cases [-].
+std::size_t ReadAxes(Reader& reader, ReceiverFlowTableData& data, std::vector<double>& alphas_deg,
+                     std::vector<double>& betas_deg) {
   data.airspeeds = reader.Axis("airspeed_mps", 0.0, 1000.0, true);
   data.alphas = reader.Axis("alpha_deg", -90.0, 90.0, true);
   data.betas = reader.Axis("beta_deg", -90.0, 90.0, true);
-  const std::vector<double> alphas_deg = data.alphas;
-  const std::vector<double> betas_deg = data.betas;
+  alphas_deg = data.alphas;
+  betas_deg = data.betas;
   for (double& a : data.alphas) a *= kDegToRad;
   for (double& b : data.betas) b *= kDegToRad;
   const std::size_t cases = data.airspeeds.size() * data.alphas.size() * data.betas.size();
   if (cases > kMaxFlowTableCases) {
-    throw reader.Error(line.number, "beta_deg", "more than 1e4 flight conditions");
+    // the line just read is the beta_deg axis
+    throw reader.Error(reader.end_line() - 1, "beta_deg", "more than 1e4 flight conditions");
   }
 
-  // the header's claim against the text, before anything is allocated for it: every increment
-  // line holds at least "0 0 0\n", every case line at least "case 1 1 1\n"
-  const auto n_nodes = static_cast<std::size_t>(nodes);
+  return cases;
+}
+
+/// Refuses a header whose nodes x cases cannot fit in `text_bytes`, before anything is
+/// allocated for them: every increment line holds at least "0 0 0\n", every case line at least
+/// "case 1 1 1\n".
+void CheckClaimAgainstSize(const Reader& reader, int points_line_number, std::size_t n_nodes,
+                           std::size_t cases, std::size_t text_bytes) {
   const double least_bytes =
       static_cast<double>(cases) *
       (static_cast<double>(n_nodes) * static_cast<double>(kLeastIncrementBytes) +
        static_cast<double>(kLeastCaseBytes));
-  if (least_bytes > static_cast<double>(text.size())) {
-    throw reader.Error(points_line.number, "points",
+  if (least_bytes > static_cast<double>(text_bytes)) {
+    throw reader.Error(points_line_number, "points",
                        std::to_string(n_nodes) + " nodes x " + std::to_string(cases) +
                            " flight conditions need at least " + FormatNumber(least_bytes) +
-                           " bytes of increments, the table has " + std::to_string(text.size()) +
+                           " bytes of increments, the table has " + std::to_string(text_bytes) +
                            " bytes in all");
   }
+}
 
-  // cases
+/// Every case's header line and increments into `data`.
+void ReadCases(Reader& reader, ReceiverFlowTableData& data, const std::vector<double>& alphas_deg,
+               const std::vector<double>& betas_deg, std::size_t n_nodes, std::size_t cases) {
   const double bound = IncrementBound(data);
   data.increments_R.reserve(cases * n_nodes);
   for (std::size_t iv = 0; iv < data.airspeeds.size(); ++iv) {
@@ -295,8 +309,10 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
       }
     }
   }
+}
 
-  // trailer
+/// The closing 'end' and nothing after it.
+void ReadTrailer(Reader& reader) {
   Line end;
   if (!reader.Next(end)) {
     throw reader.Error(reader.end_line(), "end", "truncated: end of file, expected 'end'");
@@ -309,6 +325,22 @@ ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::str
   if (Line extra; reader.Next(extra)) {
     throw reader.Error(extra.number, "end", "unexpected content after 'end'");
   }
+}
+
+}  // namespace
+
+ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::string& origin) {
+  Reader reader(text, origin);
+  ReceiverFlowTableData data;
+  ReadPreamble(reader);
+  int points_line_number = 0;
+  const std::size_t n_nodes = ReadGrid(reader, data, points_line_number);
+  std::vector<double> alphas_deg;
+  std::vector<double> betas_deg;
+  const std::size_t cases = ReadAxes(reader, data, alphas_deg, betas_deg);
+  CheckClaimAgainstSize(reader, points_line_number, n_nodes, cases, text.size());
+  ReadCases(reader, data, alphas_deg, betas_deg, n_nodes, cases);
+  ReadTrailer(reader);
   return ReceiverFlowTable(std::move(data), origin);
 }
 

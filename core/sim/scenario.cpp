@@ -501,31 +501,224 @@ void ProbePathAt(const ReceiverPath& path, double t, Vec3& tld, Vec3& tld_rate) 
 ScenarioError::ScenarioError(std::string key, const std::string& rule)
     : InputError(rule), key_(std::move(key)) {}
 
+namespace {
+
+/// Throws the ScenarioError of `key` with `what`.
+[[noreturn]] void Fail(const std::string& key, const std::string& what) {
+  throw ScenarioError(key, what);
+}
+
+/// The rules of a turn segment `name`.
+void CheckTurn(const TankerSegment& s, const std::string& name) {
+  const double bank_deg = s.bank_rad / kDegToRad;
+  if (!(std::abs(bank_deg) > 0.0 && std::abs(bank_deg) <= 60.0)) {
+    Fail(name + ".bank_deg", name + ".bank_deg = " + FormatNumber(bank_deg) +
+                                 " deg: must be non-zero and within [-60, 60] deg");
+  }
+  const double rate_deg = s.roll_rate_radps / kDegToRad;
+  if (!(rate_deg > 0.0 && rate_deg <= 90.0)) {
+    Fail(name + ".roll_rate_deg_per_s", name + ".roll_rate_deg_per_s = " + FormatNumber(rate_deg) +
+                                            " deg/s: must be in (0, 90] deg/s");
+  }
+  const double accel_deg = s.roll_accel_radps2 / kDegToRad;
+  if (!(std::isfinite(accel_deg) && accel_deg >= 0.0)) {
+    Fail(name + ".roll_acceleration_deg_per_s2",
+         name + ".roll_acceleration_deg_per_s2 = " + FormatNumber(accel_deg) +
+             " deg/s^2: must be finite and > 0 deg/s^2");
+  }
+  // the slack forgives the rounding of deg -> rad in a turn that only rolls in and out
+  const double rolling = 2.0 * RollTime(s);
+  if (!(rolling <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
+    std::string rule = "2 |bank_deg| / roll_rate_deg_per_s";
+    if (Ramped(s)) {
+      rule = Profile(s).t_hold > 0.0
+                 ? "2 (|bank_deg| / roll_rate_deg_per_s + roll_rate_deg_per_s / "
+                   "roll_acceleration_deg_per_s2)"
+                 : "4 sqrt(|bank_deg| / roll_acceleration_deg_per_s2)";
+    }
+    Fail(name + ".duration_s", name + ".duration_s = " + FormatNumber(s.duration_s) +
+                                   " s: must be >= the roll-in and roll-out time " + rule + " = " +
+                                   FormatNumber(rolling) + " s");
+  }
+}
+
+/// The rules of a speed change `name` from `airspeed` [m/s].
+void CheckSpeedChange(const TankerSegment& s, const std::string& name, double airspeed) {
+  const double target = s.target_airspeed_mps;
+  if (!(target >= 20.0 && target <= 340.0)) {
+    Fail(name + ".target_airspeed_mps", name + ".target_airspeed_mps = " + FormatNumber(target) +
+                                            " m/s: must be in [20, 340] m/s");
+  }
+  const double accel = std::abs(target - airspeed) / s.duration_s;
+  if (!(accel <= kMaxSpeedChangeAcceleration)) {
+    Fail(name + ".duration_s",
+         name + ".duration_s = " + FormatNumber(s.duration_s) + " s: the change from " +
+             FormatNumber(airspeed) + " to " + FormatNumber(target) + " m/s takes " +
+             FormatNumber(accel) +
+             " m/s^2: must be <= " + FormatNumber(kMaxSpeedChangeAcceleration) + " m/s^2");
+  }
+}
+
+/// The rules of a 1-cos vertical gust `name`.
+void CheckVerticalGust(const TankerSegment& s, const std::string& name) {
+  if (!std::isfinite(s.gust_amplitude_m) || std::abs(s.gust_amplitude_m) > 50.0) {
+    Fail(name + ".gust_amplitude_m", name +
+                                         ".gust_amplitude_m = " + FormatNumber(s.gust_amplitude_m) +
+                                         " m: must be in [-50, 50] m");
+  }
+  if (!(s.gust_period_s > 0.0 && s.gust_period_s <= s.duration_s)) {
+    Fail(name + ".gust_period_s",
+         name + ".gust_period_s = " + FormatNumber(s.gust_period_s) +
+             " s: must be > 0 s and <= duration_s = " + FormatNumber(s.duration_s) + " s");
+  }
+  const double w = 2.0 * std::numbers::pi / s.gust_period_s;
+  const double peak_accel = 0.5 * std::abs(s.gust_amplitude_m) * w * w;
+  if (!(peak_accel <= kMaxHeaveAcceleration)) {
+    Fail(name + ".gust_period_s", name + ".gust_period_s = " + FormatNumber(s.gust_period_s) +
+                                      " s: the pulse of " + FormatNumber(s.gust_amplitude_m) +
+                                      " m peaks at 2 pi^2 |A| / T^2 = " + FormatNumber(peak_accel) +
+                                      " m/s^2: must be <= " + FormatNumber(kMaxHeaveAcceleration) +
+                                      " m/s^2 (1 g)");
+  }
+}
+
+/// The rules of a heave or sway sinusoid `name`.
+void CheckSinusoid(const TankerSegment& s, const std::string& name) {
+  if (!(std::isfinite(s.amplitude_m) && std::abs(s.amplitude_m) <= kMaxExcursion)) {
+    Fail(name + ".amplitude_m", name + ".amplitude_m = " + FormatNumber(s.amplitude_m) +
+                                    " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
+                                    FormatNumber(kMaxExcursion) + "] m");
+  }
+  if (!(s.frequency_hz > 0.0 && s.frequency_hz <= kMaxExcursionFrequency)) {
+    Fail(name + ".frequency_hz", name + ".frequency_hz = " + FormatNumber(s.frequency_hz) +
+                                     " Hz: must be in (0, " + FormatNumber(kMaxExcursionFrequency) +
+                                     "] Hz");
+  }
+  if (!(s.cycles >= 1)) {
+    Fail(name + ".cycles", name + ".cycles = " + std::to_string(s.cycles) + ": must be >= 1");
+  }
+  if (!(s.ramp_cycles > 0.0 && s.ramp_cycles <= 0.5 * s.cycles)) {
+    Fail(name + ".ramp_cycles",
+         name + ".ramp_cycles = " + FormatNumber(s.ramp_cycles) +
+             ": must be > 0 and <= cycles / 2 = " + FormatNumber(0.5 * s.cycles) +
+             " (the rise and the fall may not overlap)");
+  }
+  const double length = s.cycles / s.frequency_hz;
+  if (!(length <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
+    Fail(name + ".duration_s",
+         name + ".duration_s = " + FormatNumber(s.duration_s) +
+             " s: must be >= cycles / frequency_hz = " + FormatNumber(length) + " s");
+  }
+  const double peak = SinusoidPeakAcceleration(s);
+  if (!(peak <= kMaxExcursionAcceleration)) {
+    Fail(name + ".amplitude_m",
+         name + ".amplitude_m = " + FormatNumber(s.amplitude_m) + " m at " +
+             FormatNumber(s.frequency_hz) + " Hz (ramp_cycles " + FormatNumber(s.ramp_cycles) +
+             ") accelerates the tanker by " + FormatNumber(peak) +
+             " m/s^2: must be <= " + FormatNumber(kMaxExcursionAcceleration) + " m/s^2 (1.5 g)");
+  }
+}
+
+/// The rules of a lateral offset `name`.
+void CheckLateralOffset(const TankerSegment& s, const std::string& name) {
+  if (!(std::isfinite(s.offset_m) && std::abs(s.offset_m) <= kMaxExcursion)) {
+    Fail(name + ".offset_m", name + ".offset_m = " + FormatNumber(s.offset_m) +
+                                 " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
+                                 FormatNumber(kMaxExcursion) + "] m");
+  }
+  if (!(s.ramp_s > 0.0 && s.ramp_s <= s.duration_s)) {
+    Fail(name + ".ramp_s",
+         name + ".ramp_s = " + FormatNumber(s.ramp_s) +
+             " s: must be > 0 s and <= duration_s = " + FormatNumber(s.duration_s) + " s");
+  }
+  // S'' peaks at 10 / sqrt(3) where u = (3 - sqrt 3) / 6
+  const double peak = std::abs(s.offset_m) * 10.0 / std::sqrt(3.0) / (s.ramp_s * s.ramp_s);
+  if (!(peak <= kMaxExcursionAcceleration)) {
+    Fail(name + ".ramp_s",
+         name + ".ramp_s = " + FormatNumber(s.ramp_s) + " s: the offset of " +
+             FormatNumber(s.offset_m) +
+             " m accelerates the tanker by 10 |d| / (sqrt(3) T^2) = " + FormatNumber(peak) +
+             " m/s^2: must be <= " + FormatNumber(kMaxExcursionAcceleration) + " m/s^2 (1.5 g)");
+  }
+}
+
+/// The rules of the receiver's path.
+void CheckReceiver(const Scenario& sc) {
+  const ReceiverPath& r = sc.receiver;
+  if (r.present) {
+    if (r.time_s.empty() || r.time_s.size() != r.probe_tld_m.size()) {
+      Fail("receiver.waypoints", "receiver.waypoints: must have at least one waypoint");
+    }
+    if (r.time_s.size() > kMaxScenarioWaypoints) {
+      Fail("receiver.waypoints", "receiver.waypoints has " + std::to_string(r.time_s.size()) +
+                                     " entries: at most " + std::to_string(kMaxScenarioWaypoints));
+    }
+    for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+      const std::string name = "receiver.waypoints[" + std::to_string(i) + "]";
+      if (!(std::isfinite(r.time_s[i]) && r.time_s[i] >= 0.0)) {
+        Fail(name + ".time_s",
+             name + ".time_s = " + FormatNumber(r.time_s[i]) + " s: must be finite and >= 0 s");
+      }
+      if (i > 0 && !(r.time_s[i] > r.time_s[i - 1])) {
+        Fail(name + ".time_s", name + ".time_s = " + FormatNumber(r.time_s[i]) +
+                                   " s: must be > the previous waypoint's time " +
+                                   FormatNumber(r.time_s[i - 1]) + " s");
+      }
+      const Vec3& tld = r.probe_tld_m[i];
+      if (!tld.allFinite() || !(tld.x() > 0.0)) {
+        Fail(name + ".probe_tld_m", name + ".probe_tld_m[0] = " + FormatNumber(tld.x()) +
+                                        " m: the trail must be > 0 m (behind the hose exit)");
+      }
+    }
+    if (r.id == sc.tanker_id) {
+      Fail("receiver.id", "receiver.id = " + std::to_string(r.id) +
+                              ": must differ from tanker.id = " + std::to_string(sc.tanker_id));
+    }
+  }
+}
+
+/// The rules of the configuration overrides a scenario carries.
+void CheckOverrides(const Scenario& sc) {
+  for (std::size_t i = 0; i < sc.config_overrides.size(); ++i) {
+    const std::string& o = sc.config_overrides[i];
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      Fail("config_overrides",
+           "config_overrides[" + std::to_string(i) + "] = '" + o + "': expected dotted.key=value");
+    }
+    // a scenario file travels between people: it may change the physics, never the node's own
+    // settings (its domain, QoS file, real-time priority, ids)
+    if (o.compare(0, 5, "node.") == 0 || o.compare(0, 5, "node=") == 0) {
+      Fail("config_overrides", "config_overrides[" + std::to_string(i) + "] = '" + o +
+                                   "': a scenario may not set node.* (the node's own settings)");
+    }
+  }
+}
+
+}  // namespace
+
 void CheckScenario(const Scenario& sc) {
-  auto fail = [](const std::string& key, const std::string& what) {
-    throw ScenarioError(key, what);
-  };
   if (!(sc.duration_s > 0.0 && sc.duration_s <= kMaxScenarioDuration_s)) {
-    fail("duration_s", "duration_s = " + FormatNumber(sc.duration_s) + " s: must be in (0, " +
+    Fail("duration_s", "duration_s = " + FormatNumber(sc.duration_s) + " s: must be in (0, " +
                            FormatNumber(kMaxScenarioDuration_s) + "] s");
   }
   if (!sc.tanker_start_W.allFinite() || !std::isfinite(sc.tanker_heading_rad) ||
       !std::isfinite(sc.tanker_alpha_rad)) {
-    fail("tanker", "tanker start state: must be finite");
+    Fail("tanker", "tanker start state: must be finite");
   }
   if (!(sc.tanker_start_W.z() >= -20000.0 && sc.tanker_start_W.z() <= 500.0)) {
-    fail("tanker.start_position_m",
+    Fail("tanker.start_position_m",
          "tanker.start_position_m[2] = " + FormatNumber(sc.tanker_start_W.z()) +
              " m: must be in [-20000, 500] m (down; altitude -500 to "
              "20000 m)");
   }
   if (!(sc.tanker_airspeed_mps >= 20.0 && sc.tanker_airspeed_mps <= 340.0)) {
-    fail("tanker.true_airspeed_mps",
+    Fail("tanker.true_airspeed_mps",
          "tanker.true_airspeed_mps = " + FormatNumber(sc.tanker_airspeed_mps) +
              " m/s: must be in [20, 340] m/s");
   }
   if (sc.segments.size() > kMaxScenarioSegments) {
-    fail("tanker.segments", "tanker.segments has " + std::to_string(sc.segments.size()) +
+    Fail("tanker.segments", "tanker.segments has " + std::to_string(sc.segments.size()) +
                                 " entries: at most " + std::to_string(kMaxScenarioSegments));
   }
   double airspeed = sc.tanker_airspeed_mps;
@@ -533,195 +726,34 @@ void CheckScenario(const Scenario& sc) {
     const TankerSegment& s = sc.segments[i];
     const std::string name = "tanker.segments[" + std::to_string(i) + "]";
     if (!(s.duration_s > 0.0 && s.duration_s <= kMaxScenarioDuration_s)) {
-      fail(name + ".duration_s", name + ".duration_s = " + FormatNumber(s.duration_s) +
+      Fail(name + ".duration_s", name + ".duration_s = " + FormatNumber(s.duration_s) +
                                      " s: must be in (0, " + FormatNumber(kMaxScenarioDuration_s) +
                                      "] s");
     }
     switch (s.kind) {
-      case TankerSegment::Kind::kTurn: {
-        const double bank_deg = s.bank_rad / kDegToRad;
-        if (!(std::abs(bank_deg) > 0.0 && std::abs(bank_deg) <= 60.0)) {
-          fail(name + ".bank_deg", name + ".bank_deg = " + FormatNumber(bank_deg) +
-                                       " deg: must be non-zero and within [-60, 60] deg");
-        }
-        const double rate_deg = s.roll_rate_radps / kDegToRad;
-        if (!(rate_deg > 0.0 && rate_deg <= 90.0)) {
-          fail(name + ".roll_rate_deg_per_s",
-               name + ".roll_rate_deg_per_s = " + FormatNumber(rate_deg) +
-                   " deg/s: must be in (0, 90] deg/s");
-        }
-        const double accel_deg = s.roll_accel_radps2 / kDegToRad;
-        if (!(std::isfinite(accel_deg) && accel_deg >= 0.0)) {
-          fail(name + ".roll_acceleration_deg_per_s2",
-               name + ".roll_acceleration_deg_per_s2 = " + FormatNumber(accel_deg) +
-                   " deg/s^2: must be finite and > 0 deg/s^2");
-        }
-        // the slack forgives the rounding of deg -> rad in a turn that only rolls in and out
-        const double rolling = 2.0 * RollTime(s);
-        if (!(rolling <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
-          std::string rule = "2 |bank_deg| / roll_rate_deg_per_s";
-          if (Ramped(s)) {
-            rule = Profile(s).t_hold > 0.0
-                       ? "2 (|bank_deg| / roll_rate_deg_per_s + roll_rate_deg_per_s / "
-                         "roll_acceleration_deg_per_s2)"
-                       : "4 sqrt(|bank_deg| / roll_acceleration_deg_per_s2)";
-          }
-          fail(name + ".duration_s", name + ".duration_s = " + FormatNumber(s.duration_s) +
-                                         " s: must be >= the roll-in and roll-out time " + rule +
-                                         " = " + FormatNumber(rolling) + " s");
-        }
+      case TankerSegment::Kind::kTurn:
+        CheckTurn(s, name);
         break;
-      }
-      case TankerSegment::Kind::kSpeedChange: {
-        const double target = s.target_airspeed_mps;
-        if (!(target >= 20.0 && target <= 340.0)) {
-          fail(name + ".target_airspeed_mps", name +
-                                                  ".target_airspeed_mps = " + FormatNumber(target) +
-                                                  " m/s: must be in [20, 340] m/s");
-        }
-        const double accel = std::abs(target - airspeed) / s.duration_s;
-        if (!(accel <= kMaxSpeedChangeAcceleration)) {
-          fail(name + ".duration_s",
-               name + ".duration_s = " + FormatNumber(s.duration_s) + " s: the change from " +
-                   FormatNumber(airspeed) + " to " + FormatNumber(target) + " m/s takes " +
-                   FormatNumber(accel) +
-                   " m/s^2: must be <= " + FormatNumber(kMaxSpeedChangeAcceleration) + " m/s^2");
-        }
-        airspeed = target;
+      case TankerSegment::Kind::kSpeedChange:
+        CheckSpeedChange(s, name, airspeed);
+        airspeed = s.target_airspeed_mps;
         break;
-      }
-      case TankerSegment::Kind::kVerticalGust: {
-        if (!std::isfinite(s.gust_amplitude_m) || std::abs(s.gust_amplitude_m) > 50.0) {
-          fail(name + ".gust_amplitude_m",
-               name + ".gust_amplitude_m = " + FormatNumber(s.gust_amplitude_m) +
-                   " m: must be in [-50, 50] m");
-        }
-        if (!(s.gust_period_s > 0.0 && s.gust_period_s <= s.duration_s)) {
-          fail(name + ".gust_period_s",
-               name + ".gust_period_s = " + FormatNumber(s.gust_period_s) +
-                   " s: must be > 0 s and <= duration_s = " + FormatNumber(s.duration_s) + " s");
-        }
-        const double w = 2.0 * std::numbers::pi / s.gust_period_s;
-        const double peak_accel = 0.5 * std::abs(s.gust_amplitude_m) * w * w;
-        if (!(peak_accel <= kMaxHeaveAcceleration)) {
-          fail(name + ".gust_period_s",
-               name + ".gust_period_s = " + FormatNumber(s.gust_period_s) + " s: the pulse of " +
-                   FormatNumber(s.gust_amplitude_m) +
-                   " m peaks at 2 pi^2 |A| / T^2 = " + FormatNumber(peak_accel) +
-                   " m/s^2: must be <= " + FormatNumber(kMaxHeaveAcceleration) + " m/s^2 (1 g)");
-        }
+      case TankerSegment::Kind::kVerticalGust:
+        CheckVerticalGust(s, name);
         break;
-      }
       case TankerSegment::Kind::kHeave:
-      case TankerSegment::Kind::kSway: {
-        if (!(std::isfinite(s.amplitude_m) && std::abs(s.amplitude_m) <= kMaxExcursion)) {
-          fail(name + ".amplitude_m", name + ".amplitude_m = " + FormatNumber(s.amplitude_m) +
-                                          " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
-                                          FormatNumber(kMaxExcursion) + "] m");
-        }
-        if (!(s.frequency_hz > 0.0 && s.frequency_hz <= kMaxExcursionFrequency)) {
-          fail(name + ".frequency_hz", name + ".frequency_hz = " + FormatNumber(s.frequency_hz) +
-                                           " Hz: must be in (0, " +
-                                           FormatNumber(kMaxExcursionFrequency) + "] Hz");
-        }
-        if (!(s.cycles >= 1)) {
-          fail(name + ".cycles", name + ".cycles = " + std::to_string(s.cycles) + ": must be >= 1");
-        }
-        if (!(s.ramp_cycles > 0.0 && s.ramp_cycles <= 0.5 * s.cycles)) {
-          fail(name + ".ramp_cycles",
-               name + ".ramp_cycles = " + FormatNumber(s.ramp_cycles) +
-                   ": must be > 0 and <= cycles / 2 = " + FormatNumber(0.5 * s.cycles) +
-                   " (the rise and the fall may not overlap)");
-        }
-        const double length = s.cycles / s.frequency_hz;
-        if (!(length <= s.duration_s * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
-          fail(name + ".duration_s",
-               name + ".duration_s = " + FormatNumber(s.duration_s) +
-                   " s: must be >= cycles / frequency_hz = " + FormatNumber(length) + " s");
-        }
-        const double peak = SinusoidPeakAcceleration(s);
-        if (!(peak <= kMaxExcursionAcceleration)) {
-          fail(name + ".amplitude_m",
-               name + ".amplitude_m = " + FormatNumber(s.amplitude_m) + " m at " +
-                   FormatNumber(s.frequency_hz) + " Hz (ramp_cycles " +
-                   FormatNumber(s.ramp_cycles) + ") accelerates the tanker by " +
-                   FormatNumber(peak) + " m/s^2: must be <= " +
-                   FormatNumber(kMaxExcursionAcceleration) + " m/s^2 (1.5 g)");
-        }
+      case TankerSegment::Kind::kSway:
+        CheckSinusoid(s, name);
         break;
-      }
-      case TankerSegment::Kind::kLateralOffset: {
-        if (!(std::isfinite(s.offset_m) && std::abs(s.offset_m) <= kMaxExcursion)) {
-          fail(name + ".offset_m", name + ".offset_m = " + FormatNumber(s.offset_m) +
-                                       " m: must be in [-" + FormatNumber(kMaxExcursion) + ", " +
-                                       FormatNumber(kMaxExcursion) + "] m");
-        }
-        if (!(s.ramp_s > 0.0 && s.ramp_s <= s.duration_s)) {
-          fail(name + ".ramp_s",
-               name + ".ramp_s = " + FormatNumber(s.ramp_s) +
-                   " s: must be > 0 s and <= duration_s = " + FormatNumber(s.duration_s) + " s");
-        }
-        // S'' peaks at 10 / sqrt(3) where u = (3 - sqrt 3) / 6
-        const double peak = std::abs(s.offset_m) * 10.0 / std::sqrt(3.0) / (s.ramp_s * s.ramp_s);
-        if (!(peak <= kMaxExcursionAcceleration)) {
-          fail(name + ".ramp_s",
-               name + ".ramp_s = " + FormatNumber(s.ramp_s) + " s: the offset of " +
-                   FormatNumber(s.offset_m) +
-                   " m accelerates the tanker by 10 |d| / (sqrt(3) T^2) = " + FormatNumber(peak) +
-                   " m/s^2: must be <= " + FormatNumber(kMaxExcursionAcceleration) +
-                   " m/s^2 (1.5 g)");
-        }
+      case TankerSegment::Kind::kLateralOffset:
+        CheckLateralOffset(s, name);
         break;
-      }
       case TankerSegment::Kind::kStraight:
         break;
     }
   }
-  const ReceiverPath& r = sc.receiver;
-  if (r.present) {
-    if (r.time_s.empty() || r.time_s.size() != r.probe_tld_m.size()) {
-      fail("receiver.waypoints", "receiver.waypoints: must have at least one waypoint");
-    }
-    if (r.time_s.size() > kMaxScenarioWaypoints) {
-      fail("receiver.waypoints", "receiver.waypoints has " + std::to_string(r.time_s.size()) +
-                                     " entries: at most " + std::to_string(kMaxScenarioWaypoints));
-    }
-    for (std::size_t i = 0; i < r.time_s.size(); ++i) {
-      const std::string name = "receiver.waypoints[" + std::to_string(i) + "]";
-      if (!(std::isfinite(r.time_s[i]) && r.time_s[i] >= 0.0)) {
-        fail(name + ".time_s",
-             name + ".time_s = " + FormatNumber(r.time_s[i]) + " s: must be finite and >= 0 s");
-      }
-      if (i > 0 && !(r.time_s[i] > r.time_s[i - 1])) {
-        fail(name + ".time_s", name + ".time_s = " + FormatNumber(r.time_s[i]) +
-                                   " s: must be > the previous waypoint's time " +
-                                   FormatNumber(r.time_s[i - 1]) + " s");
-      }
-      const Vec3& tld = r.probe_tld_m[i];
-      if (!tld.allFinite() || !(tld.x() > 0.0)) {
-        fail(name + ".probe_tld_m", name + ".probe_tld_m[0] = " + FormatNumber(tld.x()) +
-                                        " m: the trail must be > 0 m (behind the hose exit)");
-      }
-    }
-    if (r.id == sc.tanker_id) {
-      fail("receiver.id", "receiver.id = " + std::to_string(r.id) +
-                              ": must differ from tanker.id = " + std::to_string(sc.tanker_id));
-    }
-  }
-  for (std::size_t i = 0; i < sc.config_overrides.size(); ++i) {
-    const std::string& o = sc.config_overrides[i];
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      fail("config_overrides",
-           "config_overrides[" + std::to_string(i) + "] = '" + o + "': expected dotted.key=value");
-    }
-    // a scenario file travels between people: it may change the physics, never the node's own
-    // settings (its domain, QoS file, real-time priority, ids)
-    if (o.compare(0, 5, "node.") == 0 || o.compare(0, 5, "node=") == 0) {
-      fail("config_overrides", "config_overrides[" + std::to_string(i) + "] = '" + o +
-                                   "': a scenario may not set node.* (the node's own settings)");
-    }
-  }
+  CheckReceiver(sc);
+  CheckOverrides(sc);
 }
 
 namespace {
