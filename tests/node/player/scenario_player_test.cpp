@@ -1,0 +1,106 @@
+#include "node/player/scenario_player.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "aar/idl/aar.h"
+#include "aar/idl/aarPubSubTypes.h"
+#include "core/config/scenario_file.hpp"
+#include "node/dds/convert.hpp"
+#include "node/dds/participant.hpp"
+#include "tests/support/test_config.hpp"
+#include "tests/support/test_domain.hpp"
+
+namespace aar::node {
+namespace {
+namespace dds = eprosima::fastdds::dds;
+
+/// Every AircraftState a reader takes, in order.
+class Collector : public dds::DataReaderListener {
+ public:
+  void on_data_available(dds::DataReader* reader) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) samples_.push_back(FromAircraftState(sample_, 0, 0));
+    }
+  }
+  std::vector<AircraftSample> samples() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return samples_;
+  }
+
+ private:
+  std::mutex mutex_;
+  ::aar::AircraftState sample_;
+  std::vector<AircraftSample> samples_;
+};
+
+TEST(ScenarioPlayer, FrameKCarriesTheScenariosStatesAtKOverTheRate) {
+  const Config config = test::TestConfig();
+  const Scenario scenario = LoadScenario(test::ScenarioPath("approach"));
+  Participant host(DefaultQosProfileFile(), test::TestDomain(45));
+  Participant listener(DefaultQosProfileFile(), test::TestDomain(45));
+  Collector collector;
+  dds::DataReader* reader = listener.CreateReader(
+      listener.GetTopic(kTopicAircraftState, dds::TypeSupport(new AircraftStatePubSubType)),
+      "aircraft_state_reader");
+  reader->set_listener(&collector);
+  PlayerOptions options;
+  options.rate_hz = 50.0;
+  options.duration_s = 1.0;
+  ScenarioPlayer player(host, config, scenario, options);
+  const std::atomic<bool> stop{false};
+  const PlayerReport report = player.Run(stop);
+  EXPECT_TRUE(report.matched);
+  // frames 0 .. duration x rate, both ends included
+  EXPECT_EQ(report.frames, 51u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last samples' delivery
+  reader->set_listener(nullptr);
+  const std::vector<AircraftSample> got = collector.samples();
+  // best effort on loopback at 50 Hz: every sample normally arrives; a loaded machine may lose a
+  // few, so at least nine in ten must, and every one that does must be exact
+  int tanker = 0;
+  for (const AircraftSample& s : got) {
+    if (s.id != static_cast<std::uint32_t>(scenario.tanker_id)) continue;
+    ++tanker;
+    const SimInputs expected =
+        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), s.sim_time_s);
+    EXPECT_EQ(s.p_WB, expected.tanker.p_WB) << s.sim_time_s;
+    EXPECT_EQ(s.v_WB, expected.tanker.v_WB) << s.sim_time_s;
+    EXPECT_EQ(s.role, AircraftRole::kTanker);
+    // the frame index on the scenario's time grid, from 1
+    EXPECT_EQ(s.sequence, static_cast<std::uint64_t>(std::llround(s.sim_time_s * 50.0)) + 1);
+  }
+  EXPECT_GE(tanker, 46);
+  EXPECT_LE(tanker, 51);
+}
+
+TEST(ScenarioPlayer, WithoutANodeEveryLockStepFrameTimesOutAndIsCounted) {
+  const Config config = test::TestConfig();
+  const Scenario scenario = LoadScenario(test::ScenarioPath("straight"));
+  Participant host(DefaultQosProfileFile(), test::TestDomain(46));
+  PlayerOptions options;
+  options.rate_hz = 100.0;
+  options.duration_s = 0.05;
+  options.lockstep = true;
+  options.ack_timeout_s = 0.01;
+  options.discovery_timeout_s = 0.1;
+  ScenarioPlayer player(host, config, scenario, options);
+  const std::atomic<bool> stop{false};
+  const PlayerReport report = player.Run(stop);
+  EXPECT_FALSE(report.matched);
+  EXPECT_EQ(report.frames, 6u);
+  EXPECT_EQ(report.ack_timeouts, report.frames);
+}
+
+}  // namespace
+}  // namespace aar::node
