@@ -13,6 +13,7 @@
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
 #include "core/config/yaml_reader.hpp"
+#include "core/sim/flight_envelope.hpp"
 #include "core/solver/imex_integrator.hpp"
 
 namespace aar {
@@ -81,8 +82,9 @@ class Writer {
 template <class V>
 void Visit(V& v, Config& c) {
   v.Section("flight", [&](auto& s) {
-    s.Number("altitude_m", c.flight.altitude_m, "m", Closed(-500.0, 20000.0));
-    s.Number("true_airspeed_mps", c.flight.true_airspeed_mps, "m/s", Closed(20.0, 340.0));
+    s.Number("altitude_m", c.flight.altitude_m, "m", Closed(kMinAltitude_m, kMaxAltitude_m));
+    s.Number("true_airspeed_mps", c.flight.true_airspeed_mps, "m/s",
+             Closed(kMinAirspeed_mps, kMaxAirspeed_mps));
     s.Number("sideslip_deg", c.flight.sideslip_rad, "deg", Closed(-30.0, 30.0), kDegToRad);
     s.Number("angle_of_attack_deg", c.flight.angle_of_attack_rad, "deg", Closed(-10.0, 20.0),
              kDegToRad);

@@ -9,6 +9,7 @@
 
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
+#include "core/sim/flight_envelope.hpp"
 
 namespace aar {
 namespace {
@@ -545,9 +546,10 @@ void CheckTurn(const TankerSegment& s, const std::string& name) {
 /// The rules of a speed change `name` from `airspeed` [m/s].
 void CheckSpeedChange(const TankerSegment& s, const std::string& name, double airspeed) {
   const double target = s.target_airspeed_mps;
-  if (!(target >= 20.0 && target <= 340.0)) {
+  if (!(target >= kMinAirspeed_mps && target <= kMaxAirspeed_mps)) {
     Fail(name + ".target_airspeed_mps", name + ".target_airspeed_mps = " + FormatNumber(target) +
-                                            " m/s: must be in [20, 340] m/s");
+                                            " m/s: must be in [" + FormatNumber(kMinAirspeed_mps) +
+                                            ", " + FormatNumber(kMaxAirspeed_mps) + "] m/s");
   }
   const double accel = std::abs(target - airspeed) / s.duration_s;
   if (!(accel <= kMaxSpeedChangeAcceleration)) {
@@ -706,16 +708,18 @@ void CheckScenario(const Scenario& sc) {
       !std::isfinite(sc.tanker_alpha_rad)) {
     Fail("tanker", "tanker start state: must be finite");
   }
-  if (!(sc.tanker_start_W.z() >= -20000.0 && sc.tanker_start_W.z() <= 500.0)) {
+  if (!(sc.tanker_start_W.z() >= -kMaxAltitude_m && sc.tanker_start_W.z() <= -kMinAltitude_m)) {
     Fail("tanker.start_position_m",
          "tanker.start_position_m[2] = " + FormatNumber(sc.tanker_start_W.z()) +
-             " m: must be in [-20000, 500] m (down; altitude -500 to "
-             "20000 m)");
+             " m: must be in [" + FormatNumber(-kMaxAltitude_m) + ", " +
+             FormatNumber(-kMinAltitude_m) + "] m (down; altitude " + FormatNumber(kMinAltitude_m) +
+             " to " + FormatNumber(kMaxAltitude_m) + " m)");
   }
-  if (!(sc.tanker_airspeed_mps >= 20.0 && sc.tanker_airspeed_mps <= 340.0)) {
+  if (!(sc.tanker_airspeed_mps >= kMinAirspeed_mps && sc.tanker_airspeed_mps <= kMaxAirspeed_mps)) {
     Fail("tanker.true_airspeed_mps",
          "tanker.true_airspeed_mps = " + FormatNumber(sc.tanker_airspeed_mps) +
-             " m/s: must be in [20, 340] m/s");
+             " m/s: must be in [" + FormatNumber(kMinAirspeed_mps) + ", " +
+             FormatNumber(kMaxAirspeed_mps) + "] m/s");
   }
   if (sc.segments.size() > kMaxScenarioSegments) {
     Fail("tanker.segments", "tanker.segments has " + std::to_string(sc.segments.size()) +
