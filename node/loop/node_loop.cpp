@@ -109,7 +109,6 @@ NodeLoop::NodeLoop(const Config& config, SimulatorHost& host, LoopQueues& queues
   if (publish_every_ < 1) publish_every_ = 1;
   fault_recovery_frames_ = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(kFaultRecovery_s / dt_s_)));
-  coupling_ = host.active().outputs().coupling;
 }
 
 void NodeLoop::Run(const std::atomic<bool>& stop) noexcept {
@@ -354,9 +353,10 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
   if (step != SimStatus::kOk) counters_.faults.fetch_add(1, std::memory_order_relaxed);
 
   // outputs
-  if (out.coupling != coupling_) {
-    EmitCouplingEvent(coupling_, out.coupling, in);
-    coupling_ = out.coupling;
+  for (int i = 0; i < out.coupling_events.count; ++i) {
+    EventRecord e = EventRecordOf(out.coupling_events.events[static_cast<std::size_t>(i)], out);
+    e.event_sequence = ++event_sequence_;
+    if (queues_.events.TryPush(e)) sem_post(&queues_.output_posted);
   }
   if (frame_ % static_cast<std::uint64_t>(publish_every_) == 0) {
     record_.frame = frame_;
@@ -374,25 +374,31 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
   }
 }
 
-void NodeLoop::EmitCouplingEvent(CouplingState from, CouplingState to,
-                                 const SimInputs& in) noexcept {
-  const SimOutputs& out = host_.active().outputs();
+EventRecord EventRecordOf(const DockingEvent& event, const SimOutputs& out) noexcept {
   EventRecord e;
-  e.event_sequence = ++event_sequence_;
-  e.sim_time_s = out.sim_time_s;
-  if (to == CouplingState::kContact) {
-    e.kind = CouplingEventKind::kContact;
-  } else if (to == CouplingState::kCoupled) {
-    e.kind = CouplingEventKind::kCapture;
-  } else {
-    e.kind = from == CouplingState::kCoupled ? CouplingEventKind::kDisconnect
-                                             : CouplingEventKind::kContact;
+  e.sim_time_s = event.time_s;
+  switch (event.kind) {
+    case DockingEventKind::kContact:
+      e.kind = CouplingEventKind::kContact;
+      break;
+    case DockingEventKind::kCapture:
+      e.kind = CouplingEventKind::kCapture;
+      break;
+    case DockingEventKind::kDisconnect:
+      e.kind = CouplingEventKind::kDisconnect;
+      break;
+    case DockingEventKind::kBreakaway:
+      e.kind = CouplingEventKind::kBreakaway;
+      break;
+    case DockingEventKind::kHoseWhipWarning:
+      e.kind = CouplingEventKind::kHoseWhipWarning;
+      break;
   }
-  e.receiver_id = in.receiver_present ? in.receiver_id : 0;
-  const Vec3 x_D = out.q_WD * Vec3::UnitX();  // basket axis, forward
-  e.closure_speed_mps = in.receiver_present ? (out.v_WD - in.receiver.v_WB).dot(x_D) : 0.0;
-  e.p_WD = out.p_WD;
-  if (queues_.events.TryPush(e)) sem_post(&queues_.output_posted);
+  e.receiver_id = event.receiver_id;
+  e.closure_speed_mps = event.closure_speed_mps;
+  e.p_WD = out.p_WH + out.q_WA * event.p_coupling_A;
+  e.force_N = event.force_N;
+  return e;
 }
 
 void NodeLoop::MaybeReportHealth(std::int64_t now_ns) noexcept {

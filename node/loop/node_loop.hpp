@@ -121,6 +121,12 @@ struct LoopCounters {
   std::atomic<std::uint64_t> ticks_ignored{0};     ///< FrameTicks refused (lock-step) [-]
 };
 
+/// The CouplingEvent record of a simulator's docking event (its kind, time [s], receiver,
+/// closure speed [m/s] and force [N] as the simulator reports them; the coupling point taken from
+/// A into W with the step's exit p_WH [m] and attitude q_WA). The event sequence is left to the
+/// caller. Real-time safe.
+EventRecord EventRecordOf(const DockingEvent& event, const SimOutputs& out) noexcept;
+
 /// The loop. Built and started from a non-real-time thread; Run() on the loop thread.
 class NodeLoop {
  public:
@@ -155,7 +161,6 @@ class NodeLoop {
   double AgeOf(const AircraftSample& s, double t_frame_s,
                std::int64_t frame_mono_ns) const noexcept;
   void MaybeReportHealth(std::int64_t now_ns) noexcept;
-  void EmitCouplingEvent(CouplingState from, CouplingState to, const SimInputs& in) noexcept;
 
   SimulatorHost& host_;
   LoopQueues& queues_;
@@ -193,7 +198,6 @@ class NodeLoop {
   // output state
   std::uint64_t frame_ = 0;
   std::uint64_t event_sequence_ = 0;
-  CouplingState coupling_ = CouplingState::kFree;
 
   // statistics of the current health interval
   PeriodicSchedule schedule_;

@@ -125,9 +125,9 @@ struct EventRecord {
   double sim_time_s = 0.0;                               ///< [s]
   CouplingEventKind kind = CouplingEventKind::kContact;  ///< what happened [-]
   std::uint32_t receiver_id = 0;                         ///< receiver involved [-]
-  double closure_speed_mps = 0.0;  ///< probe speed toward the basket along its axis [m/s]
+  double closure_speed_mps = 0.0;  ///< closure speed as the simulator's event defines it [m/s]
   Vec3 p_WD = Vec3::Zero();        ///< basket coupling point in W [m]
-  double force_N = 0.0;            ///< contact or pull-out force [N] (0: not modelled)
+  double force_N = 0.0;            ///< contact: peak normal force; release: the pull [N]
 };
 
 }  // namespace aar::node

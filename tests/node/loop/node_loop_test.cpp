@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -480,6 +482,41 @@ TEST(NodeLoop, ReportsWaitingUntilTheFirstTankerSampleThenRunning) {
   thread.join();
   EXPECT_EQ(after.status, NodeStatus::kRunning);
   EXPECT_EQ(after.frames, 1u);
+}
+
+TEST(NodeLoop, ADockingEventIsPublishedWithTheSimulatorsKindForceAndPlaceInW) {
+  // every kind keeps its own meaning (a breakaway is not a disconnect), the force and closure
+  // speed are the simulator's, the coupling point is p_WH + R_WA p_A: exact for a quarter turn
+  SimOutputs out;
+  out.p_WH = Vec3(100.0, -20.0, -3000.0);
+  out.q_WA = Quat(Eigen::AngleAxisd(0.5 * std::numbers::pi, Vec3::UnitZ()));
+  DockingEvent event;
+  event.time_s = 12.5;
+  event.receiver_id = 2;
+  event.closure_speed_mps = -0.4;
+  event.force_N = 7538.0;
+  event.p_coupling_A = Vec3(-28.0, 0.5, 10.0);
+  const std::pair<DockingEventKind, CouplingEventKind> kinds[] = {
+      {DockingEventKind::kContact, CouplingEventKind::kContact},
+      {DockingEventKind::kCapture, CouplingEventKind::kCapture},
+      {DockingEventKind::kDisconnect, CouplingEventKind::kDisconnect},
+      {DockingEventKind::kBreakaway, CouplingEventKind::kBreakaway},
+      {DockingEventKind::kHoseWhipWarning, CouplingEventKind::kHoseWhipWarning}};
+  for (const auto& [from, to] : kinds) {
+    event.kind = from;
+    const EventRecord e = EventRecordOf(event, out);
+    EXPECT_EQ(e.kind, to);
+    EXPECT_EQ(e.sim_time_s, 12.5);
+    EXPECT_EQ(e.receiver_id, 2u);
+    EXPECT_EQ(e.closure_speed_mps, -0.4);
+    EXPECT_EQ(e.force_N, 7538.0);
+    // a quarter turn about z takes A's (x, y) to W's (-y, x); rounding of cos(pi/2) ~ 6e-17
+    // times 28 m, far under 1e-12 m
+    constexpr double kRotationRounding_m = 1e-12;
+    EXPECT_NEAR(e.p_WD.x(), 100.0 - 0.5, kRotationRounding_m);
+    EXPECT_NEAR(e.p_WD.y(), -20.0 - 28.0, kRotationRounding_m);
+    EXPECT_NEAR(e.p_WD.z(), -3000.0 + 10.0, kRotationRounding_m);
+  }
 }
 
 }  // namespace
