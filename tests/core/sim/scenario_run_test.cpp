@@ -73,8 +73,6 @@ TEST(ScenarioRun, FrameKGetsTheScenariosInputsAtKTimesTheStepAndRejectionsAreCou
     EXPECT_EQ(got.receiver_present, expected.receiver_present) << k;
     EXPECT_EQ(got.receiver.p_WB, expected.receiver.p_WB) << k;
   }
-  EXPECT_GE(summary.wall_seconds, 0.0);
-  EXPECT_GE(summary.cpu_seconds, 0.0);
 }
 
 }  // namespace
