@@ -186,6 +186,7 @@ HoseSimParams HoseSimParamsFromConfig(const Config& config,
   p.probe_tip_R = Vec3(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
                        config.receiver.probe_tip_m[2]);
   p.docking = DockingParamsFromConfig(config);
+  p.reel = HoseReelParamsFromConfig(config);
   return p;
 }
 

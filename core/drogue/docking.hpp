@@ -79,7 +79,7 @@ struct DockingCounters {
   std::uint64_t captures = 0;           ///< captures [-]
   std::uint64_t disconnects = 0;        ///< normal disconnects [-]
   std::uint64_t breakaways = 0;         ///< breakaways [-]
-  std::uint64_t whip_warnings = 0;      ///< whip warnings at capture [-]
+  std::uint64_t whip_warnings = 0;      ///< whip warnings, at capture or by slack [-]
   std::uint64_t missed_approaches = 0;  ///< approaches left without a capture [-]
   std::uint64_t dropped_events = 0;     ///< events lost to a full frame buffer [-]
   std::uint64_t substep_limited = 0;    ///< frames whose contact hit the sub-step budget [-]

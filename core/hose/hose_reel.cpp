@@ -59,6 +59,39 @@ HoseReelState HoseReelAtTrail(const HoseReelParams& params) noexcept {
   return s;
 }
 
+HoseSlackOutcome MonitorHoseSlack(const HoseReelParams& p, HoseReelState& state,
+                                  const HoseReelInputs& in, DockingEventBuffer& events) noexcept {
+  HoseSlackOutcome out;
+  if (in.coupled) {
+    if (!state.coupled) {
+      state.peak_tension = in.tension_root_N;
+      state.warned = false;
+    }
+    state.peak_tension = std::max(state.peak_tension, in.tension_root_N);
+    out.slack = in.tension_root_N < p.slack_tension || in.push_in_rate_mps > p.max_take_up_rate;
+    if (out.slack && !state.warned) {
+      DockingEvent e;
+      e.kind = DockingEventKind::kHoseWhipWarning;
+      e.time_s = in.time_s;
+      e.receiver_id = in.receiver_id;
+      e.closure_speed_mps = in.push_in_rate_mps;
+      e.p_A = in.p_coupling_A;
+      e.p_coupling_A = in.p_coupling_A;
+      e.force_N = in.tension_root_N;
+      events.Push(e);
+      state.warned = true;
+      out.whip_warning = true;
+    } else if (state.warned && !out.slack && in.tension_root_N >= p.rearm_tension) {
+      state.warned = false;
+    }
+  } else {
+    state.warned = false;
+  }
+  state.coupled = in.coupled;
+  state.slack = out.slack;
+  return out;
+}
+
 HoseReelStatus StepHoseReel(const HoseReelParams& p, HoseReelState& state, const HoseReelInputs& in,
                             double dt, HoseReelOutputs& out, DockingEventBuffer& events) noexcept {
   out = HoseReelOutputs{};
@@ -102,36 +135,9 @@ HoseReelStatus StepHoseReel(const HoseReelParams& p, HoseReelState& state, const
   state.rate =
       m.stopped ? 0.0 : std::clamp(gain * m.error, -p.max_take_up_rate, p.max_pay_out_rate);
 
-  // slack and the whip warning while coupled
-  bool slack = false;
-  if (in.coupled) {
-    if (!state.coupled) {
-      state.peak_tension = in.tension_root_N;
-      state.warned = false;
-    }
-    state.peak_tension = std::max(state.peak_tension, in.tension_root_N);
-    slack = in.tension_root_N < p.slack_tension || in.push_in_rate_mps > p.max_take_up_rate;
-    if (slack && !state.warned) {
-      DockingEvent e;
-      e.kind = DockingEventKind::kHoseWhipWarning;
-      e.time_s = in.time_s;
-      e.receiver_id = in.receiver_id;
-      e.closure_speed_mps = in.push_in_rate_mps;
-      e.p_A = in.p_coupling_A;
-      e.p_coupling_A = in.p_coupling_A;
-      e.force_N = in.tension_root_N;
-      events.Push(e);
-      state.warned = true;
-      out.whip_warning = true;
-    } else if (state.warned && !slack && in.tension_root_N >= p.rearm_tension) {
-      state.warned = false;
-    }
-  } else {
-    state.warned = false;
-  }
-  state.coupled = in.coupled;
-  state.slack = slack;
-  out.slack = slack;
+  const HoseSlackOutcome slack = MonitorHoseSlack(p, state, in, events);
+  out.slack = slack.slack;
+  out.whip_warning = slack.whip_warning;
   return HoseReelStatus::kOk;
 }
 

@@ -94,6 +94,21 @@ struct HoseReelOutputs {
   bool whip_warning = false;     ///< a whip warning was raised this frame
 };
 
+/// What the slack monitor found in one frame.
+struct HoseSlackOutcome {
+  bool slack = false;         ///< the hose is slack this frame (coupled only)
+  bool whip_warning = false;  ///< a whip warning was raised this frame
+};
+
+/// The slack and whip monitor of the file comment alone, for one frame with the inputs `in`
+/// (time, coupling, root tension, push-in rate, receiver, coupling point; the stiffness is not
+/// used): updates the slack episode and the peak tension of `state` (its length untouched) and
+/// pushes a kHoseWhipWarning to `events` at the first slack frame of an episode. StepHoseReel
+/// runs it after moving the reel; a hose model that keeps its length (the reel not in the loop)
+/// runs it alone. Real-time safe.
+HoseSlackOutcome MonitorHoseSlack(const HoseReelParams& params, HoseReelState& state,
+                                  const HoseReelInputs& in, DockingEventBuffer& events) noexcept;
+
 /// One reel frame of `dt` [s]; a whip warning goes to `events`. Real-time safe.
 HoseReelStatus StepHoseReel(const HoseReelParams& params, HoseReelState& state,
                             const HoseReelInputs& in, double dt, HoseReelOutputs& out,

@@ -36,6 +36,18 @@ void ModalRhs(double, const double* y, double* g, void* user) noexcept {
 /// A 6-vector of a force (or impulse) and a moment about the coupling point.
 using Wrench = Eigen::Matrix<double, 6, 1>;
 
+/// The root tension of `state` (ws.shape its shape) by the axial force balance, with the
+/// coupling's force on the basket at the coupling point in it while coupled (the frame's mean
+/// force of the last step).
+double CoupledRootTension(const ModalSimModel& model, const ModalSimState& state,
+                          ModalSimWorkspace& ws) noexcept {
+  const bool coupled = state.docking.report.phase == DockingPhase::kCoupled;
+  if (coupled) ws.loads.contact_force_A = state.docking.report.contact_force_A;
+  const double tension = model.hose().RootTension(ws.shape, state.y.data(), ws.loads);
+  ws.loads.contact_force_A.setZero();  // the frame forces carry the docking loads themselves
+  return tension;
+}
+
 /// Runs the frame's docking step for the receiver of `in` against the basket of ws.shape (the
 /// frame start) and adds the contact loads to loads.frame_forces (the coupling spring follows
 /// the integrator step, CouplingSpringStage); the docking state
@@ -170,6 +182,25 @@ void CommitDocking(const ModalSimModel& model, ModalSimState& state, const Modal
   } else {
     ds.coupling_force_on_probe_A.setZero();
   }
+}
+
+/// While coupled, after CommitDocking: the hose-whip monitor (MonitorCoupledSlack) on the root
+/// tension at the frame's end (ws.shape; the coupling's force in the balance) and the latched
+/// probe's push-in rate along the steady end tangent.
+void SlackStage(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& ws) noexcept {
+  ModalDockingState& ds = state.docking;
+  if (ds.report.phase != DockingPhase::kCoupled && !ds.reel.coupled) return;
+  const ModalModel& hose = model.hose();
+  const double dt = model.dt();
+  const ProbeMotion& probe = ws.docking_in.probes[0];
+  SlackMonitorInputs si;
+  si.time_s = state.time_s + dt;
+  si.tension_root_N = CoupledRootTension(model, state, ws);
+  si.push_in_rate_mps =
+      PushInRate(probe.v_AP + probe.a_AP * dt, hose.FrameVector(0, hose.length()));
+  si.p_coupling_A = ws.shape.x0;
+  MonitorCoupledSlack(model.params().reel, ds.reel, si, ds.report, ds.docking.counters);
+  ds.report.counters = ds.docking.counters;
 }
 
 /// The filters at the model's own point (so that a new model is not re-linearised at once).
@@ -490,7 +521,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
   o.hose_length_m = hose.params().steady.length;
   // the axial force balance at the end of the step, in the air and frame motion of the step
-  o.tension_root_N = hose.RootTension(shape, q, workspace.loads);
+  o.tension_root_N = CoupledRootTension(model, state, workspace);
   PublishDocking(state.docking.report, o);
 }
 
@@ -565,6 +596,7 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
     }
     state.y = ws.y_next;
     CommitDocking(model, state, ws, shape, wrench);
+    SlackStage(model, state, ws);
   } else {
     state.docking.report.events.Clear();
   }

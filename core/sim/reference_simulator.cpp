@@ -163,6 +163,10 @@ struct ReferenceSimulatorImpl {
       previous_tip_x_D = (b.R_AD.transpose() * (probe.p_AP - b.p_AD)).x();
     }
     probes[0] = probe;
+    // the closure before the frame's contact acts: the seat stops the tip and pushes the basket
+    // within a few milliseconds of the crossing, so the closure at the frame's end is no longer
+    // the one the tip crossed the latch plane with
+    closure_start_mps = (probe.v_AP - b.v_AD).dot(b.R_AD.col(0));
     UpdateCanopySides(params.docking.contact, contact_state, b, 1, probes);
   }
 
@@ -208,15 +212,16 @@ struct ReferenceSimulatorImpl {
       const bool crossed = previous_tip_x_D < 0.0 && tip_D.x() >= 0.0;
       const double offset = std::hypot(tip_D.y(), tip_D.z());
       if (crossed && !rearm_blocked && offset < geometry.throat_radius) {
+        // the closure at the crossing: the tip's approach at the frame start
         const CaptureDecision decision =
-            DecideCapture(lp, geometry.capture_radius, offset, closure);
+            DecideCapture(lp, geometry.capture_radius, offset, closure_start_mps);
         if (decision.latched) {
           CaptureInputs ci;
           ci.probe = 0;
           ci.receiver_id = receiver_id;
           ci.time_s = t_end;
           ci.offset_m = offset;
-          ci.closure_mps = closure;
+          ci.closure_mps = closure_start_mps;
           ci.p_A = p.p_AP;
           ci.p_coupling_A = b.p_AD;
           LatchCapture(lp, latch, ci, decision.whip_risk, report.events);
@@ -233,6 +238,22 @@ struct ReferenceSimulatorImpl {
     report.phase = latch.coupled ? DockingPhase::kCoupled
                                  : (in_contact ? DockingPhase::kContact : DockingPhase::kFree);
     report.coupled_receiver_id = latch.coupled ? latch.receiver_id : 0;
+  }
+
+  /// After an accepted frame ending at `t_end`, while coupled: the hose-whip monitor
+  /// (MonitorCoupledSlack) on the root tension of the end state and the probe's push-in rate
+  /// along the last segment.
+  void MonitorSlack(double t_end) noexcept {
+    if (report.phase != DockingPhase::kCoupled && !slack.coupled) return;
+    const int segments = model.segments();
+    const Vec3 x0 = model.Node(y.data(), segments);
+    const Vec3 tangent = (x0 - model.Node(y.data(), segments - 1)).normalized();
+    SlackMonitorInputs si;
+    si.time_s = t_end;
+    si.tension_root_N = model.RootTension(y.data());
+    si.push_in_rate_mps = PushInRate(ProbeAt(t_end).v_AP, tangent);
+    si.p_coupling_A = x0;
+    MonitorCoupledSlack(params.reel, slack, si, report, report.counters);
   }
 
   void BuildIntegrator() {
@@ -375,6 +396,7 @@ struct ReferenceSimulatorImpl {
       }
       std::copy(yv, yv + n, y.begin());
       EndDocking(t_end, dt);
+      MonitorSlack(t_end);
     } else {
       std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_nv));
       ARKStepReset(arkode, t_end, y_nv);
@@ -411,6 +433,7 @@ struct ReferenceSimulatorImpl {
     latch = CouplingLatchState{};
     contact_state = DockingContactState{};
     report = SimDockingReport{};
+    slack = HoseReelState{};
     in_contact = false;
     rearm_blocked = false;
     previous_tip_x_D = -1.0;
@@ -469,7 +492,9 @@ struct ReferenceSimulatorImpl {
   bool in_contact = false;
   bool rearm_blocked = false;
   double previous_tip_x_D = -1.0;
+  double closure_start_mps = 0.0;  // the probe's closure along the basket axis at the frame start
   SimDockingReport report;
+  HoseReelState slack;  // the slack monitor's episode and peak tension
   // owners in creation order: members die in reverse order, so ARKStep goes first and the
   // context, which everything was made from, last
   sundials::Context context_owner;

@@ -87,12 +87,46 @@ Vec3 CouplingForceAt(const CouplingSpring& spring, const Vec3& p_AD, const Vec3&
   return spring.stiffness * (hold - p_AD) + spring.damping * (hold_velocity - v_AD);
 }
 
+double PushInRate(const Vec3& v_probe_A, const Vec3& end_tangent_A) noexcept {
+  return -v_probe_A.dot(end_tangent_A);
+}
+
+void MonitorCoupledSlack(const HoseReelParams& reel, HoseReelState& state,
+                         const SlackMonitorInputs& in, SimDockingReport& report,
+                         DockingCounters& counters) noexcept {
+  const bool coupled = report.phase == DockingPhase::kCoupled;
+  if (!coupled && !state.coupled) return;
+  HoseReelInputs ri;
+  ri.time_s = in.time_s;
+  ri.tension_root_N = in.tension_root_N;
+  ri.coupled = coupled;
+  ri.push_in_rate_mps = in.push_in_rate_mps;
+  ri.receiver_id = report.coupled_receiver_id;
+  ri.p_coupling_A = in.p_coupling_A;
+  if (coupled && !state.coupled) {
+    // a new coupling: a capture above the latch window has warned with its capture
+    state.coupled = true;
+    state.peak_tension = in.tension_root_N;
+    state.warned = false;
+    for (int i = 0; i < report.events.count; ++i) {
+      if (report.events.events[static_cast<std::size_t>(i)].kind ==
+          DockingEventKind::kHoseWhipWarning) {
+        state.warned = true;
+      }
+    }
+  }
+  const HoseSlackOutcome outcome = MonitorHoseSlack(reel, state, ri, report.events);
+  if (outcome.whip_warning) ++counters.whip_warnings;
+  if (coupled) report.peak_tension_N = state.peak_tension;
+}
+
 void PublishDocking(const SimDockingReport& report, SimOutputs& outputs) noexcept {
   outputs.coupling = CouplingStateOf(report.phase);
   outputs.coupled_receiver_id = report.coupled_receiver_id;
   outputs.contact_force_A = report.contact_force_A;
   outputs.coupling_events = report.events;
   outputs.docking = report.counters;
+  outputs.coupled_peak_tension_N = report.peak_tension_N;
 }
 
 }  // namespace aar

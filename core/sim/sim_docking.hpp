@@ -20,6 +20,7 @@
 
 #include "core/common/frames.hpp"
 #include "core/drogue/docking.hpp"
+#include "core/hose/hose_reel.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/sim_io.hpp"
 
@@ -84,7 +85,34 @@ struct SimDockingReport {
   Vec3 contact_force_A = Vec3::Zero();       ///< mean contact and coupling force on the basket [N]
   DockingEventBuffer events;                 ///< the last step's events
   DockingCounters counters;                  ///< history
+  /// Largest root tension since the last capture (the model's estimate; 0 before any) [N].
+  double peak_tension_N = 0.0;
 };
+
+/// The rate [m/s] at which a latched probe moving at `v_probe_A` [m/s] closes on the hose root
+/// along the hose's end tangent `end_tangent_A` (unit, from the root towards the end): the push-in
+/// rate -v . t, + pushing in. Real-time safe.
+double PushInRate(const Vec3& v_probe_A, const Vec3& end_tangent_A) noexcept;
+
+/// What the slack monitor takes at the end of an accepted frame.
+struct SlackMonitorInputs {
+  double time_s = 0.0;               ///< the frame's end [s]
+  double tension_root_N = 0.0;       ///< the model's root tension there [N]
+  double push_in_rate_mps = 0.0;     ///< PushInRate of the latched probe there [m/s]
+  Vec3 p_coupling_A = Vec3::Zero();  ///< the coupling point there [m]
+};
+
+/// The hose-whip monitor of a hose model that keeps its length (the reel is not in the loop):
+/// MonitorHoseSlack (core/hose/hose_reel.hpp) on the frame's report and `in`. The hose is slack
+/// when the root tension falls below the reel's slack tension or the probe pushes in faster than
+/// the reel's take-up rate; the first slack frame of a coupled episode appends a
+/// kHoseWhipWarning to report.events and counts it in `counters` (the model's history);
+/// report.peak_tension_N keeps the largest root tension since the capture. A capture that warned
+/// already (closure above the latch window) opens the episode warned, so one fast capture warns
+/// once. Real-time safe.
+void MonitorCoupledSlack(const HoseReelParams& reel, HoseReelState& state,
+                         const SlackMonitorInputs& in, SimDockingReport& report,
+                         DockingCounters& counters) noexcept;
 
 /// Copies `report` into the docking fields of `outputs` (coupling, events, counters). Real-time
 /// safe.

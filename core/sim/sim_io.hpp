@@ -87,6 +87,8 @@ struct SimOutputs {
   Vec3 contact_force_A = Vec3::Zero();  ///< mean contact and coupling force on the basket, in A [N]
   DockingEventBuffer coupling_events;   ///< the docking events of the last step, in order
   DockingCounters docking;              ///< docking history since reset
+  /// Largest root tension since the last capture (the model's estimate; 0 before any) [N].
+  double coupled_peak_tension_N = 0.0;
 };
 
 /// Largest number of samples of the hose description along s.

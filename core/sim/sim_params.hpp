@@ -12,6 +12,7 @@
 #include "core/common/frames.hpp"
 #include "core/drogue/docking.hpp"
 #include "core/flow/flow_field.hpp"
+#include "core/hose/hose_reel.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/hose/reference_model.hpp"
 
@@ -69,6 +70,7 @@ struct HoseSimParams {
   ReferenceIntegratorParams reference_integrator;  ///< its integration
   Vec3 probe_tip_R = Vec3(5.6, -0.7, -0.9);        ///< receiver's probe tip in R [m]
   DockingParams docking;  ///< probe and basket contact, latch (docs/docking.md)
+  HoseReelParams reel;    ///< the hose reel and its slack monitor (docs/docking.md)
 };
 
 }  // namespace aar

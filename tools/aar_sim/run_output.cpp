@@ -144,8 +144,9 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   WriteCoefficientHeader(coefficients, first);
   double lateral_min = steady_tld.y(), lateral_max = steady_tld.y();
   double tension_max = first.tension_root_N;
-  std::int64_t first_rejected = -1;  // frame of the first rejected step
-  bool any_receiver = false;         // a receiver flew in some frame
+  double coupled_peak_tension = 0.0;  // the models' own peak since a capture, over the run
+  std::int64_t first_rejected = -1;   // frame of the first rejected step
+  bool any_receiver = false;          // a receiver flew in some frame
   SimStatus first_status = SimStatus::kOk;
   const auto summary = RunScenario(
       sim, scenario, geometry, [&](std::int64_t k, const SimInputs& in, const SimOutputs& o) {
@@ -155,6 +156,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
         lateral_min = std::min(lateral_min, tld.y());
         lateral_max = std::max(lateral_max, tld.y());
         tension_max = std::max(tension_max, o.tension_root_N);
+        coupled_peak_tension = std::max(coupled_peak_tension, o.coupled_peak_tension_N);
         history << o.sim_time_s << ',' << o.frame << ',' << tld.x() << ',' << tld.y() << ','
                 << tld.z() << ',' << o.p_WD.x() << ',' << o.p_WD.y() << ',' << o.p_WD.z() << ','
                 << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ',' << o.tension_root_N
@@ -207,6 +209,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   j["basket_lateral_max_m"] = lateral_max;
   j["basket_lateral_peak_to_peak_m"] = lateral_max - lateral_min;
   j["tension_root_max_N"] = tension_max;
+  j["coupled_peak_tension_N"] = coupled_peak_tension;
   j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
   j["model_revision"] = sim.outputs().model_revision;
   j["final_state_hash"] = FinalStateHash(sim);

@@ -199,6 +199,42 @@ TEST(HoseReel, LowTensionAloneIsSlackAndTheWarningReArms) {
   EXPECT_EQ(s.peak_tension, p.set_tension);
 }
 
+TEST(HoseReel, TheSlackMonitorAloneWarnsAsTheReelStepAndLeavesTheLength) {
+  // a closure above the take-up rate, then a low tension in the same episode, a recovery, and a
+  // second slack episode: the monitor alone raises what the reel step raises, frame for frame
+  const HoseReelParams p;
+  HoseReelState reel = HoseReelAtTrail(p);
+  HoseReelState monitor = HoseReelAtTrail(p);
+  DockingEventBuffer reel_events, monitor_events;
+  HoseReelOutputs out;
+  HoseReelInputs in;
+  in.coupled = true;
+  in.receiver_id = 3;
+  in.tension_stiffness_N_per_m = p.design_stiffness;
+  struct Frame {
+    double tension_N, push_in_mps;
+  };
+  const std::vector<Frame> frames = {{p.set_tension, 2.0 * p.max_take_up_rate},
+                                     {0.5 * p.slack_tension, 0.0},
+                                     {p.set_tension, 0.0},
+                                     {p.set_tension, 2.0 * p.max_take_up_rate}};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    in.time_s = 0.01 * static_cast<double>(k);
+    in.tension_root_N = frames[k].tension_N;
+    in.push_in_rate_mps = frames[k].push_in_mps;
+    StepHoseReel(p, reel, in, 0.01, out, reel_events);
+    const HoseSlackOutcome o = MonitorHoseSlack(p, monitor, in, monitor_events);
+    EXPECT_EQ(o.slack, out.slack) << k;
+    EXPECT_EQ(o.whip_warning, out.whip_warning) << k;
+  }
+  ASSERT_EQ(monitor_events.count, 2);                      // one per slack episode
+  EXPECT_EQ(monitor_events.events[1].time_s, 0.01 * 3.0);  // the fourth frame's start
+  EXPECT_EQ(monitor_events.events[1].closure_speed_mps, 2.0 * p.max_take_up_rate);
+  EXPECT_EQ(monitor_events.events[1].receiver_id, 3u);
+  EXPECT_EQ(monitor.peak_tension, p.set_tension);
+  EXPECT_EQ(monitor.length, p.max_length);  // the monitor never moves the reel
+}
+
 TEST(HoseReel, BadInputIsRejectedAndChangesNothing) {
   const HoseReelParams p;
   HoseReelState s = HoseReelAtTrail(p);

@@ -769,6 +769,59 @@ TEST(ModalDocking, AViolentDropBackBreaksAway) {
               e->angle_rad / kDegToRad);
 }
 
+/// The fast closure [m/s]: inside the latch window (1.0 to 2.6 m/s), beyond the reel's
+/// 1.5 m/s take-up rate.
+constexpr double kFastClosure = 2.5;
+
+TEST(ModalDocking, AFastClosureOutrunsTheReelAndWarnsOfAHoseWhipOnce) {
+  for (const char* rate : {"node.rate_hz=50", "node.rate_hz=1000"}) {
+    SCOPED_TRACE(rate);
+    DockingRun run({"node.publish_rate_hz=50", rate});
+    EventLog log;
+    const std::int64_t capture = Approach(run, log, kFastClosure, Vec3::Zero());
+    ASSERT_GE(capture, 0);
+    const DockingEvent c = *log.First(DockingEventKind::kCapture);  // a copy: the log grows
+    EXPECT_FALSE(c.whip_risk);  // inside the latch window: no warning with the capture itself
+    // the probe stops where the capture frame left it and holds 1 s (the fixed-length model
+    // cannot take a push-in: docs/docking.md)
+    const Vec3 tip = run.tip_A() + kFastClosure * run.axis_A() * run.dt();
+    for (std::int64_t k = 0; k < std::lround(1.0 / run.dt()); ++k) {
+      ASSERT_EQ(run.Step(tip, Vec3::Zero()), SimStatus::kOk) << k;
+      log.Take(run.sim().outputs(), capture + 1 + k);
+    }
+    ASSERT_EQ(log.Count(DockingEventKind::kHoseWhipWarning), 1);
+    const DockingEvent* w = log.First(DockingEventKind::kHoseWhipWarning);
+    EXPECT_EQ(w->receiver_id, DockingRun::kReceiverId);
+    // the push-in is the closure along the hose's end tangent, which slopes against the basket
+    // axis: less than the closure, more than the reel can take up
+    EXPECT_GT(w->closure_speed_mps, run.params().reel.max_take_up_rate);
+    EXPECT_LE(w->closure_speed_mps, kFastClosure);
+    // detected by the closure rate at the end of the capture's frame, not later
+    EXPECT_LE(w->time_s - c.time_s, run.dt() * (1.0 + 1e-9));
+    const SimOutputs& o = run.sim().outputs();
+    EXPECT_EQ(o.docking.whip_warnings, 1U);
+    EXPECT_GE(o.coupled_peak_tension_N, w->force_N);
+    std::printf(
+        "fast closure at %s: whip warning %.4f s after the capture at %.3f m/s along the end "
+        "tangent, root tension %.0f N then, peak since the capture %.0f N; %llu disconnects, "
+        "%llu breakaways\n",
+        rate, w->time_s - c.time_s, w->closure_speed_mps, w->force_N, o.coupled_peak_tension_N,
+        static_cast<unsigned long long>(o.docking.disconnects),
+        static_cast<unsigned long long>(o.docking.breakaways));
+  }
+}
+
+TEST(ModalDocking, ACaptureInTheReelsRateThatHoldsRaisesNoWhipWarning) {
+  DockingRun run;
+  EventLog log;
+  CaptureAndHold(run, log);
+  EXPECT_EQ(log.Count(DockingEventKind::kHoseWhipWarning), 0);
+  EXPECT_EQ(run.sim().outputs().docking.whip_warnings, 0U);
+  // coupled and holding, the root tension stays above the slack threshold
+  EXPECT_GT(run.sim().outputs().tension_root_N, run.params().reel.slack_tension);
+  EXPECT_GE(run.sim().outputs().coupled_peak_tension_N, run.sim().outputs().tension_root_N);
+}
+
 TEST(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
   // the tip aimed at the rim tube (rim radius across the axis) at 1.5 m/s
   DockingRun run;

@@ -331,6 +331,65 @@ TEST(ReferenceDocking, ACentredApproachCapturesAndABackOutDisconnects) {
               capture.time_s, capture.closure_speed_mps, release->time_s, release->force_N);
 }
 
+TEST(ReferenceDocking, AFastClosureWarnsAndShowsTheSlackWaveAndItsTensionSpike) {
+  // fast_closure.yaml: 2.5 m/s, inside the latch window but beyond the reel's 1.5 m/s take-up,
+  // the probe stopped 3 mm past the latch plane; the seat's impact sets the basket moving, and
+  // its slack runs up the hose at the axial wave speed, unloads the root, and the hose snaps
+  // taut again with a tension spike
+  constexpr double kWatch_s = 3.0;  // the capture at 1.8 s and 1.2 s after it [s]
+  constexpr double kClosure = 2.5;  // the scenario's approach speed [m/s]
+  // the closure at the crossing is the probe's speed against a basket at rest: to 10 %
+  constexpr double kClosureShare = 0.1;
+  const Scenario sc =
+      LoadScenario(std::string(AAR_SOURCE_DIR) + "/config/scenarios/fast_closure.yaml");
+  const Config config = ConfigWithSegments(kTestSegments, sc.config_overrides);
+  const HoseSimParams params = HoseSimParamsFromConfig(config);
+  ReferenceSimulator ref(params);
+  test::EventLog log;
+  const double t0 = ref.outputs().tension_root_N;
+  double low = t0, high = t0, t_low = 0.0, t_high = 0.0, peak = 0.0;
+  const int frames = static_cast<int>(std::lround(kWatch_s / ref.dt()));
+  for (int k = 0; k < frames; ++k) {
+    const SimInputs in = ScenarioInputsAt(sc, ScenarioGeometryFromConfig(config), k * ref.dt());
+    ASSERT_EQ(ref.Step(in), SimStatus::kOk) << k;
+    const SimOutputs& o = ref.outputs();
+    log.Take(o, k);
+    peak = std::max(peak, o.coupled_peak_tension_N);
+    if (log.Count(DockingEventKind::kCapture) == 0) continue;
+    if (o.tension_root_N < low) {
+      low = o.tension_root_N;
+      t_low = o.sim_time_s;
+    }
+    if (o.tension_root_N > high) {
+      high = o.tension_root_N;
+      t_high = o.sim_time_s;
+    }
+  }
+  ASSERT_EQ(log.Count(DockingEventKind::kCapture), 1);
+  const DockingEvent capture = *log.First(DockingEventKind::kCapture);
+  EXPECT_NEAR(capture.closure_speed_mps, kClosure, kClosureShare * kClosure);
+  ASSERT_EQ(log.Count(DockingEventKind::kHoseWhipWarning), 1);
+  const DockingEvent* w = log.First(DockingEventKind::kHoseWhipWarning);
+  EXPECT_GT(w->closure_speed_mps, params.reel.max_take_up_rate);
+  EXPECT_LE(w->time_s - capture.time_s, ref.dt() * (1.0 + 1e-9));
+  EXPECT_GE(peak, w->force_N);
+  // the axial wave's travel time from the basket to the root, L sqrt(mu / EA); the root sees
+  // the slack no earlier, less the two frame ends the outputs are sampled at
+  const SteadyStateParams& sp = params.modal.steady;
+  const double travel = sp.length * std::sqrt(sp.linear_density / sp.axial_stiffness);
+  std::printf(
+      "reference fast closure: capture at %.3f s at %.2f m/s, whip warning +%.3f s at %.2f "
+      "m/s; root tension %.0f N before, lowest %.0f N at +%.3f s (axial travel %.3f s), highest "
+      "%.0f N at +%.3f s; peak while coupled %.0f N; %d disconnects, %d breakaways\n",
+      capture.time_s, capture.closure_speed_mps, w->time_s - capture.time_s, w->closure_speed_mps,
+      t0, low, t_low - capture.time_s, travel, high, t_high - capture.time_s, peak,
+      log.Count(DockingEventKind::kDisconnect), log.Count(DockingEventKind::kBreakaway));
+  EXPECT_LT(low, params.reel.slack_tension);  // the slack reaches the root
+  EXPECT_GE(t_low - capture.time_s, travel - 2.0 * ref.dt());
+  EXPECT_GT(high, t0);  // and the spike follows it
+  EXPECT_GT(t_high, t_low);
+}
+
 TEST(ReferenceDocking, ARimStrikeMovesTheBasketWithoutCapture) {
   test::DockingRun run = ReferenceDockingRun();
   test::EventLog log;

@@ -418,8 +418,9 @@ TEST(Scenario, EveryShippedScenarioLoadsAndItsOverridesApply) {
     EXPECT_TRUE(in.tanker.p_WB.allFinite());
     ++count;
   }
-  // straight, approach, gust, turn15, speed_change, turbulence, dock, rim_hit, miss
-  EXPECT_EQ(count, 9);
+  // straight, approach, gust, turn15, speed_change, turbulence, dock, rim_hit, miss,
+  // fast_closure, breakaway
+  EXPECT_EQ(count, 11);
 }
 
 TEST(Scenario, TurbulenceAndSpeedChangeCarryTheirConfigOverrides) {

@@ -139,6 +139,7 @@ TEST(PublishDocking, CopiesTheReport) {
   e.kind = DockingEventKind::kCapture;
   r.events.Push(e);
   r.counters.captures = 1;
+  r.peak_tension_N = 1234.0;
   SimOutputs o;
   PublishDocking(r, o);
   EXPECT_EQ(o.coupling, CouplingState::kCoupled);
@@ -147,6 +148,74 @@ TEST(PublishDocking, CopiesTheReport) {
   ASSERT_EQ(o.coupling_events.count, 1);
   EXPECT_EQ(o.coupling_events.events[0].kind, DockingEventKind::kCapture);
   EXPECT_EQ(o.docking.captures, 1U);
+  EXPECT_EQ(o.coupled_peak_tension_N, r.peak_tension_N);
+}
+
+TEST(PushInRate, IsTheClosureOnTheRootAlongTheEndTangent) {
+  const Vec3 tangent = Vec3(1.0, 0.0, 0.3).normalized();  // root to end: aft and down
+  EXPECT_NEAR(PushInRate(-2.5 * tangent, tangent), 2.5, kRoundOff);
+  EXPECT_NEAR(PushInRate(Vec3(0.0, 1.0, 0.0), tangent), 0.0, kRoundOff);  // sideways
+  EXPECT_LT(PushInRate(tangent, tangent), 0.0);                           // backing out
+}
+
+/// A report of a capture frame; `capture_warned`: the capture came with its whip warning.
+SimDockingReport CoupledReport(bool capture_warned) {
+  SimDockingReport r;
+  r.phase = DockingPhase::kCoupled;
+  r.coupled_receiver_id = 4;
+  DockingEvent capture;
+  capture.kind = DockingEventKind::kCapture;
+  r.events.Push(capture);
+  if (capture_warned) {
+    DockingEvent warning;
+    warning.kind = DockingEventKind::kHoseWhipWarning;
+    r.events.Push(warning);
+  }
+  return r;
+}
+
+TEST(MonitorCoupledSlack, WarnsOncePerEpisodeAndKeepsThePeakSinceTheCapture) {
+  const HoseReelParams reel;
+  HoseReelState state;
+  DockingCounters counters;
+  SimDockingReport r = CoupledReport(false);
+  SlackMonitorInputs in;
+  in.time_s = 1.0;
+  in.tension_root_N = reel.set_tension;
+  in.push_in_rate_mps = 2.5;  // beyond the reel's take-up rate: slack
+  MonitorCoupledSlack(reel, state, in, r, counters);
+  ASSERT_EQ(r.events.count, 2);
+  EXPECT_EQ(r.events.events[1].kind, DockingEventKind::kHoseWhipWarning);
+  EXPECT_EQ(r.events.events[1].receiver_id, 4U);
+  EXPECT_EQ(r.events.events[1].closure_speed_mps, in.push_in_rate_mps);
+  EXPECT_EQ(counters.whip_warnings, 1U);
+  // still slack next frame, with a higher tension: no second warning, the peak follows
+  r.events.Clear();
+  in.tension_root_N = 2.0 * reel.set_tension;
+  MonitorCoupledSlack(reel, state, in, r, counters);
+  EXPECT_EQ(r.events.count, 0);
+  EXPECT_EQ(counters.whip_warnings, 1U);
+  EXPECT_EQ(r.peak_tension_N, in.tension_root_N);
+  // released: the episode ends; a free basket is not monitored
+  r.phase = DockingPhase::kFree;
+  MonitorCoupledSlack(reel, state, in, r, counters);
+  EXPECT_FALSE(state.coupled);
+  MonitorCoupledSlack(reel, state, in, r, counters);
+  EXPECT_EQ(r.events.count, 0);
+}
+
+TEST(MonitorCoupledSlack, AFastCaptureThatWarnedDoesNotWarnAgain) {
+  const HoseReelParams reel;
+  HoseReelState state;
+  DockingCounters counters;
+  SimDockingReport r = CoupledReport(true);
+  SlackMonitorInputs in;
+  in.tension_root_N = reel.set_tension;
+  in.push_in_rate_mps = 3.0;
+  MonitorCoupledSlack(reel, state, in, r, counters);
+  EXPECT_EQ(r.events.count, 2);  // the capture and its own warning only
+  EXPECT_EQ(counters.whip_warnings, 0U);
+  EXPECT_TRUE(state.slack);
 }
 
 }  // namespace

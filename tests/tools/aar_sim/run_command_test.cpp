@@ -152,6 +152,7 @@ struct DockingScenarioCase {
   int disconnects;        ///< disconnect events [-]
   int breakaways;         ///< breakaway events [-]
   int missed_approaches;  ///< missed approaches [-]
+  int whip_warnings;      ///< hose whip warnings [-]
 };
 
 class AarSimDockingScenario : public ::testing::TestWithParam<DockingScenarioCase> {};
@@ -174,19 +175,25 @@ TEST_P(AarSimDockingScenario, RunsAndShowsItsEvents) {
   EXPECT_EQ(e["disconnect"].get<int>(), c.disconnects);
   EXPECT_EQ(e["breakaway"].get<int>(), c.breakaways);
   EXPECT_EQ(j["missed_approaches"].get<int>(), c.missed_approaches);
+  EXPECT_EQ(e["hose_whip_warning"].get<int>(), c.whip_warnings);
+  // the peak root tension since a capture is reported, and only after one
+  EXPECT_EQ(j["coupled_peak_tension_N"].get<double>() > 0.0, c.captures > 0);
 }
 
-// the reference runs every scenario, but in dock.yaml it does not capture (not yet explained:
-// docs/validation.md), so only the modal events are checked here; the reference captures and
-// disconnects in tests/core/sim/reference_simulator_test.cpp (ReferenceDocking)
+// the reference counts contacts but reports no contact episodes and no missed approaches
+// (docs/docking.md), so its rim_hit and miss events are not checked
 INSTANTIATE_TEST_SUITE_P(
     Scenarios, AarSimDockingScenario,
-    ::testing::Values(DockingScenarioCase{"dock", "modal", true, 0, 1, 1, 0, 0},
-                      DockingScenarioCase{"dock", "reference", false, 0, 0, 0, 0, 0},
-                      DockingScenarioCase{"rim_hit", "modal", true, 1, 0, 0, 0, 1},
-                      DockingScenarioCase{"rim_hit", "reference", false, 0, 0, 0, 0, 0},
-                      DockingScenarioCase{"miss", "modal", true, 0, 0, 0, 0, 1},
-                      DockingScenarioCase{"miss", "reference", false, 0, 0, 0, 0, 0}),
+    ::testing::Values(DockingScenarioCase{"dock", "modal", true, 0, 1, 1, 0, 0, 0},
+                      DockingScenarioCase{"dock", "reference", true, 0, 1, 1, 0, 0, 0},
+                      DockingScenarioCase{"rim_hit", "modal", true, 1, 0, 0, 0, 1, 0},
+                      DockingScenarioCase{"rim_hit", "reference", false, 0, 0, 0, 0, 0, 0},
+                      DockingScenarioCase{"miss", "modal", true, 0, 0, 0, 0, 1, 0},
+                      DockingScenarioCase{"miss", "reference", false, 0, 0, 0, 0, 0, 0},
+                      DockingScenarioCase{"fast_closure", "modal", true, 1, 1, 1, 0, 0, 1},
+                      DockingScenarioCase{"fast_closure", "reference", true, 0, 1, 1, 0, 0, 1},
+                      DockingScenarioCase{"breakaway", "modal", true, 1, 1, 0, 1, 0, 0},
+                      DockingScenarioCase{"breakaway", "reference", true, 0, 1, 0, 1, 0, 0}),
     [](const ::testing::TestParamInfo<DockingScenarioCase>& p) {
       return std::string(p.param.scenario) + "_" + p.param.model;
     });
