@@ -234,7 +234,7 @@
       </topic>
     </data_reader>
 
-    <!-- aar/NodeHealth: best effort, 1 Hz -->
+    <!-- aar/NodeHealth and aar/NodeHealth2: best effort, 1 Hz -->
     <data_writer profile_name="node_health_writer">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>

@@ -1,6 +1,7 @@
 #include "node/app/node_app.hpp"
 
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
 #include <memory>
 #include <stop_token>
@@ -21,18 +22,41 @@ namespace {
 
 constexpr auto kStatusInterval = std::chrono::milliseconds(250);
 
+/// The coupling state of `o` for the status line: "free", "contact" or "coupled <receiver>".
+const char* CouplingText(const SimOutputs& o, char* buffer, std::size_t size) {
+  switch (o.coupling) {
+    case CouplingState::kContact:
+      return "contact";
+    case CouplingState::kCoupled:
+      std::snprintf(buffer, size, "coupled %u", static_cast<unsigned>(o.coupled_receiver_id));
+      return buffer;
+    case CouplingState::kFree:
+      break;
+  }
+  return "free";
+}
+
 void PrintStatus(const PublishedView& v, const LoopCounters& c, bool final_line) {
   const SimOutputs& o = v.state.outputs;
+  const DockingCounters& d = o.docking;
+  char coupling[32];
   const std::uint64_t rejected = [&] {
     std::uint64_t n = 0;
     for (std::uint64_t r : v.health.rejected_by_reason) n += r;
     return n;
   }();
   std::fprintf(stderr,
-               "\r t %7.2f s | basket trail %6.2f lat %+6.2f drop %6.2f m | %-7s | compute p99 "
+               "\r t %7.2f s | basket trail %6.2f lat %+6.2f drop %6.2f m | %-7s | %-10s | "
+               "contacts %llu captures %llu released %llu whip %llu missed %llu | compute p99 "
                "%7.1f us | overruns %llu | rejected %llu   %s",
                o.sim_time_s, -o.p_AD.x(), o.p_AD.y(), o.p_AD.z(),
-               v.have_state ? NodeStatusName(v.state.status) : "waiting", v.health.compute_p99_us,
+               v.have_state ? NodeStatusName(v.state.status) : "waiting",
+               CouplingText(o, coupling, sizeof coupling),
+               static_cast<unsigned long long>(d.contacts),
+               static_cast<unsigned long long>(d.captures),
+               static_cast<unsigned long long>(d.disconnects + d.breakaways),
+               static_cast<unsigned long long>(d.whip_warnings),
+               static_cast<unsigned long long>(d.missed_approaches), v.health.compute_p99_us,
                static_cast<unsigned long long>(c.overruns.load()),
                static_cast<unsigned long long>(rejected), final_line ? "\n" : "");
   std::fflush(stderr);
@@ -143,6 +167,18 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
                  static_cast<unsigned long long>(host.relinearisations()),
                  static_cast<unsigned long long>(host.failed_builds()),
                  static_cast<unsigned>(host.simulator().description().revision));
+    const DockingCounters& d = v.state.outputs.docking;
+    std::fprintf(
+        stderr,
+        "aar_node: docking: %llu contacts, %llu captures, %llu disconnects, %llu "
+        "breakaways, %llu hose whip warnings, %llu missed approaches, %llu "
+        "CouplingEvent written, peak coupled root tension %.0f N\n",
+        static_cast<unsigned long long>(d.contacts), static_cast<unsigned long long>(d.captures),
+        static_cast<unsigned long long>(d.disconnects),
+        static_cast<unsigned long long>(d.breakaways),
+        static_cast<unsigned long long>(d.whip_warnings),
+        static_cast<unsigned long long>(d.missed_approaches),
+        static_cast<unsigned long long>(v.events_written), v.state.outputs.coupled_peak_tension_N);
     if (options.demo) {
       std::fprintf(stderr, "aar_node: demo played %llu frames%s\n",
                    static_cast<unsigned long long>(player_report.frames),

@@ -407,7 +407,11 @@ HoseDescriptionData FromHoseModel(const ::aar::HoseModel& in) noexcept {
   return d;
 }
 
-void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHealth& out) noexcept {
+namespace {
+
+/// The fields NodeHealth and NodeHealth2 share, from a loop record.
+template <class Health>
+void ToHealthFields(const HealthRecord& in, std::uint32_t node_id, Health& out) noexcept {
   out.node_id(node_id);
   out.sim_time_s(in.sim_time_s);
   out.frames(in.frames);
@@ -444,7 +448,9 @@ void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHeal
   out.fault_recoveries(in.fault_recoveries);
 }
 
-HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
+/// The record of the fields NodeHealth and NodeHealth2 share.
+template <class Health>
+HealthRecord FromHealthFields(const Health& in) noexcept {
   HealthRecord r;
   r.sim_time_s = in.sim_time_s();
   r.frames = in.frames();
@@ -479,6 +485,40 @@ HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept {
   r.second_writer_samples = in.second_writer_samples();
   r.host_restarts = in.host_restarts();
   r.fault_recoveries = in.fault_recoveries();
+  return r;
+}
+
+}  // namespace
+
+void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHealth& out) noexcept {
+  ToHealthFields(in, node_id, out);
+}
+
+HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept { return FromHealthFields(in); }
+
+void ToNodeHealth2(const HealthRecord& in, std::uint32_t node_id,
+                   ::aar::NodeHealth2& out) noexcept {
+  ToHealthFields(in, node_id, out);
+  out.contacts(in.docking.contacts);
+  out.captures(in.docking.captures);
+  out.disconnects(in.docking.disconnects);
+  out.breakaways(in.docking.breakaways);
+  out.whip_warnings(in.docking.whip_warnings);
+  out.missed_approaches(in.docking.missed_approaches);
+  out.dropped_events(in.docking.dropped_events);
+  out.coupled_peak_tension_N(in.coupled_peak_tension_N);
+}
+
+HealthRecord FromNodeHealth2(const ::aar::NodeHealth2& in) noexcept {
+  HealthRecord r = FromHealthFields(in);
+  r.docking.contacts = in.contacts();
+  r.docking.captures = in.captures();
+  r.docking.disconnects = in.disconnects();
+  r.docking.breakaways = in.breakaways();
+  r.docking.whip_warnings = in.whip_warnings();
+  r.docking.missed_approaches = in.missed_approaches();
+  r.docking.dropped_events = in.dropped_events();
+  r.coupled_peak_tension_N = in.coupled_peak_tension_N();
   return r;
 }
 

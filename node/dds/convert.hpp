@@ -41,6 +41,14 @@ void ToNodeHealth(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHeal
 /// The record a NodeHealth was made from.
 HealthRecord FromNodeHealth(const ::aar::NodeHealth& in) noexcept;
 
+/// A NodeHealth2 (NodeHealth's fields and the docking history) of node `node_id` from a loop
+/// record. Real-time safe.
+void ToNodeHealth2(const HealthRecord& in, std::uint32_t node_id, ::aar::NodeHealth2& out) noexcept;
+
+/// The record a NodeHealth2 was made from (the docking's substep_limited counter, not carried, is
+/// left zero).
+HealthRecord FromNodeHealth2(const ::aar::NodeHealth2& in) noexcept;
+
 /// A CouplingEvent of hose `hose_id` from a loop record. Real-time safe.
 void ToCouplingEvent(const EventRecord& in, std::uint32_t hose_id,
                      ::aar::CouplingEvent& out) noexcept;

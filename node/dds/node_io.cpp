@@ -131,6 +131,7 @@ struct NodeIo::Samples {
   EventRecord event_record;
   ::aar::HoseState state;
   ::aar::NodeHealth health;
+  ::aar::NodeHealth2 health2;
   ::aar::CouplingEvent event;
 };
 
@@ -153,6 +154,11 @@ NodeIo::NodeIo(Participant& participant, const Config& config, LoopQueues& queue
                      "hose_model_writer");
   health_writer_ = p.CreateWriter(
       p.GetTopic(kTopicNodeHealth, dds::TypeSupport(new ::aar::NodeHealthPubSubType)),
+      "node_health_writer");
+  // the second version beside the first, with the same QoS, for as long as readers of the first
+  // are deployed (the policy in idl/aar.idl)
+  health2_writer_ = p.CreateWriter(
+      p.GetTopic(kTopicNodeHealth2, dds::TypeSupport(new ::aar::NodeHealth2PubSubType)),
       "node_health_writer");
   event_writer_ = p.CreateWriter(
       p.GetTopic(kTopicCouplingEvent, dds::TypeSupport(new ::aar::CouplingEventPubSubType)),
@@ -226,6 +232,8 @@ bool NodeIo::DrainOnce() {
   while (queues_.health.TryPop(s.health_record)) {
     ToNodeHealth(s.health_record, node_id_, s.health);
     health_writer_->write(&s.health);
+    ToNodeHealth2(s.health_record, node_id_, s.health2);
+    health2_writer_->write(&s.health2);
     const std::lock_guard<std::mutex> lock(view_mutex_);
     view_.have_health = true;
     view_.health = s.health_record;

@@ -3,8 +3,8 @@
 /// The DDS side of aar_node: readers whose listeners (Fast DDS threads, not real time) take
 /// AircraftState, FrameTick and SimControl samples into preallocated storage and queue them for the
 /// loop, and a publisher thread that drains the loop's output queues and writes HoseState,
-/// NodeHealth and CouplingEvent. The loop thread never calls a DDS function. Not real-time safe
-/// itself.
+/// NodeHealth (with NodeHealth2) and CouplingEvent. The loop thread never calls a DDS function. Not
+/// real-time safe itself.
 
 #include <atomic>
 #include <memory>
@@ -25,7 +25,7 @@ struct PublishedView {
   HealthRecord health;               ///< the latest one
   std::uint64_t states_written = 0;  ///< HoseState samples written [-]
   std::uint64_t events_written = 0;  ///< CouplingEvent samples written [-]
-  std::uint64_t health_written = 0;  ///< NodeHealth samples written [-]
+  std::uint64_t health_written = 0;  ///< NodeHealth (and NodeHealth2) samples written [-]
 };
 
 /// Readers, writers and the publisher thread of one node.
@@ -69,6 +69,7 @@ class NodeIo {
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* model_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* health_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* health2_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* event_writer_ = nullptr;
 
   std::atomic<bool> stop_{false};

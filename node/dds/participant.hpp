@@ -26,6 +26,8 @@ inline constexpr const char* kTopicHoseModel = "aar/HoseModel";          ///< IG
 inline constexpr const char* kTopicHoseState = "aar/HoseState";          ///< per-frame output
 inline constexpr const char* kTopicCouplingEvent = "aar/CouplingEvent";  ///< docking events
 inline constexpr const char* kTopicNodeHealth = "aar/NodeHealth";        ///< 1 Hz statistics
+/// NodeHealth's second version (its fields and the docking history), beside aar/NodeHealth.
+inline constexpr const char* kTopicNodeHealth2 = "aar/NodeHealth2";
 
 /// The shipped loopback-only profile file (shared memory + UDP on 127.0.0.1, unicast discovery):
 /// share/aar/config/dds/aar_loopback.xml beside an installed program's bin/, else the source

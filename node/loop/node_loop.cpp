@@ -447,6 +447,8 @@ void NodeLoop::MaybeReportHealth(std::int64_t now_ns) noexcept {
   h.second_writer_samples = conditioner_.second_writer_samples();
   h.host_restarts = conditioner_.restarts();
   h.fault_recoveries = counters_.fault_recoveries.load(std::memory_order_relaxed);
+  h.docking = host_.active().outputs().docking;
+  h.coupled_peak_tension_N = host_.active().outputs().coupled_peak_tension_N;
   if (queues_.health.TryPush(h)) sem_post(&queues_.output_posted);
   compute_.Reset();
   wakeup_.Reset();

@@ -88,6 +88,9 @@ struct HealthRecord {
   std::uint64_t second_writer_samples = 0;
   std::uint64_t host_restarts = 0;     ///< host restarts accepted [-]
   std::uint64_t fault_recoveries = 0;  ///< automatic resets after a lasting fault [-]
+  DockingCounters docking;             ///< the hose's docking history (NodeHealth2)
+  /// Largest root tension since the last capture (0: none; NodeHealth2) [N].
+  double coupled_peak_tension_N = 0.0;
 };
 
 /// An operator's command (aar::SimCommand, same order).

@@ -279,7 +279,7 @@ std::string UnitOfName(const std::string& name) {
 
 TEST(Idl, EveryFieldStatesTheUnitItsNameCarries) {
   const std::vector<IdlField> fields = IdlFields();
-  // the seven topic types have 105 fields, their two helper structs 7: a parse that found fewer
+  // the eight topic types have 148 fields, their two helper structs 7: a parse that found fewer
   // than 100 is wrong
   constexpr std::size_t kMinFields = 100;
   ASSERT_GT(fields.size(), kMinFields);
@@ -381,6 +381,8 @@ TEST(Idl, EveryFieldHasTheUnitAndFramesOfTheCodeItIsConvertedFrom) {
        {{"node/loop/records.hpp", "HoseStateRecord"}, {"core/sim/sim_io.hpp", "SimOutputs"}}},
       {"CouplingEvent", {{"node/loop/records.hpp", "EventRecord"}}},
       {"NodeHealth", {{"node/loop/records.hpp", "HealthRecord"}}},
+      {"NodeHealth2",
+       {{"node/loop/records.hpp", "HealthRecord"}, {"core/drogue/docking.hpp", "DockingCounters"}}},
   };
   const std::string sim_io = "core/sim/sim_io.hpp";
   const std::string records = "node/loop/records.hpp";
@@ -431,6 +433,7 @@ TEST(Idl, EveryFieldHasTheUnitAndFramesOfTheCodeItIsConvertedFrom) {
       {"HoseState.c_dot_binormal_mps", rate},
       {"CouplingEvent.hose_id", hose_key},
       {"NodeHealth.node_id", {config, "NodeConfig", "node_id"}},
+      {"NodeHealth2.node_id", {config, "NodeConfig", "node_id"}},
   };
   const std::regex bracket(R"(\[([^\]]+)\]\s*$)");
   int checked = 0;
@@ -463,7 +466,7 @@ TEST(Idl, EveryFieldHasTheUnitAndFramesOfTheCodeItIsConvertedFrom) {
     }
     ++checked;
   }
-  constexpr int kMinChecked = 100;  // the seven topic types have 105 fields
+  constexpr int kMinChecked = 100;  // the eight topic types have 148 fields
   EXPECT_GT(checked, kMinChecked);
 }
 

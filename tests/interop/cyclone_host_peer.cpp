@@ -3,8 +3,9 @@
 /// types of idl/aar.idl): drives aar_node in lock-step. It waits for the node's NodeHealth (the
 /// node has had no sample yet), then for each of --frames frames writes the tanker's
 /// AircraftState followed by a FrameTick and waits for the node's HoseState of that frame; at
-/// the end it waits for a NodeHealth that counts every frame. Writes summary.json (statuses,
-/// counts, the NodeHealth before and after) and last_state.txt (the last HoseState's
+/// the end it waits for a NodeHealth that counts every frame, and for the NodeHealth2 beside it.
+/// Writes summary.json (statuses, counts, the NodeHealth before and after, the NodeHealth2) and
+/// last_state.txt (the last HoseState's
 /// coefficients and basket position, %.17g) into --out. Exit codes: 0 ok, 1 timeout or DDS
 /// error, 2 bad input.
 
@@ -123,6 +124,10 @@ int Run(const Options& o) {
       Check(dds_create_reader(p.get(), p.Topic(&aar_NodeHealth_desc, kTopicNodeHealth), best_effort,
                               nullptr),
             "NodeHealth reader");
+  const dds_entity_t health2_reader =
+      Check(dds_create_reader(p.get(), p.Topic(&aar_NodeHealth2_desc, kTopicNodeHealth2),
+                              best_effort, nullptr),
+            "NodeHealth2 reader");
   dds_delete_qos(best_effort);
   dds_delete_qos(reliable);
 
@@ -130,7 +135,8 @@ int Run(const Options& o) {
   if (!WaitMatched(state_writer, true, discovery_deadline) ||
       !WaitMatched(tick_writer, true, discovery_deadline) ||
       !WaitMatched(hose_reader, false, discovery_deadline) ||
-      !WaitMatched(health_reader, false, discovery_deadline)) {
+      !WaitMatched(health_reader, false, discovery_deadline) ||
+      !WaitMatched(health2_reader, false, discovery_deadline)) {
     std::fprintf(stderr, "cyclone_host_peer: the node's endpoints were not matched\n");
     return kExitFailed;
   }
@@ -190,6 +196,20 @@ int Run(const Options& o) {
     }
   }
 
+  // its second version beside it, with the docking history (no receiver here: all zero)
+  aar_NodeHealth2 health2{};
+  bool have_health2 = false;
+  for (const std::int64_t until = MonotonicNs() + kHealthTimeoutNs;
+       !have_health2 && MonotonicNs() < until;) {
+    aar_NodeHealth2 h{};
+    if (TakeOne(health2_reader, h) && h.frames == static_cast<std::uint64_t>(o.frames)) {
+      health2 = h;
+      have_health2 = true;
+    } else {
+      std::this_thread::sleep_for(kPoll);
+    }
+  }
+
   std::filesystem::create_directories(o.out);
   std::FILE* f = std::fopen((std::filesystem::path(o.out) / "summary.json").c_str(), "w");
   if (f == nullptr) {
@@ -204,6 +224,8 @@ int Run(const Options& o) {
       " \"health_before\": {\"status\": %d, \"frames\": %llu, \"samples_accepted\": %llu},\n"
       " \"health_after\": {\"found\": %s, \"status\": %d, \"frames\": %llu,"
       " \"samples_accepted\": %llu, \"rejected\": %llu},\n"
+      " \"health2_after\": {\"found\": %s, \"frames\": %llu, \"captures\": %llu,"
+      " \"missed_approaches\": %llu},\n"
       " \"last_frame\": %llu}\n",
       o.frames, answered, states, running, static_cast<int>(health_before.status),
       static_cast<unsigned long long>(health_before.frames),
@@ -211,6 +233,9 @@ int Run(const Options& o) {
       have_after ? "true" : "false", static_cast<int>(health_after.status),
       static_cast<unsigned long long>(health_after.frames),
       static_cast<unsigned long long>(health_after.samples_accepted), rejected,
+      have_health2 ? "true" : "false", static_cast<unsigned long long>(health2.frames),
+      static_cast<unsigned long long>(health2.captures),
+      static_cast<unsigned long long>(health2.missed_approaches),
       static_cast<unsigned long long>(last.frame));
   std::fclose(f);
   std::FILE* g = std::fopen((std::filesystem::path(o.out) / "last_state.txt").c_str(), "w");

@@ -141,6 +141,11 @@ TEST(CycloneInterop, ACycloneHostDrivesTheNodeInLockstepAndGetsTheOfflineResultB
   EXPECT_EQ(s["health_after"]["status"].get<int>(), static_cast<int>(aar_MODEL_RUNNING));
   EXPECT_EQ(s["health_after"]["samples_accepted"].get<int>(), kFrames);
   EXPECT_EQ(s["health_after"]["rejected"].get<int>(), 0);
+  // the second version of NodeHealth comes beside it, read by the second vendor too
+  EXPECT_TRUE(s["health2_after"]["found"].get<bool>());
+  EXPECT_EQ(s["health2_after"]["frames"].get<int>(), kFrames);
+  EXPECT_EQ(s["health2_after"]["captures"].get<int>(), 0);  // a tanker alone: no docking
+  EXPECT_EQ(s["health2_after"]["missed_approaches"].get<int>(), 0);
   EXPECT_EQ(s["last_frame"].get<int>(), kFrames);
 
   // the same simulator stepped offline with the same states: equal bit for bit

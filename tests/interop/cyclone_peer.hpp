@@ -26,6 +26,7 @@ inline constexpr const char* kTopicFrameTick = "aar/FrameTick";
 inline constexpr const char* kTopicHoseModel = "aar/HoseModel";
 inline constexpr const char* kTopicHoseState = "aar/HoseState";
 inline constexpr const char* kTopicNodeHealth = "aar/NodeHealth";
+inline constexpr const char* kTopicNodeHealth2 = "aar/NodeHealth2";
 
 /// Exit codes of the peers.
 inline constexpr int kExitOk = 0;

@@ -270,6 +270,48 @@ TEST(Convert, HealthRoundTripKeepsEveryField) {
   }
 }
 
+TEST(Convert, HealthTwoCarriesNodeHealthsFieldsAndTheDockingHistory) {
+  HealthRecord h;
+  h.sim_time_s = 7.25;
+  h.frames = 725;
+  h.compute_p99_us = 41.5;
+  h.n_receivers = 2;
+  h.receiver_ids = {2, 5, 0, 0, 0, 0, 0, 0};
+  h.status = NodeStatus::kRunning;
+  h.fault_recoveries = 1;
+  h.docking.contacts = 4;
+  h.docking.captures = 2;
+  h.docking.disconnects = 1;
+  h.docking.breakaways = 1;
+  h.docking.whip_warnings = 3;
+  h.docking.missed_approaches = 5;
+  h.docking.dropped_events = 6;
+  h.coupled_peak_tension_N = 2450.5;
+  ::aar::NodeHealth2 sample;
+  ToNodeHealth2(h, 9, sample);
+  EXPECT_EQ(sample.node_id(), 9u);
+  const HealthRecord b = FromNodeHealth2(sample);
+  // the shared fields go through the same conversion as NodeHealth's
+  ::aar::NodeHealth first;
+  ToNodeHealth(h, 9, first);
+  const HealthRecord a = FromNodeHealth(first);
+  EXPECT_EQ(b.sim_time_s, a.sim_time_s);
+  EXPECT_EQ(b.frames, a.frames);
+  EXPECT_EQ(b.compute_p99_us, a.compute_p99_us);
+  EXPECT_EQ(b.receiver_ids, a.receiver_ids);
+  EXPECT_EQ(b.status, a.status);
+  EXPECT_EQ(b.fault_recoveries, a.fault_recoveries);
+  EXPECT_EQ(b.docking.contacts, h.docking.contacts);
+  EXPECT_EQ(b.docking.captures, h.docking.captures);
+  EXPECT_EQ(b.docking.disconnects, h.docking.disconnects);
+  EXPECT_EQ(b.docking.breakaways, h.docking.breakaways);
+  EXPECT_EQ(b.docking.whip_warnings, h.docking.whip_warnings);
+  EXPECT_EQ(b.docking.missed_approaches, h.docking.missed_approaches);
+  EXPECT_EQ(b.docking.dropped_events, h.docking.dropped_events);
+  EXPECT_EQ(b.coupled_peak_tension_N, h.coupled_peak_tension_N);
+  EXPECT_EQ(b.docking.substep_limited, 0u);  // not carried
+}
+
 TEST(Convert, ARoleOutsideTheEnumIsUnknownNeverTheTanker) {
   ::aar::AircraftState state;
   state.role(static_cast<::aar::AircraftRole>(7));

@@ -99,6 +99,7 @@ TEST(Participant, EveryTopicHasAUsableWriterAndReaderProfile) {
         {kTopicHoseState, dds::TypeSupport(new HoseStatePubSubType), "hose_state"},
         {kTopicCouplingEvent, dds::TypeSupport(new CouplingEventPubSubType), "coupling_event"},
         {kTopicNodeHealth, dds::TypeSupport(new NodeHealthPubSubType), "node_health"},
+        {kTopicNodeHealth2, dds::TypeSupport(new NodeHealth2PubSubType), "node_health"},
     };
     for (const Entry& e : entries) {
       dds::Topic* topic = p.GetTopic(e.topic, e.type);
