@@ -167,3 +167,12 @@ node:
   reel_step_m: 0.1              # ASSUMPTION: the basket moves ~0.1 m per step (10 steps/s at 1 m/s)
   tanker_id: 1                  # AircraftState.aircraft_id of the tanker (the host's choice)
   receiver_ids: [2]             # receivers tracked, at most 8; any other id is rejected
+  # DDS-Security (docs/reliability.md): authentication (PKI-DH), access control per topic
+  # (Access-Permissions) and encryption (AES-GCM-GMAC) of Fast DDS, for every program that reads
+  # this file. The folder holds what tools/make_security.sh writes (a test CA) or the same files
+  # issued by the network's own CA. Every participant of the domain must then be secure.
+  security:
+    enabled: false              # false = plain DDS (the shipped loopback profile keeps to this machine)
+    directory: ""               # identity_ca.pem, permissions_ca.pem, governance.p7s, <identity>_*
+    identity: ""                # "" = the program's own: node, host (aar_player), ig (aar_ig,
+                                # aar_recorder), operator (aar_control)

@@ -71,6 +71,18 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
                                   TIMEOUT 120)
 endif()
 
+# a one-minute soak (label soak): aar_bench soak's pass marks are its exit code (node RSS flat
+# after the warm-up, no HoseState lost or reordered on shared memory, a clean stop); the domain
+# follows AAR_TEST_DOMAIN_OFFSET as the other DDS tests' do
+if(AAR_BUILD_NODE)
+  add_test(NAME soak_one_minute
+           COMMAND sh -c "exec \"$0\" soak --minutes 1 --config \"$1\" --scenario \"$2\" --domain $((69 + \${AAR_TEST_DOMAIN_OFFSET:-0}))"
+                   $<TARGET_FILE:aar_bench> ${CMAKE_CURRENT_SOURCE_DIR}/data/test_config.yaml
+                   ${PROJECT_SOURCE_DIR}/config/scenarios/straight.yaml)
+  set_tests_properties(soak_one_minute PROPERTIES LABELS soak FIXTURES_REQUIRED dds RUN_SERIAL TRUE
+                                                  TIMEOUT 180)
+endif()
+
 # a second DDS vendor against the node (label interop; tests/interop/), the image generator
 # headless (label ig; tests/tools/aar_ig/)
 if(AAR_BUILD_NODE)

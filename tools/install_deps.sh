@@ -19,6 +19,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev rt-tests
+  # DDS-Security files of the tests and tools/make_security.sh
+  openssl
   # plots
   gnuplot-nox python3-matplotlib
 )

@@ -274,6 +274,11 @@ void Visit(V& v, Config& c) {
     s.Integer("tanker_id", n.tanker_id, 0, std::numeric_limits<int>::max());
     s.Integers("receiver_ids", n.receiver_ids, 0, std::numeric_limits<int>::max(),
                kMaxNodeReceivers);
+    s.Section("security", [&](auto& d) {
+      d.Bool("enabled", n.security.enabled);
+      d.Text("directory", n.security.directory, true);
+      d.Text("identity", n.security.identity);
+    });
   });
 }
 
@@ -487,6 +492,31 @@ void ValidateDocking(const Config& c, const Origin& origin) {
   }
 }
 
+/// An identity names files in the security folder: a short lower-case word, no path.
+bool IsIdentityName(const std::string& name) {
+  constexpr std::size_t kMaxIdentityChars = 32;
+  if (name.empty() || name.size() > kMaxIdentityChars) return false;
+  if (!(name[0] >= 'a' && name[0] <= 'z')) return false;
+  for (const char ch : name) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return false;
+  }
+  return true;
+}
+
+/// Rules of node.security: a folder when enabled, an identity that is a plain word.
+void ValidateSecurity(const SecurityConfig& s, const Origin& origin) {
+  if (!s.identity.empty() && !IsIdentityName(s.identity)) {
+    throw ConfigError(schema::WhereKey(origin, "node.security.identity") +
+                      ": node.security.identity = '" + s.identity +
+                      "': must be a word of a-z, 0-9 and _ starting with a letter, at most 32 "
+                      "characters (it names <identity>_cert.pem in node.security.directory)");
+  }
+  if (s.enabled && s.directory.empty()) {
+    throw ConfigError(schema::WhereKey(origin, "node.security.directory") +
+                      ": node.security.enabled is true but node.security.directory is empty");
+  }
+}
+
 /// Cross-field rules, run after every key has been read.
 void ValidateCrossFields(const Config& c, const Origin& origin) {
   auto where = [&](const std::string& key) { return schema::WhereKey(origin, key); };
@@ -558,6 +588,7 @@ void ValidateCrossFields(const Config& c, const Origin& origin) {
     throw ConfigError(where("hose.integrator.implicit_table") + ": hose.integrator: " + why);
   }
   ValidateDocking(c, origin);
+  ValidateSecurity(n.security, origin);
   if (c.flow.receiver_bow_wave.enabled && c.receiver.flow_table.empty()) {
     throw ConfigError(where("flow.receiver_bow_wave.enabled") +
                       ": flow.receiver_bow_wave.enabled is true but receiver.flow_table is empty");

@@ -213,6 +213,17 @@ struct RealtimeConfig {
   int cpu = -1;              ///< CPU to pin the loop thread to; -1 = no pinning
 };
 
+/// DDS-Security of every program's participant (docs/reliability.md, "DDS-Security"): the builtin
+/// PKI-DH authentication, Access-Permissions access control and AES-GCM-GMAC cryptography of
+/// Fast DDS. The folder holds what tools/make_security.sh writes: identity_ca.pem,
+/// permissions_ca.pem, governance.p7s and, per identity, <identity>_cert.pem,
+/// <identity>_key.pem and <identity>_permissions.p7s.
+struct SecurityConfig {
+  bool enabled = false;   ///< false: plain DDS, as the shipped profiles
+  std::string directory;  ///< folder of the security files (resolved); required when enabled
+  std::string identity;   ///< "" = the program's own (node, host, ig, operator)
+};
+
 /// Largest number of receivers one node tracks (aar::MAX_RECEIVERS of the IDL).
 inline constexpr std::size_t kMaxNodeReceivers = 8;
 
@@ -240,6 +251,7 @@ struct NodeConfig {
   double reel_step_m = 0.1;      ///< length change per re-linearisation of the reel [m]
   int tanker_id = 1;             ///< AircraftState.aircraft_id of the tanker [-]
   std::vector<int> receiver_ids = {2};  ///< ids of the receivers tracked (at most 8) [-]
+  SecurityConfig security;              ///< DDS-Security of the participants
 };
 
 /// The whole configuration.

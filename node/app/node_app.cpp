@@ -47,7 +47,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   // everything that allocates or creates threads happens here, before the loop starts
   ModalHost host(config);
   auto queues = std::make_unique<LoopQueues>();
-  Participant participant(config.node.qos_profile, config.node.domain_id);
+  Participant participant(config.node, kIdentityNode);
   NodeIo io(participant, config, *queues);
   const Vec3 p_DC_D(-config.drogue.cg_offset_m, 0.0, 0.0);
   io.PublishModel(host.simulator().description(), p_DC_D);
@@ -80,8 +80,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
   std::jthread player_thread;
   PlayerReport player_report;
   if (options.demo) {
-    player_participant =
-        std::make_unique<Participant>(config.node.qos_profile, config.node.domain_id);
+    player_participant = std::make_unique<Participant>(config.node, kIdentityHost);
     PlayerOptions po;
     po.rate_hz = config.node.rate_hz;
     po.lockstep = config.node.timing == TimingMode::kLockstep;

@@ -6,11 +6,18 @@
 ///            p99, p99.9 and max, next to cyclictest run at the same time with the same settings.
 ///   pingpong --seconds S: a bare Fast DDS round trip of the node's sample sizes (AircraftState
 ///            out, HoseState back) between two processes, one-way = round trip / 2.
-///   latency  --config FILE --seconds S: the node's lock-step path (AircraftState and FrameTick
-///            written -> that frame's HoseState received, node in a child process) next to the
-///            bare ping-pong, over shared memory and over UDP loopback, all in the same run.
+///   latency  --config FILE [--set K=V]... --seconds S [--secure]: the node's lock-step path
+///            (AircraftState and FrameTick written -> that frame's HoseState received, node in a
+///            child process) next to the bare ping-pong, over shared memory and over UDP
+///            loopback, all in the same run; with --secure also both over shared memory with
+///            DDS-Security on (the files of node.security.directory).
+///   soak     --config FILE --scenario FILE --minutes M: aar_node free-running at 500 Hz with
+///            aar_player as its host and aar_recorder beside it; the node's RSS (/proc) after a
+///            warm-up, HoseStates lost or reordered on shared memory, the node's overruns next to
+///            cyclictest at the same period. Exit code 1 when the node did not stop cleanly, its
+///            RSS grew more than 1 % after the warm-up, or a HoseState was lost or reordered.
 ///   echo     (internal) the other side of pingpong.
-/// Exit codes: 0 ok, 2 bad input.
+/// Exit codes: 0 ok, 1 a soak's pass mark missed, 2 bad input.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,6 +36,7 @@
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "aar/idl/aar.h"
@@ -70,10 +78,11 @@ constexpr std::int64_t kStallNs = 10'000'000;
 struct CyclictestResult {
   bool ok = false;
   LatencyHistogram h;
-  unsigned long long stalls = 0;  ///< wake-ups later than kStallNs [-]
+  unsigned long long stalls = 0;       ///< wake-ups later than kStallNs [-]
+  unsigned long long over_period = 0;  ///< wake-ups later than the period given [-]
 };
 
-CyclictestResult ParseCyclictest(const std::string& text) {
+CyclictestResult ParseCyclictest(const std::string& text, std::int64_t period_ns = kStallNs) {
   CyclictestResult r;
   unsigned long long overflows = 0;
   unsigned long long max_us = 0;
@@ -95,17 +104,37 @@ CyclictestResult ParseCyclictest(const std::string& text) {
       for (unsigned long long i = 0; i < count; ++i)
         r.h.Record(static_cast<std::int64_t>(us) * 1000);
       if (static_cast<std::int64_t>(us) * 1000 > kStallNs) r.stalls += count;
+      if (static_cast<std::int64_t>(us) * 1000 > period_ns) r.over_period += count;
       r.ok = true;
     }
   }
   for (unsigned long long i = 0; i < overflows; ++i)
     r.h.Record(static_cast<std::int64_t>(max_us) * 1000);
   r.stalls += overflows;
+  r.over_period += overflows;
   return r;
 }
 
 /// Range of cyclictest's histogram [us]; later wake-ups are overflows.
 constexpr long long kCyclictestRangeUs = 200000;
+
+/// What cyclictest run as `cmd` wrote to stdout ("" when it failed or is not installed).
+std::string CyclictestOutput(const std::vector<std::string>& cmd) {
+  std::string path = (std::filesystem::temp_directory_path() / "aar_cyclictest_XXXXXX").string();
+  const int fd = mkstemp(path.data());
+  if (fd < 0) return "";
+  const int status = aar::cli::RunProgram(cmd, fd);
+  close(fd);
+  std::string out;
+  if (status == 0) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    out = text.str();
+  }
+  std::remove(path.c_str());
+  return out;
+}
 
 int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string& config_path) {
   // cyclictest in the background with the same interval, priority and CPU (an argument vector,
@@ -123,20 +152,7 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
   if (fifo > 0) cmd.insert(cmd.end(), {"-p", std::to_string(fifo)});
   if (cpu >= 0) cmd.insert(cmd.end(), {"-a", std::to_string(cpu)});
   std::string cyclic_text;
-  std::thread cyclic([&] {
-    std::string path = (std::filesystem::temp_directory_path() / "aar_cyclictest_XXXXXX").string();
-    const int fd = mkstemp(path.data());
-    if (fd < 0) return;
-    const int status = aar::cli::RunProgram(cmd, fd);
-    close(fd);
-    if (status == 0) {
-      std::ifstream in(path);
-      std::stringstream text;
-      text << in.rdbuf();
-      cyclic_text = text.str();
-    }
-    std::remove(path.c_str());
-  });
+  std::thread cyclic([&] { cyclic_text = CyclictestOutput(cmd); });
 
   // the loop's schedule with the simulator's step as its work
   std::unique_ptr<aar::ModalSimulator> sim;
@@ -203,8 +219,18 @@ int Wakeup(double rate_hz, double seconds, int fifo, int cpu, const std::string&
 constexpr const char* kPing = "aar_bench/Ping";
 constexpr const char* kPong = "aar_bench/Pong";
 
-int Echo(int domain, const std::string& profile, const std::atomic<bool>& stop) {
-  aar::node::Participant p(profile, domain);
+// The security of one side of a measurement: off when `directory` is empty.
+aar::node::SecurityFiles Identity(const std::string& directory, const char* identity) {
+  if (directory.empty()) return {};
+  aar::SecurityConfig security;
+  security.enabled = true;
+  security.directory = directory;
+  return aar::node::SecurityFilesFor(security, identity);
+}
+
+int Echo(int domain, const std::string& profile, const std::string& security_dir,
+         const std::atomic<bool>& stop) {
+  aar::node::Participant p(profile, domain, Identity(security_dir, aar::node::kIdentityNode));
   auto* reader =
       p.CreateReader(p.GetTopic(kPing, fdds::TypeSupport(new aar::AircraftStatePubSubType)),
                      "aircraft_state_reader");
@@ -228,23 +254,33 @@ int Echo(int domain, const std::string& profile, const std::atomic<bool>& stop) 
 class Child {
  public:
   explicit Child(const std::vector<std::string>& argv) {
+    // the argument vector is built before the fork: a child of a process with DDS threads may
+    // only exec (another thread may hold the allocator's lock)
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
       execv(args[0], args.data());
       _exit(127);
     }
   }
-  ~Child() {
-    if (pid_ <= 0) return;
+  ~Child() { (void)Stop(); }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  /// The child's process id (-1 when fork failed).
+  [[nodiscard]] pid_t pid() const { return pid_; }
+
+  /// Sends SIGTERM and waits; returns the exit code (128 + signal when killed), -1 once stopped.
+  int Stop() {
+    if (pid_ <= 0) return -1;
     kill(pid_, SIGTERM);
     int status = 0;
     waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
 
  private:
   pid_t pid_ = -1;
@@ -273,10 +309,17 @@ struct LatencyResult {
 constexpr std::int64_t kReplyWaitNs = 100'000'000;  // a reply later than this is lost [ns]
 
 // a bare round trip of the node's sample sizes: AircraftState out, HoseState back, one way =
-// round trip / 2
-LatencyResult PingPong(double seconds, int domain, const std::string& profile, const char* self) {
-  Child echo({self, "echo", "--domain", std::to_string(domain), "--qos-profile", profile});
-  aar::node::Participant p("", domain);
+// round trip / 2; secure (the host's and the node's identities) when `security_dir` is given
+LatencyResult PingPong(double seconds, int domain, const std::string& profile, const char* self,
+                       const std::string& security_dir) {
+  std::vector<std::string> echo_argv = {
+      self, "echo", "--domain", std::to_string(domain), "--qos-profile", profile};
+  if (!security_dir.empty()) {
+    echo_argv.push_back("--security-dir");
+    echo_argv.push_back(security_dir);
+  }
+  Child echo(echo_argv);
+  aar::node::Participant p("", domain, Identity(security_dir, aar::node::kIdentityHost));
   auto* writer =
       p.CreateWriter(p.GetTopic(kPing, fdds::TypeSupport(new aar::AircraftStatePubSubType)),
                      "aircraft_state_writer");
@@ -313,14 +356,31 @@ LatencyResult PingPong(double seconds, int domain, const std::string& profile, c
 }
 
 // the node's own path in lock-step: an AircraftState and its FrameTick written, the HoseState
-// of that frame received (the node's input conditioning, step and publisher thread included)
+// of that frame received (the node's input conditioning, step and publisher thread included);
+// secure when `security_dir` is given
 LatencyResult LockstepEndToEnd(double seconds, int domain, const std::string& profile,
-                               const std::string& node_exe, const std::string& config_path) {
-  const aar::Config config = aar::LoadConfig(config_path);
-  Child node({node_exe, "--config", config_path, "--quiet", "--set", "node.timing=lockstep",
-              "--set", "node.domain_id=" + std::to_string(domain), "--set",
-              "node.qos_profile=" + profile});
-  aar::node::Participant p("", domain);
+                               const std::string& node_exe, const aar::cli::ConfigOptions& options,
+                               const std::string& security_dir) {
+  const aar::Config config = aar::cli::Load(options);
+  std::vector<std::string> node_argv = {node_exe, "--config", options.path, "--quiet"};
+  for (const std::string& set : options.sets) {
+    node_argv.push_back("--set");
+    node_argv.push_back(set);
+  }
+  for (const std::string& set :
+       {std::string("node.timing=lockstep"), "node.domain_id=" + std::to_string(domain),
+        "node.qos_profile=" + profile,
+        std::string("node.security.enabled=") + (security_dir.empty() ? "false" : "true"),
+        std::string("node.security.identity=") + aar::node::kIdentityNode}) {
+    node_argv.push_back("--set");
+    node_argv.push_back(set);
+  }
+  if (!security_dir.empty()) {
+    node_argv.push_back("--set");
+    node_argv.push_back("node.security.directory=" + security_dir);
+  }
+  Child node(node_argv);
+  aar::node::Participant p("", domain, Identity(security_dir, aar::node::kIdentityHost));
   auto* state_writer =
       p.CreateWriter(p.GetTopic(aar::node::kTopicAircraftState,
                                 fdds::TypeSupport(new aar::AircraftStatePubSubType)),
@@ -393,51 +453,240 @@ std::string UdpOnlyProfile(const std::string& loopback) {
   return path.string();
 }
 
-int Latency(double seconds, int domain, const std::string& config_path, const std::string& node_exe,
-            const char* self) {
+// `secure`: also both measurements over shared memory with DDS-Security on, the files of the
+// configuration's node.security.directory (the host's and the node's identities)
+int Latency(double seconds, int domain, const aar::cli::ConfigOptions& options, bool secure,
+            const std::string& node_exe, const char* self) {
+  std::string security_dir;
+  if (secure) {
+    security_dir = aar::cli::Load(options).node.security.directory;
+    if (security_dir.empty()) {
+      throw aar::InputError(
+          "--secure: node.security.directory is empty (make the files with "
+          "tools/make_security.sh DIR, then --set node.security.directory=DIR)");
+    }
+  }
   const std::string shm_profile = aar::node::DefaultQosProfileFile();
   const std::string udp_profile = UdpOnlyProfile(shm_profile);
+  struct Path {
+    std::string what;
+    std::string profile;
+    std::string security_dir;
+  };
+  std::vector<Path> paths = {{"shared memory", shm_profile, ""}, {"UDP loopback", udp_profile, ""}};
+  if (secure) paths.push_back({"shared memory, DDS-Security", shm_profile, security_dir});
   struct Row {
-    const char* what;
+    std::string what;
     LatencyResult r;
   };
   std::vector<Row> rows;
-  for (const auto& [name, profile] :
-       {std::pair<const char*, std::string>{"shared memory", shm_profile},
-        std::pair<const char*, std::string>{"UDP loopback", udp_profile}}) {
+  for (const Path& path : paths) {
     std::fprintf(stderr, "aar_bench: %s: ping-pong %.0f s, then the node in lock-step %.0f s\n",
-                 name, seconds, seconds);
-    rows.push_back({name, PingPong(seconds, domain, profile, self)});
-    rows.push_back({name, LockstepEndToEnd(seconds, domain, profile, node_exe, config_path)});
+                 path.what.c_str(), seconds, seconds);
+    rows.push_back({path.what + ": bare ping-pong",
+                    PingPong(seconds, domain, path.profile, self, path.security_dir)});
+    rows.push_back(
+        {path.what + ": node, lock-step",
+         LockstepEndToEnd(seconds, domain, path.profile, node_exe, options, path.security_dir)});
   }
   std::filesystem::remove(udp_profile);
-  // both rows are a round trip through another process: AircraftState out, HoseState back
+  // every row is a round trip through another process: AircraftState out, HoseState back
   std::printf("AircraftState written -> HoseState received, two processes, same run\n");
   PrintHeader();
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string label =
-        std::string(rows[i].what) + (i % 2 == 0 ? ": bare ping-pong" : ": node, lock-step");
-    PrintRow(label.c_str(), rows[i].r.h);
-  }
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].r.lost > 0) {
-      std::printf("%s, %s: %llu replies later than %lld ms (lost)\n", rows[i].what,
-                  i % 2 == 0 ? "ping-pong" : "node",
-                  static_cast<unsigned long long>(rows[i].r.lost),
+  for (const Row& row : rows) PrintRow(row.what.c_str(), row.r.h);
+  for (const Row& row : rows) {
+    if (row.r.lost > 0) {
+      std::printf("%s: %llu replies later than %lld ms (lost)\n", row.what.c_str(),
+                  static_cast<unsigned long long>(row.r.lost),
                   static_cast<long long>(kReplyWaitNs / 1'000'000));
     }
   }
   return aar::kExitOk;
 }
 
-/// aar_node beside this program when installed (bin/), else the build tree's.
-std::string NodeExecutable() {
+// soak: the node free-running at kSoakRate_hz with aar_player as its host and aar_recorder
+// beside it, for minutes; the node's RSS, the HoseState stream this process receives over
+// shared memory, the node's own counters and cyclictest at the same period.
+constexpr double kSoakRate_hz = 500.0;
+constexpr double kSoakMaxRssGrowth = 0.01;  // the pass mark: <= 1 % RSS growth after warm-up [-]
+constexpr double kSoakWarmup_s = 15.0;      // at least this long, or a tenth of the run [s]
+
+/// Resident set size of process `pid` from /proc/<pid>/status [kB]; -1 when unreadable.
+long long ResidentKb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);) {
+    long long kb = 0;
+    if (std::sscanf(line.c_str(), "VmRSS: %lld kB", &kb) == 1) return kb;
+  }
+  return -1;
+}
+
+/// HoseState frames as they arrive (a Fast DDS listener thread): lost and reordered counted.
+class FrameCounter : public fdds::DataReaderListener {
+ public:
+  void on_data_available(fdds::DataReader* reader) override {
+    while (reader->take_next_sample(state_.get(), &info_) == ReturnCode_t::RETCODE_OK) {
+      if (!info_.valid_data) continue;
+      const std::uint64_t frame = state_->frame();
+      const std::uint64_t last = last_.load();
+      if (received_.load() > 0 && frame <= last) {
+        reordered_.fetch_add(1);
+        continue;
+      }
+      if (received_.load() > 0) lost_.fetch_add(frame - last - 1);
+      if (received_.load() == 0) first_.store(frame);
+      last_.store(frame);
+      received_.fetch_add(1);
+    }
+  }
+  std::atomic<std::uint64_t> received_{0}, lost_{0}, reordered_{0}, first_{0}, last_{0};
+
+ private:
+  std::unique_ptr<aar::HoseState> state_ = std::make_unique<aar::HoseState>();
+  fdds::SampleInfo info_;
+};
+
+int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
+         const std::string& scenario, const std::string& node_exe, const std::string& player_exe,
+         const std::string& recorder_exe, const std::atomic<bool>& stop) {
+  const double seconds = 60.0 * minutes;
+  const double warmup_s = std::max(kSoakWarmup_s, 0.1 * seconds);
+  (void)aar::cli::Load(options);  // bad input before anything starts
+  auto with_sets = [&](std::vector<std::string> argv, const std::vector<std::string>& more) {
+    for (const std::string& set : options.sets) argv.insert(argv.end(), {"--set", set});
+    for (const std::string& set : more) argv.insert(argv.end(), {"--set", set});
+    return argv;
+  };
+  const std::string on_domain = "node.domain_id=" + std::to_string(domain);
+  const std::string rate = std::to_string(kSoakRate_hz);
+  const auto scratch =
+      std::filesystem::temp_directory_path() / ("aar_bench_soak_" + std::to_string(getpid()));
+  std::filesystem::create_directories(scratch);
+  // cyclictest beside it, the node's period, as long as the measurement
+  const auto period_ns = static_cast<std::int64_t>(1e9 / kSoakRate_hz);
+  std::string cyclic_text;
+  std::thread cyclic([&] {
+    cyclic_text = CyclictestOutput(
+        {"cyclictest", "-q", "-m", "-D", std::to_string(static_cast<long long>(seconds)), "-i",
+         std::to_string(period_ns / 1000), "-h", std::to_string(kCyclictestRangeUs)});
+  });
+  aar::node::Participant p("", domain);
+  FrameCounter counter;
+  auto* hose_reader = p.CreateReader(
+      p.GetTopic(aar::node::kTopicHoseState, fdds::TypeSupport(new aar::HoseStatePubSubType)),
+      "hose_state_reader");
+  hose_reader->set_listener(&counter);
+  auto* health_reader = p.CreateReader(
+      p.GetTopic(aar::node::kTopicNodeHealth, fdds::TypeSupport(new aar::NodeHealthPubSubType)),
+      "node_health_reader");
+  auto node = std::make_unique<Child>(with_sets(
+      {node_exe, "--config", options.path, "--quiet"},
+      {on_domain, "node.timing=free", "node.rate_hz=" + rate, "node.publish_rate_hz=" + rate}));
+  auto recorder = std::make_unique<Child>(std::vector<std::string>{
+      recorder_exe, "--out", (scratch / "recorder").string(), "--domain", std::to_string(domain)});
+  auto player = std::make_unique<Child>(
+      with_sets({player_exe, "--config", options.path, "--scenario", scenario, "--rate-hz", rate,
+                 "--duration", std::to_string(seconds + 10.0)},
+                {on_domain}));
+  std::fprintf(stderr, "aar_bench: soak %.1f min at %.0f Hz (warm-up %.0f s), node pid %d\n",
+               minutes, kSoakRate_hz, warmup_s, static_cast<int>(node->pid()));
+  long long rss_warm = -1;
+  long long rss_max = -1;
+  long long rss_end = -1;
+  aar::NodeHealth health;
+  bool have_health = false;
+  fdds::SampleInfo info;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  while (!stop.load() && elapsed() < seconds) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const long long rss = ResidentKb(node->pid());
+    if (rss < 0) break;  // the node is gone
+    if (elapsed() >= warmup_s) {
+      if (rss_warm < 0) rss_warm = rss;
+      rss_max = std::max(rss_max, rss);
+    }
+    rss_end = rss;
+    while (health_reader->take_next_sample(&health, &info) == ReturnCode_t::RETCODE_OK) {
+      have_health = have_health || info.valid_data;
+    }
+  }
+  const double ran_s = elapsed();
+  hose_reader->set_listener(nullptr);
+  const int node_exit = node->Stop();
+  player->Stop();
+  recorder->Stop();
+  cyclic.join();
+  std::filesystem::remove_all(scratch);
+  double load = 0.0;
+  std::ifstream("/proc/loadavg") >> load;
+
+  const double growth =
+      rss_warm > 0 ? static_cast<double>(rss_max - rss_warm) / static_cast<double>(rss_warm) : 0.0;
+  std::printf(
+      "soak: %.0f s of %.0f at %.0f Hz: aar_node, aar_player, aar_recorder (load average "
+      "%.1f at the end)\n",
+      ran_s, seconds, kSoakRate_hz, load);
+  std::printf("node RSS [kB]: after warm-up %lld, max %lld, end %lld, growth %.3f %%\n", rss_warm,
+              rss_max, rss_end, 100.0 * growth);
+  std::printf(
+      "HoseState over shared memory: %llu received, %llu lost, %llu reordered (frames "
+      "%llu to %llu)\n",
+      static_cast<unsigned long long>(counter.received_.load()),
+      static_cast<unsigned long long>(counter.lost_.load()),
+      static_cast<unsigned long long>(counter.reordered_.load()),
+      static_cast<unsigned long long>(counter.first_.load()),
+      static_cast<unsigned long long>(counter.last_.load()));
+  if (have_health) {
+    std::printf(
+        "node: %llu frames, overruns %llu (own work %llu), skipped slots %llu, blocked "
+        "frames %llu, HoseStates dropped %llu, compute p99 %.1f us\n",
+        static_cast<unsigned long long>(health.frames()),
+        static_cast<unsigned long long>(health.overruns()),
+        static_cast<unsigned long long>(health.work_overruns()),
+        static_cast<unsigned long long>(health.skipped_slots()),
+        static_cast<unsigned long long>(health.blocked_frames()),
+        static_cast<unsigned long long>(health.hose_states_dropped()), health.compute_p99_us());
+  }
+  const CyclictestResult c = ParseCyclictest(cyclic_text, period_ns);
+  if (c.ok) {
+    std::printf(
+        "cyclictest, %lld us period, same time: %llu wake-ups, %llu later than a period, "
+        "max %.0f us\n",
+        static_cast<long long>(period_ns / 1000), static_cast<unsigned long long>(c.h.count()),
+        c.over_period, 1e-3 * static_cast<double>(c.h.max()));
+  } else {
+    std::printf("cyclictest: no histogram (not installed or not permitted)\n");
+  }
+  // the pass marks: the node ran to the end and stopped cleanly, its memory stayed flat, and
+  // the stream was complete and in order
+  std::string failed;
+  if (node_exit != 0) failed += " node exit " + std::to_string(node_exit) + ";";
+  if (rss_warm < 0) failed += " the run ended before its warm-up;";
+  if (growth > kSoakMaxRssGrowth) failed += " RSS grew more than 1 %;";
+  if (counter.received_.load() == 0) failed += " no HoseState received;";
+  if (counter.lost_.load() > 0) failed += " HoseStates lost;";
+  if (counter.reordered_.load() > 0) failed += " HoseStates reordered;";
+  if (!failed.empty()) {
+    std::fprintf(stderr, "aar_bench: soak failed:%s\n", failed.c_str());
+    return aar::kExitFailure;
+  }
+  return aar::kExitOk;
+}
+
+/// Program `name` beside this one when installed (bin/), else `built` (the build tree's).
+std::string Beside(const char* name, const char* built) {
   std::error_code ec;
   const std::filesystem::path beside =
-      std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / "aar_node";
+      std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / name;
   if (!ec && std::filesystem::exists(beside, ec)) return beside.string();
-  return AAR_NODE_EXE;
+  return built;
 }
+
+/// aar_node beside this program when installed (bin/), else the build tree's.
+std::string NodeExecutable() { return Beside("aar_node", AAR_NODE_EXE); }
 
 }  // namespace
 
@@ -476,17 +725,38 @@ int main(int argc, char** argv) {
       ->check(aar::cli::FiniteNumber())
       ->check(CLI::Range(1.0, 3600.0));
   latency->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
-  latency->add_option("--config", config, "the node's configuration")->required();
+  aar::cli::ConfigOptions latency_config;
+  aar::cli::AddConfigOptions(*latency, latency_config);
+  bool secure = false;
+  latency->add_flag("--secure", secure,
+                    "also measure over shared memory with DDS-Security (node.security.directory)");
   latency->add_option("--node", node_exe, "aar_node executable");
+  CLI::App* soak = app.add_subcommand(
+      "soak", "node + aar_player + aar_recorder at 500 Hz for minutes: RSS, lost frames, overruns");
+  double minutes = 1.0;
+  soak->add_option("--minutes", minutes, "duration of the soak")
+      ->check(aar::cli::FiniteNumber())
+      ->check(CLI::Range(0.5, 1440.0));
+  soak->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
+  aar::cli::ConfigOptions soak_config;
+  aar::cli::AddConfigOptions(*soak, soak_config);
+  std::string scenario;
+  soak->add_option("--scenario", scenario, "the host's scenario (flown on straight after its end)")
+      ->required();
+  std::string player_exe = Beside("aar_player", AAR_PLAYER_EXE);
+  std::string recorder_exe = Beside("aar_recorder", AAR_RECORDER_EXE);
+  soak->add_option("--node", node_exe, "aar_node executable");
   CLI::App* echo = app.add_subcommand("echo", "the echo side of pingpong (internal)");
   echo->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   echo->add_option("--qos-profile", profile, "Fast DDS XML profile");
+  std::string security_dir;
+  echo->add_option("--security-dir", security_dir, "DDS-Security files (the node's identity)");
   if (const int code = aar::cli::Parse(app, argc, argv); code >= 0) return code;
   return aar::RunGuarded("aar_bench", [&] {
     if (wakeup->parsed()) return Wakeup(rate_hz, seconds, fifo, cpu, config);
     if (pingpong->parsed()) {
       const std::string p = profile.empty() ? aar::node::DefaultQosProfileFile() : profile;
-      const LatencyResult r = PingPong(seconds, domain, p, "/proc/self/exe");
+      const LatencyResult r = PingPong(seconds, domain, p, "/proc/self/exe", "");
       std::printf(
           "bare Fast DDS ping-pong, AircraftState -> HoseState, two processes, %s (%llu "
           "lost)\n",
@@ -496,7 +766,12 @@ int main(int argc, char** argv) {
       PrintRow("one way (round trip / 2)", r.one_way);
       return static_cast<int>(aar::kExitOk);
     }
-    if (latency->parsed()) return Latency(seconds, domain, config, node_exe, "/proc/self/exe");
-    return Echo(domain, profile, stop);
+    if (latency->parsed()) {
+      return Latency(seconds, domain, latency_config, secure, node_exe, "/proc/self/exe");
+    }
+    if (soak->parsed()) {
+      return Soak(minutes, domain, soak_config, scenario, node_exe, player_exe, recorder_exe, stop);
+    }
+    return Echo(domain, profile, security_dir, stop);
   });
 }

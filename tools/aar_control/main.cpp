@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     // one invocation to the next
     record.sequence = static_cast<std::uint64_t>(aar::node::WallClockNowNs());
 
-    aar::node::Participant participant(config.node.qos_profile, config.node.domain_id);
+    aar::node::Participant participant(config.node, aar::node::kIdentityOperator);
     fdds::DataWriter* writer = participant.CreateWriter(
         participant.GetTopic(aar::node::kTopicSimControl,
                              fdds::TypeSupport(new aar::SimControlPubSubType)),

@@ -539,7 +539,7 @@ int Run(const aar::Config& config, const Options& o, const std::atomic<bool>& st
   Latest latest;
   Listener listener(latest, static_cast<std::uint32_t>(config.node.hose_id),
                     static_cast<std::uint32_t>(config.node.tanker_id), config.node.receiver_ids);
-  aar::node::Participant participant(config.node.qos_profile, config.node.domain_id);
+  aar::node::Participant participant(config.node, aar::node::kIdentityIg);
   auto reader = [&](const char* topic, fdds::TypeSupport type, const char* profile) {
     return participant.CreateReader(participant.GetTopic(topic, type), profile);
   };

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     const aar::Config config = aar::cli::Load(config_options);
     const aar::Scenario scenario = aar::LoadScenario(scenario_path);
     options.rate_hz = rate_hz > 0.0 ? rate_hz : config.node.rate_hz;
-    aar::node::Participant participant(config.node.qos_profile, config.node.domain_id);
+    aar::node::Participant participant(config.node, aar::node::kIdentityHost);
     aar::node::ScenarioPlayer player(participant, config, scenario, options);
     const aar::node::PlayerReport report = player.Run(stop);
     std::fprintf(stderr, "aar_player: %llu frames of %s%s\n",

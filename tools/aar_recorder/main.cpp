@@ -265,10 +265,20 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 100000))
       ->type_name("N");
   int domain = 0;
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232))->type_name("ID");
+  CLI::Option* domain_option = app.add_option("--domain", domain, "DDS domain id")
+                                   ->check(CLI::Range(0, 232))
+                                   ->type_name("ID");
   std::string qos;
-  app.add_option("--qos-profile", qos, "Fast DDS XML profile file (default: loopback only)")
+  CLI::Option* qos_option =
+      app.add_option("--qos-profile", qos, "Fast DDS XML profile file (default: loopback only)")
+          ->type_name("FILE");
+  aar::cli::ConfigOptions config_options;
+  app.add_option("--config", config_options.path,
+                 "take the domain, the QoS profile and the DDS-Security of this configuration's "
+                 "node section (--domain and --qos-profile win)")
       ->type_name("FILE");
+  app.add_option("--set", config_options.sets, "override a key of --config (repeatable)")
+      ->type_name("KEY=VALUE");
   app.footer("Exit codes: 0 ok (also after SIGINT/SIGTERM), 2 bad input.");
   if (const int code = aar::cli::Parse(app, argc, argv); code >= 0) return code;
   if (points == 1) {
@@ -280,7 +290,18 @@ int main(int argc, char** argv) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec) throw aar::InputError(out + ": cannot create this folder: " + ec.message());
-    Participant participant(qos, domain);
+    aar::SecurityConfig security;
+    if (!config_options.path.empty()) {
+      const aar::Config config = aar::cli::Load(config_options);
+      if (domain_option->count() == 0) domain = config.node.domain_id;
+      if (qos_option->count() == 0) qos = config.node.qos_profile;
+      security = config.node.security;
+    } else if (!config_options.sets.empty()) {
+      throw aar::InputError("--set: needs --config");
+    }
+    // the recorder reads like an image generator
+    Participant participant(qos, domain,
+                            aar::node::SecurityFilesFor(security, aar::node::kIdentityIg));
     Recorder recorder(out, points);
     auto reader = [&](const char* topic, fdds::TypeSupport type, const char* profile) {
       return participant.CreateReader(participant.GetTopic(topic, type), profile);

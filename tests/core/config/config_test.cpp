@@ -309,6 +309,33 @@ TEST(ConfigRejects, ReceiverIdTwice) {
   ExpectRejected("node: {receiver_ids: [3, 3]}", {"node.receiver_ids[1] = 3", "appears twice"});
 }
 
+TEST(ConfigRejects, SecurityWithoutAFolder) {
+  ExpectRejected("node: {security: {enabled: true}}",
+                 {"node.security.directory is empty", "node.security.enabled is true"});
+}
+
+TEST(ConfigRejects, SecurityIdentityThatIsNotAPlainWord) {
+  // an identity names files in the folder: no path, no upper case, nothing empty-looking
+  for (const char* bad : {"../node", "Node", "1node", "a/b", "x y"}) {
+    ExpectRejected("node: {security: {identity: '" + std::string(bad) + "'}}",
+                   {"node.security.identity = '" + std::string(bad) + "'", "a-z, 0-9 and _"});
+  }
+}
+
+TEST(ConfigRejects, SecurityEnabledIsNotABoolean) {
+  ExpectRejected("node: {security: {enabled: maybe}}",
+                 {"node.security.enabled", "expected true or false"});
+}
+
+TEST(Config, SecurityKeysLoadAndTheFolderResolvesAgainstTheFile) {
+  const Config c = LoadConfigFromString(
+      "node: {security: {enabled: true, directory: sec, identity: ig2}}", "dir/c.yaml");
+  EXPECT_TRUE(c.node.security.enabled);
+  EXPECT_EQ(c.node.security.directory, "dir/sec");
+  EXPECT_EQ(c.node.security.identity, "ig2");
+  EXPECT_FALSE(Config().node.security.enabled) << "plain DDS unless asked for";
+}
+
 TEST(ConfigRejects, MissingFile) {
   try {
     LoadConfig("/nonexistent/aar.yaml");

@@ -1,6 +1,9 @@
 #include "node/dds/participant.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -12,6 +15,7 @@
 #include "aar/idl/aarPubSubTypes.h"
 #include "core/app/program.hpp"
 #include "tests/support/test_domain.hpp"
+#include "tests/support/test_security.hpp"
 
 namespace aar::node {
 namespace {
@@ -132,6 +136,93 @@ TEST(Participant, ABadProfileFileIsBadInputNamingTheKeyAndTheFile) {
       EXPECT_NE(what.find(file), std::string::npos) << what;
     }
   }
+}
+
+TEST(ParticipantSecurity, OffUnlessEnabled) {
+  SecurityConfig security;
+  security.directory = "/nonexistent";
+  EXPECT_FALSE(SecurityFilesFor(security, kIdentityNode).enabled());
+}
+
+TEST(ParticipantSecurity, EachIdentityTakesItsOwnFilesOrTheConfiguredOne) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("aar_participant_security_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name :
+       {"identity_ca.pem", "permissions_ca.pem", "governance.p7s", "node_cert.pem", "node_key.pem",
+        "node_permissions.p7s", "ig_cert.pem", "ig_key.pem", "ig_permissions.p7s"}) {
+    std::ofstream(dir / name) << "x";
+  }
+  SecurityConfig security{true, dir.string(), ""};
+  const SecurityFiles own = SecurityFilesFor(security, kIdentityNode);
+  EXPECT_TRUE(own.enabled());
+  EXPECT_EQ(own.certificate, (dir / "node_cert.pem").string());
+  EXPECT_EQ(own.private_key, (dir / "node_key.pem").string());
+  EXPECT_EQ(own.permissions, (dir / "node_permissions.p7s").string());
+  EXPECT_EQ(own.governance, (dir / "governance.p7s").string());
+  security.identity = kIdentityIg;
+  EXPECT_EQ(SecurityFilesFor(security, kIdentityNode).certificate, (dir / "ig_cert.pem").string());
+  // an identity whose files are not there: bad input naming the key, the folder and the file
+  security.identity = kIdentityOperator;
+  try {
+    (void)SecurityFilesFor(security, kIdentityNode);
+    ADD_FAILURE() << "accepted an identity without files";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("node.security.directory = " + dir.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("operator_cert.pem"), std::string::npos) << what;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ParticipantSecurity, PermissionsDecideWhichTopicsAnIdentityMayPublish) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("aar_participant_secure_" + std::to_string(::getpid()));
+  std::string error;
+  ASSERT_TRUE(aar::test::MakeSecurityFiles(dir, error)) << error;
+  SecurityConfig security{true, dir.string(), ""};
+  {
+    // the image generator reads everything and may write nothing
+    Participant ig(DefaultQosProfileFile(), TestDomain(40),
+                   SecurityFilesFor(security, kIdentityIg));
+    dds::Topic* control = ig.GetTopic(kTopicSimControl, dds::TypeSupport(new SimControlPubSubType));
+    try {
+      ig.CreateWriter(control, "sim_control_writer");
+      ADD_FAILURE() << "an image generator may publish SimControl";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("node.security"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(kTopicSimControl), std::string::npos) << e.what();
+    }
+    dds::Topic* state = ig.GetTopic(kTopicHoseState, dds::TypeSupport(new HoseStatePubSubType));
+    EXPECT_NO_THROW(ig.CreateReader(state, "hose_state_reader"));
+    EXPECT_THROW(ig.CreateWriter(state, "hose_state_writer"), InputError);
+  }
+  {
+    // the operator commands, the host does not
+    Participant op(DefaultQosProfileFile(), TestDomain(40),
+                   SecurityFilesFor(security, kIdentityOperator));
+    EXPECT_NO_THROW(
+        op.CreateWriter(op.GetTopic(kTopicSimControl, dds::TypeSupport(new SimControlPubSubType)),
+                        "sim_control_writer"));
+    Participant host(DefaultQosProfileFile(), TestDomain(40),
+                     SecurityFilesFor(security, kIdentityHost));
+    EXPECT_THROW(host.CreateWriter(
+                     host.GetTopic(kTopicSimControl, dds::TypeSupport(new SimControlPubSubType)),
+                     "sim_control_writer"),
+                 InputError);
+  }
+  // another identity's permissions with this identity's certificate: refused at creation (the
+  // grant names the other subject)
+  std::filesystem::copy_file(dir / "operator_permissions.p7s", dir / "ig_permissions.p7s",
+                             std::filesystem::copy_options::overwrite_existing);
+  try {
+    Participant forged(DefaultQosProfileFile(), TestDomain(40),
+                       SecurityFilesFor(security, kIdentityIg));
+    ADD_FAILURE() << "an identity took another identity's permissions";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("node.security"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -100,8 +100,9 @@ inline Csv ReadCsv(const std::filesystem::path& path) {
 /// A host simulator in the test process: writes AircraftState samples on `domain`.
 class Host {
  public:
-  explicit Host(int domain)
-      : participant_(node::DefaultQosProfileFile(), domain),
+  /// A host on `domain`, secure when `security` names files.
+  explicit Host(int domain, const node::SecurityFiles& security = {})
+      : participant_(node::DefaultQosProfileFile(), domain, security),
         writer_(participant_.CreateWriter(
             participant_.GetTopic(
                 node::kTopicAircraftState,
