@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -204,6 +206,73 @@ TEST(Security, AnImageGeneratorCannotCommandTheNodeAndTheOperatorCan) {
   EXPECT_EQ(health.commands_accepted(), 1u);
   EXPECT_EQ(static_cast<int>(health.status()), 2) << "MODEL_FROZEN by the operator's command";
   EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
+}
+
+TEST(Security, AnImpostorsHoseStateReachesNoImageGeneratorOfTheNetwork) {
+  const int kDomain = TestDomain(69);
+  const Network n = MakeNetwork("security_impostor");
+  ASSERT_FALSE(HasFailure());
+  constexpr std::uint64_t kImpostorFrame = 1'000'000'000;  // far from any real frame
+  ChildProcess node(NodeCommand(kDomain, SecuritySettings(n.net)), (n.dir / "node.log").string());
+  Host host(kDomain, Files(n.net, node::kIdentityHost));
+  // the image generator of the network: HoseModel and HoseState, with each sample's writer
+  node::Participant ig(node::DefaultQosProfileFile(), kDomain, Files(n.net, node::kIdentityIg));
+  auto* models = ig.CreateReader(
+      ig.GetTopic(node::kTopicHoseModel, fdds::TypeSupport(new ::aar::HoseModelPubSubType)),
+      "hose_model_reader");
+  auto* states = ig.CreateReader(
+      ig.GetTopic(node::kTopicHoseState, fdds::TypeSupport(new ::aar::HoseStatePubSubType)),
+      "hose_state_reader");
+  // impostors on the node's topic: plain DDS, and a "node" identity of another CA
+  node::Participant plain(node::DefaultQosProfileFile(), kDomain);
+  node::Participant rogue(node::DefaultQosProfileFile(), kDomain,
+                          Files(n.rogue, node::kIdentityNode));
+  std::vector<fdds::DataWriter*> impostors;
+  for (node::Participant* p : {&plain, &rogue}) {
+    impostors.push_back(p->CreateWriter(
+        p->GetTopic(node::kTopicHoseState, fdds::TypeSupport(new ::aar::HoseStatePubSubType)),
+        "hose_state_writer"));
+  }
+  auto fake = std::make_unique<::aar::HoseState>();
+  fake->hose_id(static_cast<std::uint32_t>(LoadConfig(DefaultConfigPath()).node.hose_id));
+  fake->tension_root_N(1e9);
+  auto sample = std::make_unique<::aar::HoseState>();
+  auto model = std::make_unique<::aar::HoseModel>();
+  fdds::SampleInfo info;
+  std::set<std::string> state_writers;
+  std::string model_participant;
+  std::size_t received = 0;
+  std::size_t faked = 0;
+  auto prefix = [](const fdds::SampleInfo& i) {
+    std::ostringstream text;
+    text << i.sample_identity.writer_guid().guidPrefix;
+    return text.str();
+  };
+  std::uint64_t seq = 0;
+  const auto frames = static_cast<int>(2.0 * kFly_s * kHostRate_hz);
+  for (int k = 0; k < frames; ++k) {
+    ++seq;
+    host.Write(LevelTanker(static_cast<double>(seq) / kHostRate_hz, seq));
+    fake->frame(kImpostorFrame + static_cast<std::uint64_t>(k));
+    for (fdds::DataWriter* w : impostors) w->write(fake.get());
+    std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kHostRate_hz));
+    while (models->take_next_sample(model.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) model_participant = prefix(info);
+    }
+    while (states->take_next_sample(sample.get(), &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++received;
+      faked += sample->frame() >= kImpostorFrame;
+      state_writers.insert(prefix(info));
+    }
+  }
+  EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
+  ASSERT_GT(received, 0u) << "no HoseState of the node reached the image generator";
+  EXPECT_EQ(faked, 0u) << "an impostor's HoseState reached the image generator";
+  ASSERT_FALSE(model_participant.empty()) << "no HoseModel";
+  // every HoseState came from the participant that published the HoseModel: the node
+  EXPECT_EQ(state_writers, (std::set<std::string>{model_participant}));
+  RecordProperty("hose_states_received", std::to_string(received));
 }
 
 TEST(Security, TheLockStepRunsWithTheNetworksIdentities) {
