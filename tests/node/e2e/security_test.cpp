@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -100,6 +102,36 @@ std::vector<std::string> Plus(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
+// The network's governance with write access control off on every topic.
+std::string LaxGovernance() {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      <domains><id_range><min>0</min><max>232</max></id_range></domains>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>false</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+)";
+}
+
 TEST(Security, AParticipantWithoutAValidIdentityIsNotHeardByTheNode) {
   const int kDomain = TestDomain(60);
   const Network n = MakeNetwork("security_identity");
@@ -181,6 +213,30 @@ TEST(Security, AnImageGeneratorCannotCommandTheNodeAndTheOperatorCan) {
     for (std::uint64_t k = 1; k <= 20; ++k) {
       freeze.sequence_number(k);
       writer->write(&freeze);
+      ++seq;
+      host.Write(LevelTanker(static_cast<double>(seq) / kHostRate_hz, seq));
+      std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kHostRate_hz));
+    }
+    // the image generator's identity on a library whose own checks are bypassed: a governance
+    // without write access control, signed here with the CA's key, lets it create a SimControl
+    // writer; the node checks the remote writer against the IG's permissions and never matches
+    const std::filesystem::path lax = n.dir / "lax";
+    std::filesystem::copy(n.net, lax);
+    std::ofstream(n.dir / "lax_governance.xml") << LaxGovernance();
+    const CommandResult sign =
+        RunArgv({"openssl", "smime", "-sign", "-in", (n.dir / "lax_governance.xml").string(),
+                 "-text", "-out", (lax / "governance.p7s").string(), "-signer",
+                 (lax / "permissions_ca.pem").string(), "-inkey", (lax / "ca_key.pem").string()});
+    ASSERT_EQ(sign.exit_code, 0) << sign.err;
+    node::Participant rogue_ig(node::DefaultQosProfileFile(), kDomain,
+                               Files(lax, node::kIdentityIg));
+    auto* forged =
+        rogue_ig.CreateWriter(rogue_ig.GetTopic(node::kTopicSimControl,
+                                                fdds::TypeSupport(new ::aar::SimControlPubSubType)),
+                              "sim_control_writer");
+    for (std::uint64_t k = 21; k <= 40; ++k) {
+      freeze.sequence_number(k);
+      forged->write(&freeze);
       ++seq;
       host.Write(LevelTanker(static_cast<double>(seq) / kHostRate_hz, seq));
       std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kHostRate_hz));
