@@ -2,9 +2,11 @@
 // new participant; image generators join and leave a hundred times; the node is killed with
 // SIGKILL and started again; one of two receivers vanishes mid-approach; an intruder bursts
 // 10 000 samples per second on the tanker's id while SimControl is spammed at 1 kHz; a CPU hog
-// at normal priority. The node must keep its frames gap-free and its outputs finite, count what
-// it refused, and come back by itself.
+// at normal priority, and one at the loop's own priority on its CPU. The node must keep its
+// outputs finite, count what it refused or missed, and come back by itself.
 
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <atomic>
@@ -452,6 +454,90 @@ TEST(Faults, ACpuHogAtNormalPriorityIsCountedAndTheNodeRecovers) {
   RecordProperty("overruns", std::to_string(health.U(last, "overruns")));
   RecordProperty("work_overruns", std::to_string(health.U(last, "work_overruns")));
   RecordProperty("skipped_slots", std::to_string(health.U(last, "skipped_slots")));
+}
+
+TEST(Faults, ACpuHogAtTheLoopsPriorityOnItsCpuIsCountedAndTheNodeRecovers) {
+  // the loop at SCHED_FIFO on CPU 1, and a busy thread of this process at the same priority on
+  // the same CPU: FIFO does not share a CPU between equal priorities, so the loop waits until
+  // the hog ends; kept short, as it takes that CPU from every other program for as long
+  constexpr int kPriority = 20;
+  constexpr int kCpu = 1;
+  constexpr double kHog_s = 0.3;
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "needs a second CPU";
+  {
+    // the hog's own scheduler settings must be allowed here, or the test shows nothing
+    sched_param probe{};
+    probe.sched_priority = kPriority;
+    std::thread t([&] {
+      if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &probe) != 0) probe.sched_priority = 0;
+    });
+    t.join();
+    if (probe.sched_priority == 0) GTEST_SKIP() << "SCHED_FIFO not permitted";
+  }
+  const int kDomain = TestDomain(70);
+  const auto dir = ScratchDir("fifo_hog");
+  ChildProcess recorder(RecorderCommand(kDomain, dir), (dir / "recorder.log").string());
+  ChildProcess node(NodeCommand(kDomain, {"node.realtime.priority=" + std::to_string(kPriority),
+                                          "node.realtime.cpu=" + std::to_string(kCpu)}),
+                    (dir / "node.log").string());
+  std::int64_t hog_start_ns = 0;
+  std::int64_t hog_end_ns = 0;
+  {
+    Host host(kDomain);
+    Fly(host, 0.0, 2.5);
+    std::thread hog([&] {
+      sched_param param{};
+      param.sched_priority = kPriority;
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(kCpu, &set);
+      pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+      pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+      hog_start_ns = node::WallClockNowNs();
+      const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kHog_s);
+      while (std::chrono::steady_clock::now() < end) {
+      }
+      hog_end_ns = node::WallClockNowNs();
+    });
+    Fly(host, 2.5, 1.0);
+    hog.join();
+    Fly(host, 3.5, 2.5);
+    EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
+  }
+  EXPECT_EQ(recorder.Stop(SIGINT, kStopWait_s), 0);
+  EXPECT_EQ(node.Log().find("SCHED_FIFO"), std::string::npos) << node.Log();
+
+  const Csv states = ReadCsv(dir / "hose_state.csv");
+  ASSERT_GE(states.rows.size(), 100u) << node.Log();
+  ExpectEveryNumberFinite(states);
+  const Csv health = ReadCsv(dir / "health.csv");
+  ASSERT_GT(health.rows.size(), 2u);
+  unsigned long long overruns_before = 0;
+  unsigned long long skipped_before = 0;
+  for (std::size_t r = 0; r < health.rows.size(); ++r) {
+    if (health.D(r, "receive_time_ns") < static_cast<double>(hog_start_ns)) {
+      overruns_before = health.U(r, "overruns");
+      skipped_before = health.U(r, "skipped_slots");
+    }
+  }
+  const std::size_t last = health.rows.size() - 1;
+  ASSERT_GT(health.D(last, "receive_time_ns"), static_cast<double>(hog_end_ns) + 1e9);
+  // the loop woke late at least once, and skipped the slots it lost rather than bursting: at
+  // 100 Hz a 0.3 s hog takes 30 slots; at least a third of them counted allows for the hog
+  // starting between two frames and the kernel's RT throttling giving the CPU back early
+  const unsigned long long skipped = health.U(last, "skipped_slots") - skipped_before;
+  EXPECT_GE(health.U(last, "overruns") - overruns_before, 1u);
+  EXPECT_GE(skipped, 10u);
+  // and it recovered: running, the last second of HoseStates running
+  EXPECT_EQ(health.U(last, "status"), kRunning);
+  for (std::size_t r = 0; r < states.rows.size(); ++r) {
+    if (states.D(r, "receive_time_ns") > static_cast<double>(hog_end_ns) + 1.0e9) {
+      EXPECT_EQ(states.U(r, "status"), kRunning) << "row " << r;
+    }
+  }
+  RecordProperty("overruns_during_hog",
+                 std::to_string(health.U(last, "overruns") - overruns_before));
+  RecordProperty("skipped_slots_during_hog", std::to_string(skipped));
 }
 
 }  // namespace
