@@ -128,6 +128,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/config/c130_gripen.yaml
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/dds ${PROJECT_SOURCE_DIR}/config/scenarios
                   ${PROJECT_SOURCE_DIR}/config/receivers
         DESTINATION ${AAR_INSTALL_DATADIR}/config COMPONENT runtime)
+# the DDS-Security files of a test network (docs/reliability.md; needs openssl)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/make_security.sh
+        DESTINATION ${AAR_INSTALL_DATADIR}/tools COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/integration.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 

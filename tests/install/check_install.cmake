@@ -22,7 +22,7 @@ set(files bin/aar_sim bin/aar_flowgen share/aar/idl/aar.idl
              include/aar/tools/ig/aar_hose_ig.h include/aar/core/common/frames.hpp
              include/aar/core/sim/modal_simulator.hpp lib/cmake/aar/aarConfig.cmake
              lib/cmake/aar/aarConfigVersion.cmake lib/cmake/aar/aarTargets.cmake
-             share/doc/aar/integration.md)
+             share/doc/aar/integration.md share/aar/tools/make_security.sh)
 if(WITH_NODE)
   list(APPEND files bin/aar_node bin/aar_player bin/aar_recorder bin/aar_control bin/aar_bench)
 endif()

@@ -59,6 +59,31 @@ TEST(CommandLine, TheRecorderRefusesOnePointAndAnUnknownOption) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
+TEST(CommandLine, SecurityFilesThatAreNotThereAreExitCodeTwoNamingTheFolderForEveryProgram) {
+  const std::string dir = ScratchDir("cli_security").string();
+  const std::string secure =
+      " --set node.security.enabled=true --set node.security.directory=" + dir + " --set " +
+      DomainSetting(47);
+  const std::string config = " --config " + DefaultConfigPath();
+  for (const std::string& command :
+       {std::string(AAR_NODE_EXE) + config + secure + " --duration 1",
+        std::string(AAR_PLAYER_EXE) + config + secure + " --scenario " + AAR_SOURCE_DIR +
+            "/config/scenarios/straight.yaml --duration 1",
+        std::string(AAR_CONTROL_EXE) + config + secure + " --freeze --timeout 1",
+        std::string(AAR_RECORDER_EXE) + config + secure + " --out " + dir + " --duration 1"}) {
+    const CommandResult r = RunCommand(command, kTimeout_s);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("node.security.directory = " + dir), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("identity_ca.pem"), std::string::npos) << r.err;
+  }
+  // the recorder's --set belongs to its --config
+  const CommandResult r = RunCommand(
+      std::string(AAR_RECORDER_EXE) + " --out " + dir + " --set node.domain_id=3", kTimeout_s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--set: needs --config"), std::string::npos) << r.err;
+}
+
 TEST(CommandLine, NumbersThatAreNotFiniteAreExitCodeTwo) {
   const std::string config = " --config " + DefaultConfigPath() + " --set " + DomainSetting(47);
   const std::string scenario =
