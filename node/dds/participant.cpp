@@ -97,14 +97,20 @@ Participant::Participant(const std::string& profile_file, int domain_id,
       secure_(security.enabled()) {
   LoadProfilesOnce(profile_file_);
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile("aar_participant", qos) !=
-      ReturnCode_t::RETCODE_OK) {
-    throw InputError("node.qos_profile = " + profile_file_ +
-                     ": has no participant profile 'aar_participant'");
+  const auto domain = static_cast<dds::DomainId_t>(domain_id);
+  if (secure_) {
+    // the profile's participant with the security plugins' properties added
+    dds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile("aar_participant", qos) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw InputError("node.qos_profile = " + profile_file_ +
+                       ": has no participant profile 'aar_participant'");
+    }
+    AddSecurityProperties(security, qos);
+    participant_ = factory->create_participant(domain, qos);
+  } else {
+    participant_ = factory->create_participant_with_profile(domain, "aar_participant");
   }
-  if (secure_) AddSecurityProperties(security, qos);
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos);
   if (participant_ == nullptr && secure_) {
     throw InputError("node.security: Fast DDS refused the identity " + security.certificate +
                      " with " + security.permissions + " and " + security.governance +
