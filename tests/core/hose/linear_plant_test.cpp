@@ -15,6 +15,7 @@
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
+#include "tests/support/test_length.hpp"
 
 namespace aar {
 namespace {
@@ -87,7 +88,7 @@ TEST(ModalPlant, ItsStateMatrixIsTheModelsFirstOrderMatrix) {
   const int n = model.size();
   ModalShape shape;
   std::vector<double> x(static_cast<std::size_t>(2 * n), 0.0), plus(x.size()), minus(x.size());
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, 2 * n);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, 2 * static_cast<Eigen::Index>(n));
   for (int j = 0; j < 2 * n; ++j) {
     const double h = j < n ? model.params().fd_step_position : model.params().fd_step_velocity;
     const auto jj = static_cast<std::size_t>(j);
@@ -248,8 +249,9 @@ TEST(ModalAgainstReferenceTransfer,
      TwentyFourLateralFunctionsMatchTheConvergedReferenceToTwoHertz) {
   // 0.05-2 Hz: the reference extrapolated from N = 160 and 240 (its O(l_0^2) error removed; the
   // N = 80 reference is 17 % off at 1.7 Hz in sway), the modal model with 24 lateral functions
-  // (measured worst 1.1 %, 0.5 deg; with the default 12 it is 18 %, 10 deg at 2 Hz)
-  constexpr int kFrequencies = 41;
+  // (measured worst 1.1 %, 0.5 deg; with the default 12 it is 18 %, 10 deg at 2 Hz). Reduced
+  // (sanitizers): 11 frequencies, every fourth of the 41, both ends among them
+  const int frequencies = test::FullOrReduced(41, 11);
   for (const bool illustrative : {true, false}) {
     std::vector<std::unique_ptr<LinearPlant>> references;
     for (const int segments : {160, 240}) {
@@ -267,7 +269,7 @@ TEST(ModalAgainstReferenceTransfer,
     const ModalSimulator modal(HoseSimParamsFromConfig(config));
     const BandError e =
         CompareBand(ModalPlant(modal.model()), {references[0].get(), references[1].get()}, 0.05,
-                    2.0, kFrequencies);
+                    2.0, frequencies);
     std::printf(
         "[measured] %s hose, 24 lateral functions, 0.05-2 Hz: amplitude %.2f %%, "
         "phase %.2f deg\n",
@@ -446,8 +448,11 @@ TEST(ModalPlantTimeDomain, RunsOfTheModalSimulatorAgreeWithItsTransferFunctions)
     double f_hz;
     const char* name;
   };
-  for (const Case& c :
-       {Case{2, 0.1, "heave 0.1 Hz"}, Case{2, 0.3, "heave 0.3 Hz"}, Case{1, 0.3, "sway 0.3 Hz"}}) {
+  // reduced (sanitizers): the two 0.3 Hz cases, a third of the 0.1 Hz case's simulated time each
+  const std::vector<Case> cases = test::FullOrReduced<std::vector<Case>>(
+      {{2, 0.1, "heave 0.1 Hz"}, {2, 0.3, "heave 0.3 Hz"}, {1, 0.3, "sway 0.3 Hz"}},
+      {{2, 0.3, "heave 0.3 Hz"}, {1, 0.3, "sway 0.3 Hz"}});
+  for (const Case& c : cases) {
     sim.Reset();
     const Harmonics h = RunExitMotion(sim, params.flight, c.axis, kExitAmplitude, c.f_hz, 8, 3);
     const double omega = 2.0 * M_PI * c.f_hz;
