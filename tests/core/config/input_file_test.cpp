@@ -17,8 +17,7 @@ namespace {
 
 /// A fresh folder under the build tree for one test's files.
 std::filesystem::path Folder(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(AAR_BINARY_DIR) / "input_file_test" / name;
+  std::filesystem::path dir = std::filesystem::path(AAR_BINARY_DIR) / "input_file_test" / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
