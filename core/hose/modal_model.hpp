@@ -214,6 +214,43 @@ class ModalModel {
   /// Axes of the two basket rotations, in A [-].
   [[nodiscard]] const std::array<Vec3, 2>& rotation_axes() const noexcept { return e_rot_; }
 
+  // The quadrature data of the force evaluations, for evaluators built on this model
+  // (core/hose/modal_remainder.hpp).
+  /// Quadrature weight of point i: w_i L, summing to L [m].
+  [[nodiscard]] double QuadratureWeight(int i) const noexcept { return w_ds_(i); }
+  /// Steady frame vector e_d (0 t, 1 n, 2 b) at quadrature point i, in A [-].
+  [[nodiscard]] const Vec3& QuadratureFrame(int direction, int i) const noexcept {
+    return Direction(direction, static_cast<std::size_t>(i));
+  }
+  /// Steady curvature dt/ds per unstretched length at quadrature point i, in A [1/m].
+  [[nodiscard]] const Vec3& QuadratureCurvature(int i) const noexcept {
+    return kappa_[static_cast<std::size_t>(i)];
+  }
+  /// Steady stretch |r_0'| at quadrature point i [-].
+  [[nodiscard]] double QuadratureStretch(int i) const noexcept { return stretch0_(i); }
+  /// B_{d,k}(u_i) of direction d at the quadrature points (n_quad x n_d) [-].
+  [[nodiscard]] const SampleMatrix& QuadratureBasis(int direction) const noexcept {
+    return b_[static_cast<std::size_t>(direction)];
+  }
+  /// B_{d,k}'(u_i) / L of direction d at the quadrature points (n_quad x n_d) [1/m].
+  [[nodiscard]] const SampleMatrix& QuadratureBasisSlope(int direction) const noexcept {
+    return db_[static_cast<std::size_t>(direction)];
+  }
+  /// B_{d,k}(1) of direction d (n_d) [-].
+  [[nodiscard]] const ModalVector& EndBasis(int direction) const noexcept {
+    return b_end_[static_cast<std::size_t>(direction)];
+  }
+  /// Steady frame vector e_d at the coupling point, in A [-].
+  [[nodiscard]] const Vec3& EndFrame(int direction) const noexcept {
+    return e_end_[static_cast<std::size_t>(direction)];
+  }
+  /// First coordinate of direction d in q [-].
+  [[nodiscard]] int DirectionOffset(int direction) const noexcept {
+    return offset_[static_cast<std::size_t>(direction)];
+  }
+  /// The aerodynamic forces Q_a(0, 0) at the steady air (n) [N, N m].
+  [[nodiscard]] const CoordinateVector& steady_aero_forces() const noexcept { return q_aero0_; }
+
  private:
   struct SteadyAt {
     Vec3 r, t, n, b, kappa;  // position, frame, dt/ds

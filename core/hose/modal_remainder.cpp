@@ -1,0 +1,153 @@
+#include "core/hose/modal_remainder.hpp"
+
+#include <cmath>
+
+#include "core/drogue/basket_body.hpp"
+
+namespace aar {
+
+ModalRemainder::ModalRemainder(const ModalModel& model)
+    : n_(model.size()),
+      n_quad_(model.points()),
+      n_dir_(model.functions()),
+      steady_params_(model.params().steady),
+      canopy_offset_(model.params().canopy_offset),
+      p_drogue_A_(model.steady().p_drogue_A),
+      axis0_(model.trim_axis()),
+      e_rot_(model.rotation_axes()),
+      q_aero0_(model.steady_aero_forces()),
+      k_aero_(model.aero_stiffness()),
+      damping_(model.damping()) {
+  s_.resize(n_quad_);
+  w_ds_.resize(n_quad_);
+  for (int c = 0; c < 3; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    r0_[cc].resize(n_quad_);
+    dr0_[cc].resize(n_quad_);
+    for (int d = 0; d < 3; ++d) {
+      e_[static_cast<std::size_t>(d)][cc].resize(n_quad_);
+      de_[static_cast<std::size_t>(d)][cc].resize(n_quad_);
+    }
+  }
+  for (int i = 0; i < n_quad_; ++i) {
+    s_(i) = model.ArcLength(i);
+    w_ds_(i) = model.QuadratureWeight(i);
+    const Vec3& t = model.QuadratureFrame(0, i);
+    const Vec3& kappa = model.QuadratureCurvature(i);
+    const Vec3 r0 = model.SteadyQuadraturePoint(i);
+    const Vec3 dr0 = model.QuadratureStretch(i) * t;
+    for (int d = 0; d < 3; ++d) {
+      const Vec3& e = model.QuadratureFrame(d, i);
+      // e' along s: t' = kappa; n' = -(kappa . n) t; b' = -(kappa . b) t (parallel transport)
+      const Vec3 de = d == 0 ? kappa : Vec3(-kappa.dot(e) * t);
+      for (int c = 0; c < 3; ++c) {
+        const auto cc = static_cast<std::size_t>(c);
+        e_[static_cast<std::size_t>(d)][cc](i) = e[c];
+        de_[static_cast<std::size_t>(d)][cc](i) = de[c];
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      r0_[static_cast<std::size_t>(c)](i) = r0[c];
+      dr0_[static_cast<std::size_t>(c)](i) = dr0[c];
+    }
+  }
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    offset_[dd] = model.DirectionOffset(d);
+    b_[dd] = model.QuadratureBasis(d).leftCols(n_dir_[dd]);
+    db_[dd] = model.QuadratureBasisSlope(d).leftCols(n_dir_[dd]);
+    b_end_[dd] = model.EndBasis(d).head(n_dir_[dd]);
+    e_end_[dd] = model.EndFrame(d);
+  }
+}
+
+void ModalRemainder::Kinematics(const double* q, const double* q_dot,
+                                ModalRemainderWorkspace& ws) const noexcept {
+  for (int c = 0; c < 3; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    ws.r[cc] = r0_[cc];
+    ws.dr_ds[cc] = dr0_[cc];
+    ws.r_dot[cc].setZero(n_quad_);
+  }
+  ws.x0 = p_drogue_A_;
+  ws.x0_dot.setZero();
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], nd);
+    const Eigen::Map<const Eigen::VectorXd> vd(q_dot + offset_[dd], nd);
+    ws.a.noalias() = b_[dd] * qd;
+    ws.da.noalias() = db_[dd] * qd;
+    ws.av.noalias() = b_[dd] * vd;
+    for (int c = 0; c < 3; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      const auto& e = e_[dd][cc].array();
+      ws.r[cc].array() += ws.a.array() * e;
+      ws.dr_ds[cc].array() += ws.da.array() * e + ws.a.array() * de_[dd][cc].array();
+      ws.r_dot[cc].array() += ws.av.array() * e;
+    }
+    ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
+    ws.x0_dot += b_end_[dd].dot(vd) * e_end_[dd];
+  }
+  const int nr = n_ - 2;
+  const Vec3 theta = q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1];
+  ws.axis_D = RotateByVector(theta, axis0_);
+  ws.omega_D = q_dot[nr] * e_rot_[0] + q_dot[nr + 1] * e_rot_[1];
+}
+
+void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& in, bool frame,
+                            double* out) const noexcept {
+  const SteadyStateParams& sp = steady_params_;
+  const HoseAir air{in.density, sp.air.viscosity};
+  const double mu = sp.linear_density;
+  for (PointVector& l : ws.load) l.resize(n_quad_);
+  // the hose's load per unstretched length at each point: aerodynamic, and the frame's inertia
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 r(ws.r[0](i), ws.r[1](i), ws.r[2](i));
+    const Vec3 dr(ws.dr_ds[0](i), ws.dr_ds[1](i), ws.dr_ds[2](i));
+    const Vec3 r_dot(ws.r_dot[0](i), ws.r_dot[1](i), ws.r_dot[2](i));
+    // air relative to the element: the element moves with the turning frame and relative to it
+    const Vec3 v_rel = in.air_A[k] - in.w_A.cross(r) - r_dot;
+    const double stretch = dr.norm();
+    Vec3 f = stretch * HoseAeroLoad(sp.hose_aero, air, v_rel, dr / stretch, s_(i));
+    if (frame) f -= mu * FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, r, r_dot);
+    for (int c = 0; c < 3; ++c) ws.load[static_cast<std::size_t>(c)](i) = f[c];
+  }
+  // the basket: aerodynamic, and with the frame its inertia and the contact load
+  const DrogueAeroLoads basket =
+      BasketCanopyAero(sp.drogue, canopy_offset_, in.density, in.air_basket_A, in.w_A,
+                       {ws.x0, ws.x0_dot, ws.axis_D, ws.omega_D});
+  Vec3 basket_force = basket.force;
+  Vec3 basket_moment = basket.moment_x0;
+  if (frame) {
+    const double m = sp.drogue.mass;
+    const Vec3 d_cg = -sp.drogue.cg_offset * ws.axis_D;
+    const Vec3 a_cg = FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, ws.x0 + d_cg, ws.x0_dot);
+    basket_force += -m * a_cg + in.contact_force_A;
+    basket_moment += d_cg.cross(-m * a_cg) + in.contact_point_A.cross(in.contact_force_A);
+  }
+  // projections onto the test functions
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const auto& e = e_[dd];
+    ws.projected.array() =
+        w_ds_.array() * (e[0].array() * ws.load[0].array() + e[1].array() * ws.load[1].array() +
+                         e[2].array() * ws.load[2].array());
+    Eigen::Map<Eigen::VectorXd> o(out + offset_[dd], n_dir_[dd]);
+    o.noalias() = b_[dd].transpose() * ws.projected;
+    o += e_end_[dd].dot(basket_force) * b_end_[dd];
+  }
+  out[n_ - 2] = e_rot_[0].dot(basket_moment);
+  out[n_ - 1] = e_rot_[1].dot(basket_moment);
+  Eigen::Map<Eigen::VectorXd>(out, n_) -= q_aero0_;
+}
+
+void ModalRemainder::AddLinearPart(const double* q, const double* q_dot,
+                                   double* out) const noexcept {
+  Eigen::Map<Eigen::VectorXd> o(out, n_);
+  o.noalias() += k_aero_ * Eigen::Map<const Eigen::VectorXd>(q, n_);
+  o.noalias() += damping_ * Eigen::Map<const Eigen::VectorXd>(q_dot, n_);
+}
+
+}  // namespace aar
