@@ -309,6 +309,75 @@ Vec3 ReceiverFlowTable::Increment_R(const Vec3& p_R, double airspeed_mps, double
   return sum;
 }
 
+void ReceiverFlowTable::Increments_R(std::span<const Vec3> p_R, double airspeed_mps,
+                                     double alpha_rad, double beta_rad,
+                                     std::span<Vec3> v_R) const noexcept {
+  if (v_R.size() != p_R.size()) return;
+  // cell and fraction along V, alpha, beta (clamped), once
+  std::array<std::size_t, 3> c0{};
+  std::array<double, 3> tc{};
+  LocateOnAxis(data_.airspeeds, airspeed_mps, c0[0], tc[0]);
+  LocateOnAxis(data_.alphas, alpha_rad, c0[1], tc[1]);
+  LocateOnAxis(data_.betas, beta_rad, c0[2], tc[2]);
+  const std::size_t n_alpha = data_.alphas.size();
+  const std::size_t n_beta = data_.betas.size();
+  const auto nx = static_cast<std::size_t>(data_.points[0]);
+  const auto ny = static_cast<std::size_t>(data_.points[1]);
+  // the eight cases (corner bits 3, 4, 5 of Increment_R): first node and the three factors
+  std::array<std::size_t, 8> case_start{};
+  std::array<std::array<double, 3>, 8> case_factor{};
+  std::array<bool, 8> case_used{};
+  for (std::size_t k = 0; k < 8; ++k) {
+    std::array<std::size_t, 3> idx{};
+    bool used = true;
+    for (std::size_t d = 0; d < 3; ++d) {
+      const bool up = ((k >> d) & 1u) != 0;
+      case_factor[k][d] = up ? tc[d] : 1.0 - tc[d];
+      idx[d] = c0[d] + (up ? 1u : 0u);
+      used = used && case_factor[k][d] != 0.0;
+    }
+    case_used[k] = used;
+    if (used) case_start[k] = ((idx[0] * n_alpha + idx[1]) * n_beta + idx[2]) * nodes_per_case_;
+  }
+  for (std::size_t i = 0; i < p_R.size(); ++i) {
+    const Vec3& p = p_R[i];
+    if (!Contains(p)) {
+      v_R[i] = Vec3::Zero();
+      continue;
+    }
+    // cell and fraction along x, y, z
+    std::array<std::size_t, 3> i0{};
+    std::array<double, 3> t{};
+    for (int d = 0; d < 3; ++d) {
+      const auto du = static_cast<std::size_t>(d);
+      const double s = (p[d] - data_.box_min_R[d]) / data_.spacing_R[d];
+      const auto last = static_cast<std::size_t>(data_.points[du] - 2);
+      const double cell = std::floor(s);
+      i0[du] = cell >= static_cast<double>(last) ? last : static_cast<std::size_t>(cell);
+      t[du] = std::clamp(s - static_cast<double>(i0[du]), 0.0, 1.0);
+    }
+    // the corners in Increment_R's order (x fastest, beta slowest), the same products
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (!case_used[k]) continue;
+      for (std::size_t c = 0; c < 8; ++c) {
+        double w = 1.0;
+        std::array<std::size_t, 3> node_idx{};
+        for (std::size_t d = 0; d < 3; ++d) {
+          const bool up = ((c >> d) & 1u) != 0;
+          w *= up ? t[d] : 1.0 - t[d];
+          node_idx[d] = i0[d] + (up ? 1u : 0u);
+        }
+        for (std::size_t d = 0; d < 3; ++d) w *= case_factor[k][d];
+        if (w == 0.0) continue;
+        const std::size_t node = (node_idx[2] * ny + node_idx[1]) * nx + node_idx[0];
+        sum += w * data_.increments_R[case_start[k] + node];
+      }
+    }
+    v_R[i] = sum;
+  }
+}
+
 ReceiverFlowTable ParseReceiverFlowTable(const std::string& text, const std::string& origin) {
   Reader reader(text, origin);
   ReceiverFlowTableData data;

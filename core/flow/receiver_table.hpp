@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ class ReceiverFlowTable {
   [[nodiscard]] Vec3 Increment_R(const Vec3& p_R, double airspeed_mps, double alpha_rad,
                                  double beta_rad) const noexcept;
 
+  /// Increment_R at each of `p_R` [m] into `v_R` [m/s] (same size; nothing is written otherwise)
+  /// for one flight condition, bit-identical to it: the flight-condition cells are located once
+  /// per call and the cases whose weight is zero are skipped as a whole. Real-time safe.
+  void Increments_R(std::span<const Vec3> p_R, double airspeed_mps, double alpha_rad,
+                    double beta_rad, std::span<Vec3> v_R) const noexcept;
   /// True if p_R [m] lies in the closed box. Real-time safe.
   [[nodiscard]] bool Contains(const Vec3& p_R) const noexcept;
 

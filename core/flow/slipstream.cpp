@@ -192,16 +192,29 @@ Vec3 SlipstreamCentreLine(const PropellerSlipstream& p, const FreeStreamAxes& ax
   return p.p_T_hub + xi * axes.x_S_T + offset.real() * axes.y_S_T + offset.imag() * axes.z_S_T;
 }
 
-Vec3 PropellerSlipstreamVelocity(const PropellerSlipstream& p, const FreeStreamAxes& axes,
-                                 const Vec3& p_T) noexcept {
+namespace {
+
+/// What PropellerSlipstreamVelocity needs of a propeller and the axes besides the point.
+struct PropellerReach {
+  Complex z0;        // shaft incidence
+  double widest;     // the widest tube, R sqrt((V + v_i)/V) [m]
+  double incidence;  // |z0| [-]
+};
+
+PropellerReach ReachOf(const PropellerSlipstream& p, const FreeStreamAxes& axes) noexcept {
+  const Complex z0 = ShaftIncidence(axes);
+  return {z0, p.radius * std::sqrt((p.airspeed + p.v_i) / p.airspeed), std::abs(z0)};
+}
+
+Vec3 PropellerVelocityWithReach(const PropellerSlipstream& p, const FreeStreamAxes& axes,
+                                const PropellerReach& reach_of, const Vec3& p_T) noexcept {
   const Vec3 rel = p_T - p.p_T_hub;
   const double xi = rel.dot(axes.x_S_T);
-  const Complex z0 = ShaftIncidence(axes);
+  const Complex z0 = reach_of.z0;
   // quick rejection: farther from the straight line than the widest tube plus the largest
   // offset (the tube is widest far ahead, R sqrt((V + v_i)/V); ahead the axis runs along the
   // shaft, offset |z0| |xi|)
-  const double reach = p.radius * std::sqrt((p.airspeed + p.v_i) / p.airspeed) +
-                       std::abs(z0) * (xi > 0.0 ? p.offset_bound : -xi);
+  const double reach = reach_of.widest + reach_of.incidence * (xi > 0.0 ? p.offset_bound : -xi);
   if ((rel - xi * axes.x_S_T).squaredNorm() > reach * reach) return Vec3::Zero();
   Complex z, offset;
   AxisAt(p, z0, xi, &z, &offset);
@@ -223,6 +236,13 @@ Vec3 PropellerSlipstreamVelocity(const PropellerSlipstream& p, const FreeStreamA
   return v;
 }
 
+}  // namespace
+
+Vec3 PropellerSlipstreamVelocity(const PropellerSlipstream& p, const FreeStreamAxes& axes,
+                                 const Vec3& p_T) noexcept {
+  return PropellerVelocityWithReach(p, axes, ReachOf(p, axes), p_T);
+}
+
 Vec3 SlipstreamVelocity(const SlipstreamParams& params, const FreeStreamAxes& axes,
                         const Vec3& p_T) noexcept {
   Vec3 v = Vec3::Zero();
@@ -230,6 +250,24 @@ Vec3 SlipstreamVelocity(const SlipstreamParams& params, const FreeStreamAxes& ax
     v += PropellerSlipstreamVelocity(params.propeller[static_cast<std::size_t>(i)], axes, p_T);
   }
   return v;
+}
+
+void SlipstreamVelocities(const SlipstreamParams& params, const FreeStreamAxes& axes,
+                          std::span<const Vec3> p_T, std::span<Vec3> v) noexcept {
+  if (v.size() != p_T.size()) return;
+  std::array<PropellerReach, kMaxPropellers> reach{};
+  for (int i = 0; i < params.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    reach[k] = ReachOf(params.propeller[k], axes);
+  }
+  for (std::size_t j = 0; j < p_T.size(); ++j) {
+    Vec3 sum = Vec3::Zero();
+    for (int i = 0; i < params.count; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      sum += PropellerVelocityWithReach(params.propeller[k], axes, reach[k], p_T[j]);
+    }
+    v[j] = sum;
+  }
 }
 
 }  // namespace aar

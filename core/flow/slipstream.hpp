@@ -4,6 +4,7 @@
 
 #include <array>
 #include <complex>
+#include <span>
 
 #include "core/common/frames.hpp"
 #include "core/config/config.hpp"
@@ -151,5 +152,11 @@ Vec3 SlipstreamCentreLine(const PropellerSlipstream& p, const FreeStreamAxes& ax
 /// Sum over all propellers [m/s], in T. Real-time safe.
 Vec3 SlipstreamVelocity(const SlipstreamParams& params, const FreeStreamAxes& axes,
                         const Vec3& p_T) noexcept;
+
+/// SlipstreamVelocity at each of `p_T` [m] into `v` [m/s] (same size; nothing is written
+/// otherwise), bit-identical to it, with what depends only on the propellers and the axes (the
+/// shaft incidence and the quick rejection's reach) computed once per call. Real-time safe.
+void SlipstreamVelocities(const SlipstreamParams& params, const FreeStreamAxes& axes,
+                          std::span<const Vec3> p_T, std::span<Vec3> v) noexcept;
 
 }  // namespace aar

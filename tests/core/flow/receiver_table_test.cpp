@@ -141,6 +141,35 @@ TEST(ReceiverFlowTable, LookupAllocatesNothing) {
   EXPECT_TRUE(sum.allFinite());
 }
 
+TEST(ReceiverFlowTable, BatchLookupIsBitIdenticalToThePointLookup) {
+  // a field that is not multilinear, so that every corner's weight matters
+  const ReceiverFlowTable table(MakeData([](const Vec3& p, double v, double a, double b) {
+                                  return Vec3(std::sin(p.x() * v * 0.01), std::cos(p.y() + a),
+                                              p.z() * p.z() + b * v);
+                                }),
+                                "smooth");
+  std::vector<Vec3> points;
+  for (int n = 0; n < 200; ++n) {
+    // through the box and out of it, on nodes and faces as well as inside cells
+    points.emplace_back(-1.5 + 0.025 * n, -2.5 + 0.0251 * n, -0.2 + 0.01 * n);
+  }
+  points.emplace_back(1.0, 0.0, 0.5);  // a node
+  points.emplace_back(3.0, 2.0, 1.5);  // the far corner
+  std::vector<Vec3> batch(points.size());
+  // inside the flight-condition range, on its nodes, and clamped outside it
+  for (const Vec3& condition : {Vec3(95.0, 0.03, 0.01), Vec3(110.0, 0.0, -4.0 * kDegToRad),
+                                Vec3(200.0, 1.0, -1.0), Vec3(10.0, -1.0, 1.0)}) {
+    table.Increments_R(points, condition.x(), condition.y(), condition.z(), batch);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_EQ(batch[i], table.Increment_R(points[i], condition.x(), condition.y(), condition.z()))
+          << "point " << i << " condition " << condition.transpose();
+    }
+  }
+  const test::AllocationCounter counter;
+  table.Increments_R(points, 100.0, 0.02, 0.0, batch);
+  EXPECT_EQ(counter.count(), 0u);
+}
+
 TEST(ReceiverFlowTable, WriteThenParseRoundTrips) {
   const ReceiverFlowTableData data = MakeData(LinearField);
   std::ostringstream text;

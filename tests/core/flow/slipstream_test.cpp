@@ -4,6 +4,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -252,6 +253,33 @@ TEST(SlipstreamDirection, QuickRejectionKeepsEveryPointInsideTheTube) {
       }
     }
   }
+}
+
+TEST(Slipstream, BatchIsBitIdenticalToThePointEvaluation) {
+  SlipstreamParams params;
+  params.count = 2;
+  params.propeller[0] = C130Propeller();
+  params.propeller[1] = C130Propeller();
+  params.propeller[1].p_T_hub.y() = 4.9;
+  const double a = 4.0 * kDegToRad;
+  FreeStreamAxes axes;
+  axes.x_S_T = -Vec3(std::cos(a), 0.0, std::sin(a));
+  axes.z_S_T = Vec3(-std::sin(a), 0.0, std::cos(a));
+  axes.y_S_T = axes.z_S_T.cross(axes.x_S_T);
+  std::vector<Vec3> points;
+  for (double xi = -10.0; xi <= 60.0; xi += 0.7) {
+    for (const double r : {0.0, 0.4, 1.3, 1.9, 2.5, 6.0}) {
+      points.push_back(At(params.propeller[0], axes, xi, r, 0.3 * xi));  // inside and outside
+    }
+  }
+  std::vector<Vec3> batch(points.size());
+  SlipstreamVelocities(params, axes, points, batch);
+  int inside = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(batch[i], SlipstreamVelocity(params, axes, points[i])) << "point " << i;
+    inside += batch[i] != Vec3::Zero();
+  }
+  EXPECT_GT(inside, 0);
 }
 
 TEST(SlipstreamDirection, NoIncidenceNoDeflection) {
