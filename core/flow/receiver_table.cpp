@@ -356,22 +356,31 @@ void ReceiverFlowTable::Increments_R(std::span<const Vec3> p_R, double airspeed_
       i0[du] = cell >= static_cast<double>(last) ? last : static_cast<std::size_t>(cell);
       t[du] = std::clamp(s - static_cast<double>(i0[du]), 0.0, 1.0);
     }
-    // the corners in Increment_R's order (x fastest, beta slowest), the same products
+    // the eight spatial corners' weights (fx fy) fz and nodes, once per point
+    std::array<double, 8> w_node{};
+    std::array<std::size_t, 8> node{};
+    for (std::size_t c = 0; c < 8; ++c) {
+      double w = 1.0;
+      std::array<std::size_t, 3> node_idx{};
+      for (std::size_t d = 0; d < 3; ++d) {
+        const bool up = ((c >> d) & 1u) != 0;
+        w *= up ? t[d] : 1.0 - t[d];
+        node_idx[d] = i0[d] + (up ? 1u : 0u);
+      }
+      w_node[c] = w;
+      node[c] = (node_idx[2] * ny + node_idx[1]) * nx + node_idx[0];
+    }
+    // the corners in Increment_R's order (x fastest, beta slowest) with its products
+    // ((((fx fy) fz) fV) falpha) fbeta
     Vec3 sum = Vec3::Zero();
     for (std::size_t k = 0; k < 8; ++k) {
       if (!case_used[k]) continue;
+      const std::array<double, 3>& f = case_factor[k];
+      const Vec3* values = data_.increments_R.data() + case_start[k];
       for (std::size_t c = 0; c < 8; ++c) {
-        double w = 1.0;
-        std::array<std::size_t, 3> node_idx{};
-        for (std::size_t d = 0; d < 3; ++d) {
-          const bool up = ((c >> d) & 1u) != 0;
-          w *= up ? t[d] : 1.0 - t[d];
-          node_idx[d] = i0[d] + (up ? 1u : 0u);
-        }
-        for (std::size_t d = 0; d < 3; ++d) w *= case_factor[k][d];
+        const double w = w_node[c] * f[0] * f[1] * f[2];
         if (w == 0.0) continue;
-        const std::size_t node = (node_idx[2] * ny + node_idx[1]) * nx + node_idx[0];
-        sum += w * data_.increments_R[case_start[k] + node];
+        sum += w * values[node[c]];
       }
     }
     v_R[i] = sum;

@@ -264,7 +264,13 @@ void SlipstreamVelocities(const SlipstreamParams& params, const FreeStreamAxes& 
     Vec3 sum = Vec3::Zero();
     for (int i = 0; i < params.count; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      sum += PropellerVelocityWithReach(params.propeller[k], axes, reach[k], p_T[j]);
+      const PropellerSlipstream& p = params.propeller[k];
+      // the quick rejection of PropellerVelocityWithReach, here without the call
+      const Vec3 rel = p_T[j] - p.p_T_hub;
+      const double xi = rel.dot(axes.x_S_T);
+      const double limit = reach[k].widest + reach[k].incidence * (xi > 0.0 ? p.offset_bound : -xi);
+      if ((rel - xi * axes.x_S_T).squaredNorm() > limit * limit) continue;
+      sum += PropellerVelocityWithReach(p, axes, reach[k], p_T[j]);
     }
     v[j] = sum;
   }

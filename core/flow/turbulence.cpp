@@ -247,4 +247,26 @@ Vec3 DrydenTurbulence::GustAft(const DrydenState& state, double distance_aft_m) 
   return (1.0 - f) * state.history[a] + f * state.history[b];
 }
 
+void DrydenTurbulence::GustsAft(const DrydenState& state, std::span<const double> distances_aft_m,
+                                std::span<Vec3> gusts) const noexcept {
+  if (gusts.size() != distances_aft_m.size()) return;
+  const std::size_t n = state.history.size();
+  if (n < 2) {  // not a state of this generator (MakeState keeps at least two samples)
+    for (Vec3& g : gusts) g.setZero();
+    return;
+  }
+  const std::size_t head = state.head;
+  for (std::size_t k = 0; k < gusts.size(); ++k) {
+    const double x = std::clamp(distances_aft_m[k], 0.0, params_.max_distance_m);
+    const double lag = x / (params_.airspeed * params_.dt);  // samples back [-]
+    const double whole = std::floor(lag);
+    const auto i = std::min(static_cast<std::size_t>(whole), n - 2);
+    const double f = lag - whole;
+    // (head + n - i) % n and (head + n - i - 1) % n of GustAft, for i <= n - 2
+    const std::size_t a = head >= i ? head - i : head + n - i;
+    const std::size_t b = a == 0 ? n - 1 : a - 1;
+    gusts[k] = (1.0 - f) * state.history[a] + f * state.history[b];
+  }
+}
+
 }  // namespace aar

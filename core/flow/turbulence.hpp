@@ -38,6 +38,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "core/common/frames.hpp"
@@ -132,6 +133,11 @@ class DrydenTurbulence {
   /// along the flight path: the reference's gust delayed by distance/V, linear between samples;
   /// distance clamped to [0, max_distance_m]. Real-time safe.
   [[nodiscard]] Vec3 GustAft(const DrydenState& state, double distance_aft_m) const noexcept;
+
+  /// GustAft at each of `distances_aft_m` [m] into `gusts` [m/s] (same size; nothing is written
+  /// otherwise), bit-identical to it. Real-time safe.
+  void GustsAft(const DrydenState& state, std::span<const double> distances_aft_m,
+                std::span<Vec3> gusts) const noexcept;
 
   /// The parameters.
   [[nodiscard]] const DrydenParams& params() const noexcept { return params_; }

@@ -216,6 +216,24 @@ TEST(DrydenTurbulence, PointsAftSeeTheReferenceGustDelayedByDistanceOverSpeed) {
   EXPECT_EQ(t.GustAft(s, -5.0), DrydenTurbulence::Gust(s));
 }
 
+TEST(DrydenTurbulence, BatchLookupIsBitIdenticalAtEveryDistanceAndHead) {
+  constexpr double kDt = 0.01;
+  const DrydenTurbulence t(DefaultParams(kDt, 5));
+  DrydenState s = t.MakeState();
+  std::vector<double> distances;
+  for (double d = -3.0; d < t.params().max_distance_m + 5.0; d += 0.37) distances.push_back(d);
+  distances.push_back(t.params().max_distance_m);
+  std::vector<Vec3> batch(distances.size());
+  // the ring buffer's head goes round once, so that every wrap of the indices is met
+  for (std::size_t k = 0; k < t.history_size() + 3; ++k) {
+    t.Advance(s);
+    t.GustsAft(s, distances, batch);
+    for (std::size_t i = 0; i < distances.size(); ++i) {
+      ASSERT_EQ(batch[i], t.GustAft(s, distances[i])) << "distance " << distances[i];
+    }
+  }
+}
+
 TEST(DrydenTurbulence, FromConfigUsesTheFlightConditionAndTheSeed) {
   Config c;
   c.flow.turbulence.severity = TurbulenceSeverity::kSevere;
