@@ -5,6 +5,16 @@
 #include "core/drogue/basket_body.hpp"
 
 namespace aar {
+namespace {
+
+/// The matrix of v x: Skew(v) u = v x u.
+Mat3 Skew(const Vec3& v) noexcept {
+  Mat3 m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+}  // namespace
 
 ModalRemainder::ModalRemainder(const ModalModel& model)
     : n_(model.size()),
@@ -95,13 +105,44 @@ void ModalRemainder::Kinematics(const double* q, const double* q_dot,
   ws.omega_D = q_dot[nr] * e_rot_[0] + q_dot[nr + 1] * e_rot_[1];
 }
 
+void ModalRemainder::Positions(const double* q, ModalRemainderWorkspace& ws) const noexcept {
+  for (int c = 0; c < 3; ++c) ws.r[static_cast<std::size_t>(c)] = r0_[static_cast<std::size_t>(c)];
+  ws.x0 = p_drogue_A_;
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], n_dir_[dd]);
+    ws.a.noalias() = b_[dd] * qd;
+    for (int c = 0; c < 3; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      ws.r[cc].array() += ws.a.array() * e_[dd][cc].array();
+    }
+    ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
+  }
+}
+
+void ModalRemainder::Coupling(const double* q, const double* q_dot,
+                              ModalRemainderWorkspace& ws) const noexcept {
+  ws.x0 = p_drogue_A_;
+  ws.x0_dot.setZero();
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    const int nd = n_dir_[dd];
+    ws.x0 += b_end_[dd].dot(Eigen::Map<const Eigen::VectorXd>(q + offset_[dd], nd)) * e_end_[dd];
+    ws.x0_dot +=
+        b_end_[dd].dot(Eigen::Map<const Eigen::VectorXd>(q_dot + offset_[dd], nd)) * e_end_[dd];
+  }
+  const int nr = n_ - 2;
+  ws.axis_D = RotateByVector(q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1], axis0_);
+  ws.omega_D = q_dot[nr] * e_rot_[0] + q_dot[nr + 1] * e_rot_[1];
+}
+
 void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& in, bool frame,
                             double* out) const noexcept {
   const SteadyStateParams& sp = steady_params_;
   const HoseAir air{in.density, sp.air.viscosity};
   const double mu = sp.linear_density;
   for (PointVector& l : ws.load) l.resize(n_quad_);
-  // the hose's load per unstretched length at each point: aerodynamic, and the frame's inertia
+  // the hose's aerodynamic load per unstretched length at each point
   for (int i = 0; i < n_quad_; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const Vec3 r(ws.r[0](i), ws.r[1](i), ws.r[2](i));
@@ -110,9 +151,21 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
     // air relative to the element: the element moves with the turning frame and relative to it
     const Vec3 v_rel = in.air_A[k] - in.w_A.cross(r) - r_dot;
     const double stretch = dr.norm();
-    Vec3 f = stretch * HoseAeroLoad(sp.hose_aero, air, v_rel, dr / stretch, s_(i));
-    if (frame) f -= mu * FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, r, r_dot);
+    const Vec3 f = stretch * HoseAeroLoad(sp.hose_aero, air, v_rel, dr / stretch, s_(i));
     for (int c = 0; c < 3; ++c) ws.load[static_cast<std::size_t>(c)](i) = f[c];
+  }
+  if (frame) {
+    // and the inertia of the moving frame, -mu a with FrameAcceleration's
+    // a = a_0 + dw x r + w x (w x r) + 2 w x r_dot, as matrices on all points at once
+    const Mat3 w_x = Skew(in.w_A);
+    const Mat3 turn = Skew(in.dw_A) + w_x * w_x;
+    const Mat3 coriolis = 2.0 * w_x;
+    for (int c = 0; c < 3; ++c) {
+      ws.load[static_cast<std::size_t>(c)].array() -=
+          mu * (in.a_origin_A[c] + turn(c, 0) * ws.r[0].array() + turn(c, 1) * ws.r[1].array() +
+                turn(c, 2) * ws.r[2].array() + coriolis(c, 0) * ws.r_dot[0].array() +
+                coriolis(c, 1) * ws.r_dot[1].array() + coriolis(c, 2) * ws.r_dot[2].array());
+    }
   }
   // the basket: aerodynamic, and with the frame its inertia and the contact load
   const DrogueAeroLoads basket =
@@ -135,7 +188,7 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
         w_ds_.array() * (e[0].array() * ws.load[0].array() + e[1].array() * ws.load[1].array() +
                          e[2].array() * ws.load[2].array());
     Eigen::Map<Eigen::VectorXd> o(out + offset_[dd], n_dir_[dd]);
-    o.noalias() = b_[dd].transpose() * ws.projected;
+    for (int j = 0; j < n_dir_[dd]; ++j) o(j) = b_[dd].col(j).dot(ws.projected);
     o += e_end_[dd].dot(basket_force) * b_end_[dd];
   }
   out[n_ - 2] = e_rot_[0].dot(basket_moment);

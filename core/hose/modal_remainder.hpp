@@ -49,6 +49,13 @@ class ModalRemainder {
   /// Real-time safe.
   void Kinematics(const double* q, const double* q_dot, ModalRemainderWorkspace& ws) const noexcept;
 
+  /// Positions alone: ws.r and ws.x0 of q as Kinematics() gives them. Real-time safe.
+  void Positions(const double* q, ModalRemainderWorkspace& ws) const noexcept;
+
+  /// The basket alone: ws.x0, x0_dot, axis_D, omega_D of (q, q dot) as Kinematics() gives them.
+  /// Real-time safe.
+  void Coupling(const double* q, const double* q_dot, ModalRemainderWorkspace& ws) const noexcept;
+
   /// Position in A of quadrature point i after Kinematics() [m].
   [[nodiscard]] static Vec3 Point(const ModalRemainderWorkspace& ws, int i) noexcept {
     return Vec3(ws.r[0](i), ws.r[1](i), ws.r[2](i));

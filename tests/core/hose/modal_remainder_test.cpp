@@ -84,6 +84,16 @@ TEST(ModalRemainder, KinematicsAreTheModelsShape) {
     EXPECT_LT((ws.x0_dot - shape.x0_dot).norm(), kSameFormulaRel * length);
     EXPECT_EQ(ws.axis_D, shape.axis_D);
     EXPECT_EQ(ws.omega_D, shape.omega_D);
+    ModalRemainderWorkspace positions;
+    remainder.Positions(q.data(), positions);
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(positions.r[c], ws.r[c]);
+    EXPECT_EQ(positions.x0, ws.x0);
+    ModalRemainderWorkspace basket;
+    remainder.Coupling(q.data(), v.data(), basket);
+    EXPECT_EQ(basket.x0, ws.x0);
+    EXPECT_EQ(basket.x0_dot, ws.x0_dot);
+    EXPECT_EQ(basket.axis_D, ws.axis_D);
+    EXPECT_EQ(basket.omega_D, ws.omega_D);
   }
 }
 
