@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/quadrature.hpp"
 #include "core/common/units.hpp"
 #include "core/config/yaml_reader.hpp"
 #include "core/solver/imex_integrator.hpp"
@@ -110,6 +111,12 @@ void Visit(V& v, Config& c) {
     s.Section("integrator", [&](auto& m) {
       m.Text("implicit_table", h.implicit_table);
       m.Text("explicit_table", h.explicit_table);
+      m.Enum("method", h.integrator_method,
+             {{"arkode", ModalIntegratorMethod::kArkode},
+              {"stages", ModalIntegratorMethod::kStages},
+              {"held", ModalIntegratorMethod::kHeld}});
+      m.Integer("remainder_points", h.remainder_points, 0, kMaxQuadraturePoints);
+      m.Integer("mean_field_stations", h.mean_field_stations, 0, 64);  // kMaxMeanFieldStations
     });
     s.Section("relinearisation", [&](auto& m) {
       RelinearisationConfig& r = h.relinearisation;
@@ -325,6 +332,22 @@ void ValidateCrossFields(const Config& c, const Origin& origin) {
   }
   if (const std::string why = CheckTableNames(h.implicit_table, h.explicit_table); !why.empty()) {
     throw ConfigError(where("hose.integrator.implicit_table") + ": hose.integrator: " + why);
+  }
+  // the smallest rule the modal model accepts (core/hose/modal_model.cpp clamps to it)
+  constexpr int kMinRemainderPoints = 8;
+  if (h.remainder_points != 0 && h.remainder_points < kMinRemainderPoints) {
+    throw ConfigError(
+        where("hose.integrator.remainder_points") +
+        ": hose.integrator.remainder_points = " + std::to_string(h.remainder_points) +
+        ": must be 0 (the model's rule) or >= " + std::to_string(kMinRemainderPoints));
+  }
+  // a polynomial through fewer than 3 stations cannot follow the field's curvature
+  constexpr int kMinMeanFieldStations = 3;
+  if (h.mean_field_stations != 0 && h.mean_field_stations < kMinMeanFieldStations) {
+    throw ConfigError(
+        where("hose.integrator.mean_field_stations") +
+        ": hose.integrator.mean_field_stations = " + std::to_string(h.mean_field_stations) +
+        ": must be 0 (every point) or >= " + std::to_string(kMinMeanFieldStations));
   }
   if (c.flow.receiver_bow_wave.enabled && c.receiver.flow_table.empty()) {
     throw ConfigError(where("flow.receiver_bow_wave.enabled") +

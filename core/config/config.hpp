@@ -25,6 +25,13 @@ enum class RootCondition {
   kPinned,   ///< displacement fixed, free to rotate
 };
 
+/// How the modal simulator integrates a frame (core/sim/modal_simulator.hpp).
+enum class ModalIntegratorMethod {
+  kArkode,  ///< ARKODE ARKStep with the tables (core/solver/imex_integrator.hpp)
+  kStages,  ///< the same stages with precomputed operators (core/solver/linear_rk.hpp)
+  kHeld,    ///< the remainder held over the frame at its midpoint (core/sim/modal_held_step.hpp)
+};
+
 /// Core model of a trailing vortex.
 enum class VortexCoreModel {
   kBurnhamHallock,  ///< v = Gamma r / (2 pi (r^2 + r_c^2))
@@ -94,6 +101,9 @@ struct HoseConfig {
   bool normal_mode_basis = false;  ///< basis: eigenfunctions of seed (7) (false) or normal modes
   std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< ARKODE DIRK table name
   std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
+  ModalIntegratorMethod integrator_method = ModalIntegratorMethod::kArkode;  ///< frame integration
+  int remainder_points = 28;  ///< held method: Gauss points of the remainder; 0 = the model's [-]
+  int mean_field_stations = 11;  ///< held method: wake/slipstream stations; 0 = every point [-]
   RelinearisationConfig relinearisation;  ///< re-linearisation about new flight conditions
 };
 

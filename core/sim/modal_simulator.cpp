@@ -8,9 +8,12 @@
 
 #include "core/atmosphere/isa.hpp"
 #include "core/hose/modal_model.hpp"
+#include "core/hose/modal_remainder.hpp"
+#include "core/sim/modal_held_step.hpp"
 #include "core/sim/reference_simulator.hpp"
 #include "core/sim/relinearising_simulator.hpp"
 #include "core/solver/imex_integrator.hpp"
+#include "core/solver/linear_rk.hpp"
 
 namespace aar {
 namespace {
@@ -132,9 +135,60 @@ struct ModalSimulatorImpl {
     ip.dt = 1.0 / c.node.rate_hz;
     ip.implicit_table = c.hose.implicit_table;
     ip.explicit_table = c.hose.explicit_table;
-    integrator = std::make_unique<ImexIntegrator>(model.FirstOrderMatrix(), &Rhs, this, ip);
+    dt = ip.dt;
+    BuildIntegrator(ip);
     BuildDescription();
     UpdateOutputs(frame_at_rest);
+  }
+
+  /// The integrator of hose.integrator.method (the steady loads are set).
+  void BuildIntegrator(const ImexParams& ip) {
+    switch (config.hose.integrator_method) {
+      case ModalIntegratorMethod::kArkode:
+        integrator = std::make_unique<ImexIntegrator>(model.FirstOrderMatrix(), &Rhs, this, ip);
+        break;
+      case ModalIntegratorMethod::kStages:
+        stages = std::make_unique<LinearRkOperators>(model.FirstOrderMatrix(), ip);
+        stages_workspace = std::make_unique<LinearRkWorkspace>(*stages);
+        fast_remainder = std::make_unique<ModalRemainder>(model);
+        break;
+      case ModalIntegratorMethod::kHeld:
+        held = std::make_unique<ModalHeldStep>(
+            model, environment, ip,
+            HeldStepParams{config.hose.remainder_points, config.hose.mean_field_stations});
+        held_workspace = std::make_unique<ModalHeldStepWorkspace>(*held);
+        break;
+    }
+  }
+
+  /// Explicit part with the remainder in one pass (ModalRemainder): the same g as Rhs.
+  static void StagesRhs(double, const double* y, double* g, void* user) noexcept {
+    auto* self = static_cast<ModalSimulatorImpl*>(user);
+    const int n = self->n;
+    double* r = self->remainder.data();
+    self->fast_remainder->Kinematics(y, y + n, self->remainder_workspace);
+    self->fast_remainder->Forces(self->remainder_workspace, self->loads, false, r);
+    self->fast_remainder->AddLinearPart(y, y + n, r);
+    Eigen::Map<Eigen::VectorXd> rv(r, n);
+    rv += self->loads.frame_forces.head(n);
+    Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
+    out.head(n).setZero();
+    out.tail(n).noalias() = self->model.mass_inverse() * rv;
+  }
+
+  /// The basket of (q, q dot) into shape.x0, x0_dot, axis_D, omega_D: the whole hose with the
+  /// ARKODE and stage methods, the basket alone with the held one.
+  void BasketShape(const double* q, const double* v) noexcept {
+    if (!held) {
+      model.Shape(q, v, shape);
+      return;
+    }
+    ModalRemainderWorkspace& ws = held_workspace->remainder;
+    held->remainder().Coupling(q, v, ws);
+    shape.x0 = ws.x0;
+    shape.x0_dot = ws.x0_dot;
+    shape.axis_D = ws.axis_D;
+    shape.omega_D = ws.omega_D;
   }
 
   /// Explicit part of y' = A y + g(t, y): g = (0, M^-1 R(q, q dot)).
@@ -158,7 +212,6 @@ struct ModalSimulatorImpl {
 
   /// One backward-Euler step of the filters towards the inputs of this frame.
   void UpdateFilter(const AircraftKinematics& tanker, const HoseFrame& frame) noexcept {
-    const double dt = integrator->dt();
     const double gain = dt / (config.hose.relinearisation.filter_time_s + dt);
     FlightConditionFilter& f = state.filter;
     // the exit's acceleration without w_dot x r: a rotational acceleration (a roll-in's step in
@@ -243,7 +296,7 @@ struct ModalSimulatorImpl {
     o.model_revision = description.revision;
     const double* q = state.y.data();
     const double* v = q + n;
-    model.Shape(q, v, shape);
+    BasketShape(q, v);
     o.p_WH = frame.p_WH;
     o.q_WA = Quat(frame.R_WA);
     o.v_WH = frame.v_WH;
@@ -273,7 +326,7 @@ struct ModalSimulatorImpl {
     o.q_WD = Quat(R_WD);
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
     o.hose_length_m = model.params().steady.length;
-    o.tension_root_N = model.RootTension(q);
+    o.tension_root_N = held ? held->RootTension(q) : model.RootTension(q);
     o.coupling = CouplingState::kFree;
   }
 
@@ -283,7 +336,13 @@ struct ModalSimulatorImpl {
       return outputs.status;
     }
     const HoseFrame frame = environment.Frame(in.tanker, state.environment);
-    if (!in.freeze) {
+    if (!in.freeze && held) {
+      const SimStatus st = HeldStep(in, frame);
+      if (st != SimStatus::kOk) {
+        outputs.status = st;
+        return outputs.status;
+      }
+    } else if (!in.freeze) {
       // the air along the hose as it is at the start of the frame, held over the frame
       const double* q = state.y.data();
       model.Shape(q, q + n, shape);
@@ -310,31 +369,57 @@ struct ModalSimulatorImpl {
               in.tanker.pressure_altitude_m)
               .density;
       std::copy(state.y.begin(), state.y.end(), scratch_y.begin());
-      const IntegratorStatus st = integrator->Step(state.time_s, scratch_y.data());
+      const IntegratorStatus st = integrator
+                                      ? integrator->Step(state.time_s, scratch_y.data())
+                                      : LinearRkStep(*stages, *stages_workspace, state.time_s,
+                                                     scratch_y.data(), &StagesRhs, this);
       if (st != IntegratorStatus::kOk) {
         outputs.status =
             st == IntegratorStatus::kNonFinite ? SimStatus::kNonFinite : SimStatus::kSolverFailure;
         return outputs.status;
       }
-      model.Shape(scratch_y.data(), scratch_y.data() + n, shape);
-      const double excursion = (shape.x0 - model.steady().p_drogue_A).norm();
-      const double rotation = std::hypot(scratch_y[static_cast<std::size_t>(n - 2)],
-                                         scratch_y[static_cast<std::size_t>(n - 1)]);
-      if (!(excursion < kMaxExcursionShare * model.params().steady.length) ||
-          !(rotation < kMaxBasketRotation)) {
-        outputs.status = SimStatus::kOutOfRange;
-        return outputs.status;
-      }
-      std::copy(scratch_y.begin(), scratch_y.end(), state.y.begin());
+      if (!Accept()) return outputs.status;
     }
     environment.Advance(frame, state.environment);
     UpdateFilter(in.tanker, frame);
-    state.time_s += integrator->dt();
+    state.time_s += dt;
     ++state.frame;
     last_frame = frame;
     UpdateOutputs(frame);
     outputs.status = SimStatus::kOk;
     return outputs.status;
+  }
+
+  /// Takes scratch_y as the new state unless the basket left the valid range (kOutOfRange).
+  bool Accept() noexcept {
+    BasketShape(scratch_y.data(), scratch_y.data() + n);
+    const double excursion = (shape.x0 - model.steady().p_drogue_A).norm();
+    const double rotation = std::hypot(scratch_y[static_cast<std::size_t>(n - 2)],
+                                       scratch_y[static_cast<std::size_t>(n - 1)]);
+    if (!(excursion < kMaxExcursionShare * model.params().steady.length) ||
+        !(rotation < kMaxBasketRotation)) {
+      outputs.status = SimStatus::kOutOfRange;
+      return false;
+    }
+    std::copy(scratch_y.begin(), scratch_y.end(), state.y.begin());
+    return true;
+  }
+
+  /// The held method's frame: the frame's loads as the other methods take them, the step, and
+  /// the range check.
+  SimStatus HeldStep(const SimInputs& in, const HoseFrame& frame) noexcept {
+    loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - a_steady_A;
+    loads.w_A = frame.w_A;
+    loads.dw_A = frame.dw_A;
+    loads.density =
+        Isa({config.atmosphere.temperature_offset_K, config.atmosphere.density_kg_per_m3},
+            in.tanker.pressure_altitude_m)
+            .density;
+    std::copy(state.y.begin(), state.y.end(), scratch_y.begin());
+    const SimStatus st =
+        held->Step(*held_workspace, in, frame, state.environment, loads, scratch_y.data());
+    if (st != SimStatus::kOk) return st;
+    return Accept() ? SimStatus::kOk : outputs.status;
   }
 
   void Reset() {
@@ -355,7 +440,14 @@ struct ModalSimulatorImpl {
   ModalModel model;
   int n = 0;
   Vec3 a_steady_A = Vec3::Zero();  // steady exit acceleration in the apparent gravity [m/s^2]
-  std::unique_ptr<ImexIntegrator> integrator;
+  double dt = 0.0;                 // frame step [s]
+  std::unique_ptr<ImexIntegrator> integrator;  // hose.integrator.method arkode
+  std::unique_ptr<LinearRkOperators> stages;   // stages
+  std::unique_ptr<LinearRkWorkspace> stages_workspace;
+  std::unique_ptr<ModalRemainder> fast_remainder;
+  ModalRemainderWorkspace remainder_workspace;
+  std::unique_ptr<ModalHeldStep> held;  // held
+  std::unique_ptr<ModalHeldStepWorkspace> held_workspace;
   ModalSimState state;
   std::vector<double> scratch_y;
   ModalLoadsInput loads;
@@ -381,7 +473,7 @@ SimStatus ModalSimulator::Step(const SimInputs& inputs) noexcept { return impl_-
 
 const SimOutputs& ModalSimulator::outputs() const noexcept { return impl_->outputs; }
 
-double ModalSimulator::dt() const noexcept { return impl_->integrator->dt(); }
+double ModalSimulator::dt() const noexcept { return impl_->dt; }
 
 void ModalSimulator::Reset() { impl_->Reset(); }
 

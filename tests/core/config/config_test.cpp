@@ -297,6 +297,28 @@ TEST(ConfigRejects, ReceiverIdTwice) {
   ExpectRejected("node: {receiver_ids: [3, 3]}", {"node.receiver_ids[1] = 3", "appears twice"});
 }
 
+TEST(ConfigRejects, IntegratorMethodAndHeldStepCounts) {
+  ExpectRejected("hose: {integrator: {method: euler}}",
+                 {"hose.integrator.method", "euler", "arkode"});
+  ExpectRejected("hose: {integrator: {remainder_points: 5}}",
+                 {"hose.integrator.remainder_points = 5", "must be 0", ">= 8"});
+  ExpectRejected("hose: {integrator: {remainder_points: 129}}",
+                 {"hose.integrator.remainder_points"});
+  ExpectRejected("hose: {integrator: {mean_field_stations: 2}}",
+                 {"hose.integrator.mean_field_stations = 2", "must be 0", ">= 3"});
+  ExpectRejected("hose: {integrator: {mean_field_stations: 65}}",
+                 {"hose.integrator.mean_field_stations"});
+}
+
+TEST(Config, IntegratorMethodIsReadWithItsCounts) {
+  const Config c = LoadConfigFromString(
+      "hose: {integrator: {method: held, remainder_points: 0, mean_field_stations: 9}}", "c.yaml");
+  EXPECT_EQ(c.hose.integrator_method, ModalIntegratorMethod::kHeld);
+  EXPECT_EQ(c.hose.remainder_points, 0);
+  EXPECT_EQ(c.hose.mean_field_stations, 9);
+  EXPECT_EQ(LoadConfig(kDefaultConfig).hose.integrator_method, ModalIntegratorMethod::kArkode);
+}
+
 TEST(ConfigRejects, MissingFile) {
   try {
     LoadConfig("/nonexistent/aar.yaml");

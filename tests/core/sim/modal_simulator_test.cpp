@@ -1,11 +1,13 @@
 #include "core/sim/modal_simulator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -117,20 +119,59 @@ TEST(ModalSimulator, NoGrowthAtTheFrameStepWithTheStiffAxialModes) {
 }
 
 TEST(ModalSimulator, AllocatesNothingOverTenThousandStepsWithEveryFlowFieldOn) {
-  const Config config = LoadConfig(
-      kDefaultConfig, {"flow.receiver_bow_wave.enabled=true", "flow.turbulence.enabled=true",
-                       "flow.turbulence.severity=moderate"});
-  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
-  ModalSimulator sim(config);
-  ModalSimState snapshot = sim.MakeState();
-  test::AllocationCounter counter;
-  for (int k = 0; k < 10000; ++k) {
-    const SimInputs in = ScenarioInputsAt(scenario, config, 0.01 * (k % 4000));
-    sim.Step(in);
-    sim.Snapshot(snapshot);
+  for (const char* method : {"arkode", "stages", "held"}) {
+    SCOPED_TRACE(method);
+    const Config config = LoadConfig(
+        kDefaultConfig,
+        {"flow.receiver_bow_wave.enabled=true", "flow.turbulence.enabled=true",
+         "flow.turbulence.severity=moderate", std::string("hose.integrator.method=") + method});
+    const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+    ModalSimulator sim(config);
+    ModalSimState snapshot = sim.MakeState();
+    test::AllocationCounter counter;
+    for (int k = 0; k < 10000; ++k) {
+      const SimInputs in = ScenarioInputsAt(scenario, config, 0.01 * (k % 4000));
+      sim.Step(in);
+      sim.Snapshot(snapshot);
+    }
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_EQ(sim.outputs().status, SimStatus::kOk);
   }
-  EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(sim.outputs().status, SimStatus::kOk);
+}
+
+TEST(ModalSimulator, TheStagesMethodGivesTheArkodeStates) {
+  // the same stages from the same tables with the remainder evaluated in one pass: round-off of
+  // a few eps of |y| per stage, amplified by the condition of I - h a_ii A (< 10), over 4 stages
+  // and 2000 frames of the approach with every flow field on: 2000 x 4 x 10 eps = 1.8e-11
+  constexpr int kFrames = 2000;
+  constexpr double kSameMethodRel = kFrames * 4 * 10 * kEps;
+  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+  const std::vector<std::string> every = {"flow.receiver_bow_wave.enabled=true",
+                                          "flow.turbulence.enabled=true",
+                                          "flow.turbulence.severity=moderate"};
+  std::vector<std::string> stages_sets = every;
+  stages_sets.push_back("hose.integrator.method=stages");
+  const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, every);
+  const Config stages_config = LoadConfigForScenario(kDefaultConfig, scenario, stages_sets);
+  ModalSimulator arkode(arkode_config);
+  ModalSimulator stages(stages_config);
+  ModalSimState a = arkode.MakeState();
+  ModalSimState b = stages.MakeState();
+  double largest = 0.0;
+  double difference = 0.0;
+  for (int k = 0; k < kFrames; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, arkode_config, 0.01 * k);
+    ASSERT_EQ(arkode.Step(in), SimStatus::kOk);
+    ASSERT_EQ(stages.Step(in), SimStatus::kOk);
+    arkode.Snapshot(a);
+    stages.Snapshot(b);
+    for (std::size_t i = 0; i < a.y.size(); ++i) {
+      largest = std::max(largest, std::abs(a.y[i]));
+      difference = std::max(difference, std::abs(a.y[i] - b.y[i]));
+    }
+  }
+  EXPECT_LT(difference, kSameMethodRel * largest);
+  EXPECT_GT(largest, 0.0);
 }
 
 TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
@@ -160,6 +201,29 @@ TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
   ModalSimState second = c.MakeState();
   c.Snapshot(second);
   EXPECT_EQ(Hash(first.y), Hash(second.y));
+}
+
+TEST(ModalSimulator, TheHeldMethodIsDeterministicAndReplays) {
+  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+  const Config config = LoadConfigForScenario(
+      kDefaultConfig, scenario, {"flow.turbulence.enabled=true", "hose.integrator.method=held"});
+  ModalSimulator a(config);
+  ModalSimulator b(config);
+  ModalSimState mid = b.MakeState();
+  for (int k = 0; k < 600; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, config, 0.01 * k);
+    a.Step(in);
+    b.Step(in);
+    if (k == 299) b.Snapshot(mid);
+  }
+  ModalSimState sa = a.MakeState(), sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  EXPECT_EQ(Hash(sa.y), Hash(sb.y));
+  b.Restore(mid);
+  for (int k = 300; k < 600; ++k) b.Step(ScenarioInputsAt(scenario, config, 0.01 * k));
+  b.Snapshot(sb);
+  EXPECT_EQ(Hash(sa.y), Hash(sb.y));
 }
 
 TEST(ModalSimulator, NonFiniteInputIsRejectedAndTheStateKept) {

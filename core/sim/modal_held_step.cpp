@@ -1,0 +1,290 @@
+#include "core/sim/modal_held_step.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+namespace aar {
+namespace {
+
+/// The model on `points` Gauss points (the model itself for 0 or its own count).
+ModalModel RemainderModel(const ModalModel& model, int points) {
+  if (points == 0 || points == model.points()) return model;
+  if (points < 8 || points > kMaxQuadraturePoints) {
+    throw std::invalid_argument("held step: remainder_points = " + std::to_string(points) +
+                                " is outside [8, " + std::to_string(kMaxQuadraturePoints) + "]");
+  }
+  ModalModelParams p = model.params();
+  p.quadrature_points = points;
+  return ModalModel(p, model.steady());
+}
+
+/// R(hA/2) of the integrator's implicit table for the model's first-order matrix.
+Eigen::MatrixXd HalfStep(const ModalModel& model, const ImexParams& integrator) {
+  ImexParams half = integrator;
+  half.dt = 0.5 * integrator.dt;
+  return LinearRkOperators(model.FirstOrderMatrix(), half).propagator();
+}
+
+/// E = [0; M^-1] (2n x n): where the generalised forces act on y = (q, q dot).
+Eigen::MatrixXd ForceInput(const ModalModel& model) {
+  const int n = model.size();
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(2 * n, n);
+  e.bottomRows(n) = model.mass_inverse();
+  return e;
+}
+
+/// [K_a^c  C^c] R(hA/2) (n x 2n): the remainder's linear part at the predicted state.
+Eigen::MatrixXd LinearPartAtPrediction(const ModalModel& coarse, const Eigen::MatrixXd& half) {
+  const int n = coarse.size();
+  Eigen::MatrixXd f(n, 2 * n);
+  f.leftCols(n) = coarse.aero_stiffness();
+  f.rightCols(n) = coarse.damping();
+  return f * half;
+}
+
+/// Chebyshev-Lobatto stations on [0, L]: L/2 (1 - cos(pi m / (M - 1))), m = 0 .. M-1 [m].
+std::vector<double> LobattoStations(int count, double length) {
+  std::vector<double> s(static_cast<std::size_t>(count));
+  for (int m = 0; m < count; ++m) {
+    s[static_cast<std::size_t>(m)] =
+        0.5 * length * (1.0 - std::cos(std::numbers::pi * m / (count - 1)));
+  }
+  s.front() = 0.0;
+  s.back() = length;
+  return s;
+}
+
+/// Weight of node j in the polynomial through the nodes `x`, at `at` (exactly 1 and 0 at a
+/// node).
+double LagrangeWeight(const std::vector<double>& x, std::size_t j, double at) {
+  double l = 1.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (k != j) l *= (at - x[k]) / (x[j] - x[k]);
+  }
+  return l;
+}
+
+}  // namespace
+
+ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& environment,
+                             const ImexParams& integrator, const HeldStepParams& params)
+    : n_(model.size()),
+      dt_(integrator.dt),
+      coarse_(RemainderModel(model, params.remainder_points)),
+      remainder_(coarse_),
+      half_(HalfStep(model, integrator)),
+      maps_(LinearRkOperators(model.FirstOrderMatrix(), integrator), ForceInput(model),
+            LinearPartAtPrediction(coarse_, half_)),
+      single_(params.single_precision),
+      flow_(environment.flow()),
+      r_TH_(environment.exit_T()) {
+  {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n_);
+    tension0_ = model.RootTension(q.data());
+    tension_gradient_.resize(n_);
+    for (int j = 0; j < n_; ++j) {
+      q(j) = 1.0;
+      tension_gradient_(j) = model.RootTension(q.data()) - tension0_;
+      q(j) = 0.0;
+    }
+  }
+  if (single_) {
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2 * n_, 2 * n_);
+    // [R(hA/2) - I; Phi - I]: both products with y_n in one pass over it
+    deltas_f_.resize(4 * n_, 2 * n_);
+    deltas_f_.topRows(2 * n_) = (half_ - identity).cast<float>();
+    deltas_f_.bottomRows(2 * n_) = (maps_.phi() - identity).cast<float>();
+    gamma_f_ = maps_.gamma().cast<float>();
+  }
+  const int stations = params.mean_field_stations;
+  if (stations == 0) return;
+  if (stations < 3 || stations > kMaxMeanFieldStations) {
+    throw std::invalid_argument("held step: mean_field_stations = " + std::to_string(stations) +
+                                " is outside [3, " + std::to_string(kMaxMeanFieldStations) + "]");
+  }
+  const double length = model.length();
+  station_s_ = LobattoStations(stations, length);
+  station_r0_.resize(station_s_.size());
+  station_map_ = Eigen::MatrixXd::Zero(3 * stations, n_);
+  for (int m = 0; m < stations; ++m) {
+    const double s = station_s_[static_cast<std::size_t>(m)];
+    station_r0_[static_cast<std::size_t>(m)] = model.SteadyPoint(s);
+    // ModalModel::PointAt: r_0(s) + sum_d sum_k q_{d,k} B_{d,k}(s/L) e_d(s)
+    for (int d = 0; d < 3; ++d) {
+      const Vec3 e = model.FrameVector(d, s);
+      for (int k = 0; k < model.functions()[static_cast<std::size_t>(d)]; ++k) {
+        station_map_.block<3, 1>(3 * m, model.DirectionOffset(d) + k) =
+            model.BasisValue(d, k, s / length) * e;
+      }
+    }
+  }
+  const int points = coarse_.points();
+  interpolation_t_.resize(stations, points + 1);
+  for (int i = 0; i <= points; ++i) {
+    const double s = i < points ? coarse_.ArcLength(i) : length;
+    for (int m = 0; m < stations; ++m) {
+      interpolation_t_(m, i) = LagrangeWeight(station_s_, static_cast<std::size_t>(m), s);
+    }
+  }
+}
+
+ModalHeldStepWorkspace::ModalHeldStepWorkspace(const ModalHeldStep& step)
+    : predicted(Eigen::VectorXd::Zero(step.size())),
+      next(Eigen::VectorXd::Zero(step.size())),
+      forces(Eigen::VectorXd::Zero(step.size() / 2)),
+      station_A(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(step.stations().size()))),
+      state_f(Eigen::VectorXf::Zero(step.size())),
+      forces_f(Eigen::VectorXf::Zero(step.size() / 2)),
+      delta_f(Eigen::VectorXf::Zero(2 * step.size())) {}
+
+bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& inputs,
+                              const HoseFrame& frame, const EnvironmentState& environment,
+                              const double* q) const noexcept {
+  const bool turbulence = flow_.turbulence_enabled;
+  if (turbulence && environment.turbulence.history.size() != flow_.turbulence.history_size()) {
+    return false;
+  }
+  const int points = coarse_.points();
+  const auto count = static_cast<std::size_t>(points + 1);  // the points and the basket
+  const AircraftKinematics& t = inputs.tanker;
+  const FreeStreamAxes axes = MakeFreeStreamAxes(t.alpha_rad, t.beta_rad, t.q_WB);
+  const Mat3& R_TA = frame.R_TA;
+  // the points in T, and the air there summed in T as HoseEnvironment::Air sums it: the free
+  // stream at the actual airspeed, alpha and beta first
+  const ModalRemainderWorkspace& rw = ws.remainder;
+  const double ca = std::cos(t.alpha_rad);
+  const double sa = std::sin(t.alpha_rad);
+  const double cb = std::cos(t.beta_rad);
+  const double sb = std::sin(t.beta_rad);
+  const Vec3 free_T = -t.true_airspeed_mps * Vec3(ca * cb, sb, sa * cb);
+  // where the hose was at the start of the frame: the predicted middle of the frame moved back
+  // half a frame along its velocity (the start to O(h^2 r''), 1e-4 m per m/s^2 at h = 10 ms)
+  const double back = 0.5 * dt_;
+  for (int i = 0; i < points; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 p_A(rw.r[0](i) - back * rw.r_dot[0](i), rw.r[1](i) - back * rw.r_dot[1](i),
+                   rw.r[2](i) - back * rw.r_dot[2](i));
+    ws.p_T[k] = r_TH_ + R_TA * p_A;
+    ws.sum_T[k] = free_T;
+  }
+  ws.p_T[count - 1] = r_TH_ + R_TA * (rw.x0 - back * rw.x0_dot);
+  ws.sum_T[count - 1] = free_T;
+  const std::span<const Vec3> p_T(ws.p_T.data(), count);
+  const std::span<Vec3> term_T(ws.term_T.data(), count);
+
+  // wing-tip vortices and slipstreams: at the stations and interpolated, or at every point
+  if (flow_.tanker_wake_enabled || flow_.slipstream_enabled) {
+    const bool at_stations = !station_s_.empty();
+    const std::size_t m_count = at_stations ? station_s_.size() : count;
+    if (at_stations) {
+      ws.station_A.noalias() = station_map_ * Eigen::Map<const Eigen::VectorXd>(q, n_);
+      for (std::size_t m = 0; m < m_count; ++m) {
+        const Vec3 p_A = station_r0_[m] + ws.station_A.segment<3>(3 * static_cast<Eigen::Index>(m));
+        ws.station_T[m] = r_TH_ + R_TA * p_A;
+      }
+    }
+    const std::span<const Vec3> where(at_stations ? ws.station_T.data() : ws.p_T.data(), m_count);
+    const std::span<Vec3> mean(at_stations ? ws.mean_T.data() : ws.term_T.data(), m_count);
+    if (flow_.slipstream_enabled) {
+      SlipstreamVelocities(flow_.slipstream, axes, where, mean);
+    } else {
+      for (Vec3& v : mean) v.setZero();
+    }
+    if (flow_.tanker_wake_enabled) {
+      for (std::size_t m = 0; m < m_count; ++m) {
+        mean[m] += WakeVortexVelocity(flow_.tanker_wake, where[m], axes.x_S_T, axes.z_S_T);
+      }
+    }
+    if (at_stations) {
+      // the polynomial through the stations at every point
+      for (std::size_t k = 0; k < count; ++k) {
+        const double* w = interpolation_t_.col(static_cast<Eigen::Index>(k)).data();
+        Vec3 sum = Vec3::Zero();
+        for (std::size_t m = 0; m < m_count; ++m) sum += w[m] * mean[m];
+        ws.sum_T[k] += sum;
+      }
+    } else {
+      for (std::size_t k = 0; k < count; ++k) ws.sum_T[k] += mean[k];
+    }
+  }
+
+  // the receiver's bow wave: into R, look up, back into T
+  if (flow_.bow_wave_enabled && flow_.receiver_table && inputs.receiver_present) {
+    const AircraftKinematics& r = inputs.receiver;
+    const Quat q_TW = t.q_WB.conjugate();
+    const Vec3 p_TR = q_TW * (r.p_WB - t.p_WB);
+    const Mat3 R_TR = (q_TW * r.q_WB).normalized().toRotationMatrix();
+    for (std::size_t k = 0; k < count; ++k) ws.scratch[k] = R_TR.transpose() * (p_T[k] - p_TR);
+    flow_.receiver_table->Increments_R(std::span<const Vec3>(ws.scratch.data(), count),
+                                       r.true_airspeed_mps, r.alpha_rad, r.beta_rad, term_T);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (term_T[k] != Vec3::Zero()) ws.sum_T[k] += R_TR * term_T[k];
+    }
+  }
+
+  // the gust, frozen along the free stream: flight-path axes G = (-x_S, -y_S, z_S) into T
+  if (turbulence) {
+    for (std::size_t k = 0; k < count; ++k) {
+      ws.distance[k] = (p_T[k] - flow_.turbulence_reference_T).dot(axes.x_S_T);
+    }
+    flow_.turbulence.GustsAft(environment.turbulence,
+                              std::span<const double>(ws.distance.data(), count), term_T);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Vec3& g = term_T[k];
+      ws.sum_T[k] += -g.x() * axes.x_S_T - g.y() * axes.y_S_T + g.z() * axes.z_S_T;
+    }
+  }
+
+  // relative to A's translating origin, in A
+  const Mat3 R_AT = R_TA.transpose();
+  const Vec3 exit_motion_A = frame.R_WA.transpose() * (frame.v_WH - t.v_WB);
+  for (int i = 0; i < points; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ws.loads.air_A[k] = R_AT * ws.sum_T[k] - exit_motion_A;
+  }
+  ws.loads.air_basket_A = R_AT * ws.sum_T[count - 1] - exit_motion_A;
+  return true;
+}
+
+SimStatus ModalHeldStep::Step(ModalHeldStepWorkspace& ws, const SimInputs& inputs,
+                              const HoseFrame& frame, const EnvironmentState& environment,
+                              const ModalLoadsInput& frame_loads, double* y) const noexcept {
+  const Eigen::Map<const Eigen::VectorXd> yv(y, 2 * n_);
+  ModalLoadsInput& loads = ws.loads;
+  loads.a_origin_A = frame_loads.a_origin_A;
+  loads.w_A = frame_loads.w_A;
+  loads.dw_A = frame_loads.dw_A;
+  loads.contact_force_A = frame_loads.contact_force_A;
+  loads.contact_point_A = frame_loads.contact_point_A;
+  loads.density = frame_loads.density;
+  // the state in the middle of the frame without the remainder, and the hose there
+  if (single_) {
+    ws.state_f = yv.cast<float>();
+    ws.delta_f.noalias() = deltas_f_ * ws.state_f;
+    ws.predicted = yv + ws.delta_f.head(2 * n_).cast<double>();
+  } else {
+    ws.predicted.noalias() = half_ * yv;
+  }
+  remainder_.Kinematics(ws.predicted.data(), ws.predicted.data() + n_, ws.remainder);
+  // the air along the hose as it is at the start of the frame, held over the frame
+  if (!SampleAir(ws, inputs, frame, environment, y)) return SimStatus::kBadInput;
+  // the remainder without its linear part (folded into Phi), held over the frame
+  remainder_.Forces(ws.remainder, loads, true, ws.forces.data());
+  if (single_) {
+    ws.forces_f = ws.forces.cast<float>();
+    auto step_delta = ws.delta_f.tail(2 * n_);
+    step_delta.noalias() += gamma_f_ * ws.forces_f;
+    ws.next = yv + step_delta.cast<double>();
+  } else {
+    ws.next.noalias() = maps_.phi() * yv;
+    ws.next.noalias() += maps_.gamma() * ws.forces;
+  }
+  if (!ws.next.allFinite()) return SimStatus::kNonFinite;
+  Eigen::Map<Eigen::VectorXd>(y, 2 * n_) = ws.next;
+  return SimStatus::kOk;
+}
+
+}  // namespace aar

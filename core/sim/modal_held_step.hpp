@@ -1,0 +1,151 @@
+#pragma once
+/// \file
+/// The modal simulator's fast step: the explicit remainder of the modal model
+/// (core/hose/modal_model.hpp) evaluated once per frame, at the state predicted for the middle of
+/// the frame, and held over the frame, with the linear part collapsed to precomputed matrices
+/// (core/solver/linear_rk.hpp; R, S of the configured implicit table, h the frame step):
+///   \hat y = R(hA/2) y_n,
+///   y_{n+1} = R(hA) y_n + h S(hA) [0; M^{-1} R_c(\hat y)]  =  \Phi y_n + \Gamma Q(\hat y),
+///   \Phi = R(hA) + \Gamma [K_a^c  C^c] R(hA/2),   \Gamma = h S(hA) [0; M^{-1}],
+///   Q = Q_a^c(\hat q, \dot{\hat q}; v) - Q_a^c(0, 0; v_0) + Q_inertial^c + Q_contact^c,
+/// where R_c = Q + K_a^c q + C^c \dot q is the remainder of the model's file comment taken with
+/// a coarser Gauss rule (remainder_points) and K_a^c, C^c are that rule's own linearisation, so
+/// that its linear part cancels exactly as in the model; M, K, C of A keep the model's rule.
+/// Holding the remainder over the frame is first order in its dependence on the state; taking it
+/// at the predicted midpoint leaves the error of the part of the step that the prediction
+/// misses (the remainder's own contribution over half a frame).
+///
+/// The air at the remainder's points is sampled where the hose is at the start of the frame (to
+/// O(h^2): the predicted midpoint shape moved back half a frame along its velocity), with the
+/// inputs of the frame, and held over it (as the other methods hold it): the free stream at the
+/// actual airspeed, alpha and beta and the exit's motion (uniform along the hose), the wing-tip
+/// vortices and slipstreams (smooth along the hose) at mean_field_stations Chebyshev-Lobatto
+/// stations in arc length and interpolated by the polynomial through them, the receiver's bow wave
+/// and the turbulence at every point (HoseEnvironment::Air otherwise:
+/// core/sim/hose_environment.hpp).
+///
+/// The whole step costs one product with R(hA/2), one with \Phi, one with \Gamma (2n x n), and
+/// the remainder and flow fields at remainder_points points. Accuracy against the ARKODE
+/// integration of the same model and against the reference model: docs/validation.md §4.
+/// Valid range: as the model's; the frame step as for ImexIntegrator. Building is not real-time
+/// safe; Step() is (noexcept, no allocation).
+
+#include <array>
+#include <vector>
+
+#include "core/hose/modal_remainder.hpp"
+#include "core/sim/hose_environment.hpp"
+#include "core/sim/sim_io.hpp"
+#include "core/solver/linear_rk.hpp"
+
+namespace aar {
+
+struct ModalHeldStepWorkspace;
+
+/// Options of the held step (hose.integrator.remainder_points, .mean_field_stations).
+struct HeldStepParams {
+  int remainder_points = 28;     ///< Gauss points of the remainder's rule; 0: the model's [-]
+  int mean_field_stations = 11;  ///< stations of the wake and slipstream; 0: every point [-]
+  /// The products with R(hA/2) - I, \Phi - I and \Gamma in float (the state's increments
+  /// over the step rounded, not the state), else double.
+  bool single_precision = true;
+};
+
+/// Largest number of mean-field stations [-].
+inline constexpr int kMaxMeanFieldStations = 64;
+
+/// The immutable part of the held step for one linearisation (shareable read-only).
+class ModalHeldStep {
+ public:
+  /// From the model, its environment (flow fields, hose exit), the integrator's step and tables
+  /// and `params`. Throws std::invalid_argument for counts out of range (remainder_points in
+  /// [8, kMaxQuadraturePoints] or 0, mean_field_stations in [3, kMaxMeanFieldStations] or 0) or
+  /// bad tables, std::runtime_error when the operators cannot be built. Not real-time safe.
+  ModalHeldStep(const ModalModel& model, const HoseEnvironment& environment,
+                const ImexParams& integrator, const HeldStepParams& params);
+
+  /// Number of states 2n [-].
+  [[nodiscard]] int size() const noexcept { return 2 * n_; }
+  /// Frame step h [s].
+  [[nodiscard]] double dt() const noexcept { return dt_; }
+  /// The model on the remainder's rule.
+  [[nodiscard]] const ModalModel& remainder_model() const noexcept { return coarse_; }
+  /// The remainder evaluator on that rule.
+  [[nodiscard]] const ModalRemainder& remainder() const noexcept { return remainder_; }
+  /// Stations of the wake and slipstream, arc length [m] (empty: at every point).
+  [[nodiscard]] const std::vector<double>& stations() const noexcept { return station_s_; }
+  /// \Phi (2n x 2n) [-].
+  [[nodiscard]] const Eigen::MatrixXd& phi() const noexcept { return maps_.phi(); }
+  /// \Gamma (2n x n) [s/kg ...].
+  [[nodiscard]] const Eigen::MatrixXd& gamma() const noexcept { return maps_.gamma(); }
+  /// R(hA/2) (2n x 2n) [-].
+  [[nodiscard]] const Eigen::MatrixXd& half_step() const noexcept { return half_; }
+  /// ModalModel::RootTension of q (n) as the affine function it is: T(0) + g . q with g found by
+  /// evaluating it at the unit coordinates [N]. Real-time safe.
+  [[nodiscard]] double RootTension(const double* q) const noexcept {
+    return tension0_ + tension_gradient_.dot(Eigen::Map<const Eigen::VectorXd>(q, n_));
+  }
+
+  /// One frame: y (2n, the model's (q, q dot)) <- y_{n+1} with the inputs, frame and
+  /// environment state of the frame's start; `frame_loads` supplies a_origin_A, w_A, dw_A, the
+  /// contact load and the density (its air and frame_forces are not read). Returns kBadInput
+  /// when the turbulence state is not the flow field's, kNonFinite for a non-finite result (y
+  /// unchanged either way), else kOk. Real-time safe.
+  SimStatus Step(ModalHeldStepWorkspace& workspace, const SimInputs& inputs, const HoseFrame& frame,
+                 const EnvironmentState& environment, const ModalLoadsInput& frame_loads,
+                 double* y) const noexcept;
+
+  /// The air Step() gives the remainder (workspace.loads.air_A at the points, air_basket_A):
+  /// at the points where the hose was at the start of the frame (workspace.remainder's
+  /// predicted positions moved back half a frame along their velocities) and at the stations for
+  /// the coordinates q (n) of the start; false (nothing written) when the turbulence state is not
+  /// the flow field's. Real-time safe.
+  bool SampleAir(ModalHeldStepWorkspace& workspace, const SimInputs& inputs, const HoseFrame& frame,
+                 const EnvironmentState& environment, const double* q) const noexcept;
+
+ private:
+  int n_ = 0;
+  double dt_ = 0.0;
+  ModalModel coarse_;                 // the model on the remainder's rule
+  ModalRemainder remainder_;          // its remainder evaluator
+  Eigen::MatrixXd half_;              // R(hA/2) (2n x 2n)
+  HeldRemainderMaps maps_;            // Phi, Gamma
+  double tension0_ = 0.0;             // root tension at q = 0 [N]
+  Eigen::VectorXd tension_gradient_;  // its gradient in q (n) [N/m ...]
+  bool single_ = true;                // the products in float
+  Eigen::MatrixXf deltas_f_;          // [R(hA/2) - I; Phi - I] (4n x 2n)
+  Eigen::MatrixXf gamma_f_;           // Gamma (2n x n)
+  // flow fields and geometry
+  FlowFieldParams flow_;
+  Vec3 r_TH_ = Vec3::Zero();  // hose exit in T [m]
+  // mean-field stations: arc length, steady position and position map (3M x n) [m]
+  std::vector<double> station_s_;
+  std::vector<Vec3> station_r0_;
+  Eigen::MatrixXd station_map_;
+  // interpolation from the stations to the remainder's points and the basket (M x n_r + 1)
+  Eigen::MatrixXd interpolation_t_;
+};
+
+/// Scratch of HeldStep, sized at construction for one ModalHeldStep.
+struct ModalHeldStepWorkspace {
+  /// Sized for `step`. Not real-time safe.
+  explicit ModalHeldStepWorkspace(const ModalHeldStep& step);
+  ModalRemainderWorkspace remainder;  ///< kinematics and loads at the predicted state
+  ModalLoadsInput loads;              ///< air at the remainder's points and the frame's loads
+  Eigen::VectorXd predicted;          ///< \hat y (2n) [m, rad, m/s, rad/s]
+  Eigen::VectorXd next;               ///< y_{n+1} (2n)
+  Eigen::VectorXd forces;             ///< Q (n) [N, N m]
+  Eigen::VectorXd station_A;          ///< station positions, x y z per station (3M) [m]
+  Eigen::VectorXf state_f;            ///< y_n in float (2n)
+  Eigen::VectorXf forces_f;           ///< Q in float (n)
+  Eigen::VectorXf delta_f;            ///< the increments of the prediction and of the step (4n)
+  std::array<Vec3, kMaxFlowPoints> p_T{};         ///< points and basket in T (n_r + 1) [m]
+  std::array<Vec3, kMaxFlowPoints> sum_T{};       ///< air relative to the tanker there, T [m/s]
+  std::array<Vec3, kMaxFlowPoints> term_T{};      ///< one flow term there, T (or R) [m/s]
+  std::array<Vec3, kMaxFlowPoints> scratch{};     ///< the points in the receiver's frame R [m]
+  std::array<double, kMaxFlowPoints> distance{};  ///< distances aft of the gust reference [m]
+  std::array<Vec3, kMaxMeanFieldStations> station_T{};  ///< stations in T (M) [m]
+  std::array<Vec3, kMaxMeanFieldStations> mean_T{};     ///< wake and slipstream there, T [m/s]
+};
+
+}  // namespace aar
