@@ -151,7 +151,7 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
     // air relative to the element: the element moves with the turning frame and relative to it
     const Vec3 v_rel = in.air_A[k] - in.w_A.cross(r) - r_dot;
     const double stretch = dr.norm();
-    const Vec3 f = stretch * HoseAeroLoad(sp.hose_aero, air, v_rel, dr / stretch, s_(i));
+    const Vec3 f = stretch * HoseAeroLoad(sp.hose_aero, air, v_rel, dr * (1.0 / stretch), s_(i));
     for (int c = 0; c < 3; ++c) ws.load[static_cast<std::size_t>(c)](i) = f[c];
   }
   if (frame) {

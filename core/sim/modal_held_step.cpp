@@ -21,11 +21,10 @@ ModalModel RemainderModel(const ModalModel& model, int points) {
   return ModalModel(p, model.steady());
 }
 
-/// R(hA/2) of the integrator's implicit table for the model's first-order matrix.
-Eigen::MatrixXd HalfStep(const ModalModel& model, const ImexParams& integrator) {
-  ImexParams half = integrator;
-  half.dt = 0.5 * integrator.dt;
-  return LinearRkOperators(model.FirstOrderMatrix(), half).propagator();
+/// I + (h/2) A: the explicit Euler half step of the linear part.
+Eigen::MatrixXd EulerHalfStep(const ModalModel& model, const ImexParams& integrator) {
+  const Eigen::MatrixXd a = model.FirstOrderMatrix();
+  return Eigen::MatrixXd::Identity(a.rows(), a.cols()) + 0.5 * integrator.dt * a;
 }
 
 /// E = [0; M^-1] (2n x n): where the generalised forces act on y = (q, q dot).
@@ -36,13 +35,13 @@ Eigen::MatrixXd ForceInput(const ModalModel& model) {
   return e;
 }
 
-/// [K_a^c  C^c] R(hA/2) (n x 2n): the remainder's linear part at the predicted state.
-Eigen::MatrixXd LinearPartAtPrediction(const ModalModel& coarse, const Eigen::MatrixXd& half) {
+/// [K_a^c  C^c] P (n x 2n): the remainder's linear part at the predicted state.
+Eigen::MatrixXd LinearPartAtPrediction(const ModalModel& coarse, const Eigen::MatrixXd& predictor) {
   const int n = coarse.size();
   Eigen::MatrixXd f(n, 2 * n);
   f.leftCols(n) = coarse.aero_stiffness();
   f.rightCols(n) = coarse.damping();
-  return f * half;
+  return f * predictor;
 }
 
 /// Chebyshev-Lobatto stations on [0, L]: L/2 (1 - cos(pi m / (M - 1))), m = 0 .. M-1 [m].
@@ -75,9 +74,9 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
       dt_(integrator.dt),
       coarse_(RemainderModel(model, params.remainder_points)),
       remainder_(coarse_),
-      half_(HalfStep(model, integrator)),
+      predictor_(EulerHalfStep(model, integrator)),
       maps_(LinearRkOperators(model.FirstOrderMatrix(), integrator), ForceInput(model),
-            LinearPartAtPrediction(coarse_, half_)),
+            LinearPartAtPrediction(coarse_, predictor_)),
       single_(params.single_precision),
       flow_(environment.flow()),
       r_TH_(environment.exit_T()) {
@@ -93,9 +92,10 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
   }
   if (single_) {
     const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2 * n_, 2 * n_);
-    // [R(hA/2) - I; Phi - I]: both products with y_n in one pass over it
-    deltas_f_.resize(4 * n_, 2 * n_);
-    deltas_f_.topRows(2 * n_) = (half_ - identity).cast<float>();
+    // the velocities' rows of (h/2) A and Phi - I: both products with y_n in one pass over it
+    // (the coordinates' rows of (h/2) A are (h/2) I, applied in double)
+    deltas_f_.resize(3 * n_, 2 * n_);
+    deltas_f_.topRows(n_) = (predictor_ - identity).bottomRows(n_).cast<float>();
     deltas_f_.bottomRows(2 * n_) = (maps_.phi() - identity).cast<float>();
     gamma_f_ = maps_.gamma().cast<float>();
   }
@@ -138,7 +138,7 @@ ModalHeldStepWorkspace::ModalHeldStepWorkspace(const ModalHeldStep& step)
       station_A(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(step.stations().size()))),
       state_f(Eigen::VectorXf::Zero(step.size())),
       forces_f(Eigen::VectorXf::Zero(step.size() / 2)),
-      delta_f(Eigen::VectorXf::Zero(2 * step.size())) {}
+      delta_f(Eigen::VectorXf::Zero(3 * step.size() / 2)) {}
 
 bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& inputs,
                               const HoseFrame& frame, const EnvironmentState& environment,
@@ -148,43 +148,55 @@ bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& input
     return false;
   }
   const int points = coarse_.points();
-  const auto count = static_cast<std::size_t>(points + 1);  // the points and the basket
+  const int count = points + 1;  // the points and the basket
+  const auto ucount = static_cast<std::size_t>(count);
   const AircraftKinematics& t = inputs.tanker;
   const FreeStreamAxes axes = MakeFreeStreamAxes(t.alpha_rad, t.beta_rad, t.q_WB);
   const Mat3& R_TA = frame.R_TA;
-  // the points in T, and the air there summed in T as HoseEnvironment::Air sums it: the free
-  // stream at the actual airspeed, alpha and beta first
+  const Mat3 R_AT = R_TA.transpose();
+
+  // where the hose was at the start of the frame, per component in A: the predicted middle of
+  // the frame moved back half a frame along its velocity (the start to O(h^2 r''), 1e-4 m per
+  // m/s^2 at h = 10 ms); the basket last
   const ModalRemainderWorkspace& rw = ws.remainder;
-  const double ca = std::cos(t.alpha_rad);
-  const double sa = std::sin(t.alpha_rad);
-  const double cb = std::cos(t.beta_rad);
-  const double sb = std::sin(t.beta_rad);
-  const Vec3 free_T = -t.true_airspeed_mps * Vec3(ca * cb, sb, sa * cb);
-  // where the hose was at the start of the frame: the predicted middle of the frame moved back
-  // half a frame along its velocity (the start to O(h^2 r''), 1e-4 m per m/s^2 at h = 10 ms)
   const double back = 0.5 * dt_;
-  for (int i = 0; i < points; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const Vec3 p_A(rw.r[0](i) - back * rw.r_dot[0](i), rw.r[1](i) - back * rw.r_dot[1](i),
-                   rw.r[2](i) - back * rw.r_dot[2](i));
-    ws.p_T[k] = r_TH_ + R_TA * p_A;
-    ws.sum_T[k] = free_T;
+  for (int c = 0; c < 3; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    ws.start_A[cc].resize(count);
+    ws.start_A[cc].head(points) = rw.r[cc] - back * rw.r_dot[cc];
+    ws.start_A[cc](points) = rw.x0[c] - back * rw.x0_dot[c];
   }
-  ws.p_T[count - 1] = r_TH_ + R_TA * (rw.x0 - back * rw.x0_dot);
-  ws.sum_T[count - 1] = free_T;
-  const std::span<const Vec3> p_T(ws.p_T.data(), count);
-  const std::span<Vec3> term_T(ws.term_T.data(), count);
+
+  // the free stream at the actual airspeed, alpha and beta and the exit's motion: the same at
+  // every point (the air relative to A's translating origin, in A, as HoseEnvironment::Air)
+  // -V (cos a cos b, sin b, sin a cos b) of HoseEnvironment::Air, which is V x_S
+  const Vec3 free_T = t.true_airspeed_mps * axes.x_S_T;
+  const Vec3 exit_motion_A = frame.R_WA.transpose() * (frame.v_WH - t.v_WB);
+  const Vec3 uniform_A = R_AT * free_T - exit_motion_A;
+  for (int c = 0; c < 3; ++c) {
+    ws.air_A[static_cast<std::size_t>(c)].setConstant(count, uniform_A[c]);
+  }
+  auto start = [&](std::size_t k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    return Vec3(ws.start_A[0](i), ws.start_A[1](i), ws.start_A[2](i));
+  };
+  auto add = [&](std::size_t k, const Vec3& v) {
+    const auto i = static_cast<Eigen::Index>(k);
+    for (int c = 0; c < 3; ++c) ws.air_A[static_cast<std::size_t>(c)](i) += v[c];
+  };
 
   // wing-tip vortices and slipstreams: at the stations and interpolated, or at every point
   if (flow_.tanker_wake_enabled || flow_.slipstream_enabled) {
     const bool at_stations = !station_s_.empty();
-    const std::size_t m_count = at_stations ? station_s_.size() : count;
+    const std::size_t m_count = at_stations ? station_s_.size() : ucount;
     if (at_stations) {
       ws.station_A.noalias() = station_map_ * Eigen::Map<const Eigen::VectorXd>(q, n_);
       for (std::size_t m = 0; m < m_count; ++m) {
         const Vec3 p_A = station_r0_[m] + ws.station_A.segment<3>(3 * static_cast<Eigen::Index>(m));
         ws.station_T[m] = r_TH_ + R_TA * p_A;
       }
+    } else {
+      for (std::size_t k = 0; k < ucount; ++k) ws.p_T[k] = r_TH_ + R_TA * start(k);
     }
     const std::span<const Vec3> where(at_stations ? ws.station_T.data() : ws.p_T.data(), m_count);
     const std::span<Vec3> mean(at_stations ? ws.mean_T.data() : ws.term_T.data(), m_count);
@@ -199,53 +211,64 @@ bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& input
       }
     }
     if (at_stations) {
-      // the polynomial through the stations at every point
-      for (std::size_t k = 0; k < count; ++k) {
-        const double* w = interpolation_t_.col(static_cast<Eigen::Index>(k)).data();
-        Vec3 sum = Vec3::Zero();
-        for (std::size_t m = 0; m < m_count; ++m) sum += w[m] * mean[m];
-        ws.sum_T[k] += sum;
+      // the polynomial through the stations, per component: (n_r + 1 x M) (M)
+      const auto stations = static_cast<Eigen::Index>(m_count);
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeanFieldStations, 1> w(stations);
+        for (Eigen::Index m = 0; m < stations; ++m) {
+          w(m) = R_AT.row(c).dot(mean[static_cast<std::size_t>(m)]);
+        }
+        ws.air_A[static_cast<std::size_t>(c)].noalias() += interpolation_t_.transpose() * w;
       }
     } else {
-      for (std::size_t k = 0; k < count; ++k) ws.sum_T[k] += mean[k];
+      for (std::size_t k = 0; k < ucount; ++k) add(k, R_AT * mean[k]);
     }
   }
 
-  // the receiver's bow wave: into R, look up, back into T
+  // the receiver's bow wave: into R, look up, back into A
   if (flow_.bow_wave_enabled && flow_.receiver_table && inputs.receiver_present) {
     const AircraftKinematics& r = inputs.receiver;
     const Quat q_TW = t.q_WB.conjugate();
     const Vec3 p_TR = q_TW * (r.p_WB - t.p_WB);
     const Mat3 R_TR = (q_TW * r.q_WB).normalized().toRotationMatrix();
-    for (std::size_t k = 0; k < count; ++k) ws.scratch[k] = R_TR.transpose() * (p_T[k] - p_TR);
-    flow_.receiver_table->Increments_R(std::span<const Vec3>(ws.scratch.data(), count),
-                                       r.true_airspeed_mps, r.alpha_rad, r.beta_rad, term_T);
-    for (std::size_t k = 0; k < count; ++k) {
-      if (term_T[k] != Vec3::Zero()) ws.sum_T[k] += R_TR * term_T[k];
+    const Mat3 R_RA = R_TR.transpose() * R_TA;
+    const Vec3 exit_R = R_TR.transpose() * (r_TH_ - p_TR);
+    for (std::size_t k = 0; k < ucount; ++k) ws.scratch[k] = R_RA * start(k) + exit_R;
+    flow_.receiver_table->Increments_R(std::span<const Vec3>(ws.scratch.data(), ucount),
+                                       r.true_airspeed_mps, r.alpha_rad, r.beta_rad,
+                                       std::span<Vec3>(ws.term_T.data(), ucount));
+    const Mat3 R_AR = R_RA.transpose();
+    for (std::size_t k = 0; k < ucount; ++k) {
+      if (ws.term_T[k] != Vec3::Zero()) add(k, R_AR * ws.term_T[k]);
     }
   }
 
-  // the gust, frozen along the free stream: flight-path axes G = (-x_S, -y_S, z_S) into T
+  // the gust, frozen along the free stream: flight-path axes G = (-x_S, -y_S, z_S), in A
   if (turbulence) {
-    for (std::size_t k = 0; k < count; ++k) {
-      ws.distance[k] = (p_T[k] - flow_.turbulence_reference_T).dot(axes.x_S_T);
-    }
+    const Vec3 x_A = R_AT * axes.x_S_T;
+    const Vec3 y_A = R_AT * axes.y_S_T;
+    const Vec3 z_A = R_AT * axes.z_S_T;
+    const double aft_of_exit = (r_TH_ - flow_.turbulence_reference_T).dot(axes.x_S_T);
+    Eigen::Map<Eigen::ArrayXd> aft(ws.distance.data(), count);
+    aft = aft_of_exit + x_A.x() * ws.start_A[0].array() + x_A.y() * ws.start_A[1].array() +
+          x_A.z() * ws.start_A[2].array();
     flow_.turbulence.GustsAft(environment.turbulence,
-                              std::span<const double>(ws.distance.data(), count), term_T);
-    for (std::size_t k = 0; k < count; ++k) {
-      const Vec3& g = term_T[k];
-      ws.sum_T[k] += -g.x() * axes.x_S_T - g.y() * axes.y_S_T + g.z() * axes.z_S_T;
+                              std::span<const double>(ws.distance.data(), ucount),
+                              std::span<Vec3>(ws.term_T.data(), ucount));
+    for (std::size_t k = 0; k < ucount; ++k) {
+      const Vec3& g = ws.term_T[k];
+      add(k, -g.x() * x_A - g.y() * y_A + g.z() * z_A);
     }
   }
 
-  // relative to A's translating origin, in A
-  const Mat3 R_AT = R_TA.transpose();
-  const Vec3 exit_motion_A = frame.R_WA.transpose() * (frame.v_WH - t.v_WB);
-  for (int i = 0; i < points; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    ws.loads.air_A[k] = R_AT * ws.sum_T[k] - exit_motion_A;
+  for (int i = 0; i <= points; ++i) {
+    const Vec3 a(ws.air_A[0](i), ws.air_A[1](i), ws.air_A[2](i));
+    if (i < points) {
+      ws.loads.air_A[static_cast<std::size_t>(i)] = a;
+    } else {
+      ws.loads.air_basket_A = a;
+    }
   }
-  ws.loads.air_basket_A = R_AT * ws.sum_T[count - 1] - exit_motion_A;
   return true;
 }
 
@@ -264,9 +287,10 @@ SimStatus ModalHeldStep::Step(ModalHeldStepWorkspace& ws, const SimInputs& input
   if (single_) {
     ws.state_f = yv.cast<float>();
     ws.delta_f.noalias() = deltas_f_ * ws.state_f;
-    ws.predicted = yv + ws.delta_f.head(2 * n_).cast<double>();
+    ws.predicted.head(n_) = yv.head(n_) + (0.5 * dt_) * yv.tail(n_);
+    ws.predicted.tail(n_) = yv.tail(n_) + ws.delta_f.head(n_).cast<double>();
   } else {
-    ws.predicted.noalias() = half_ * yv;
+    ws.predicted.noalias() = predictor_ * yv;
   }
   remainder_.Kinematics(ws.predicted.data(), ws.predicted.data() + n_, ws.remainder);
   // the air along the hose as it is at the start of the frame, held over the frame

@@ -4,16 +4,16 @@
 /// (core/hose/modal_model.hpp) evaluated once per frame, at the state predicted for the middle of
 /// the frame, and held over the frame, with the linear part collapsed to precomputed matrices
 /// (core/solver/linear_rk.hpp; R, S of the configured implicit table, h the frame step):
-///   \hat y = R(hA/2) y_n,
+///   \hat y = P y_n,   P = I + (h/2) A   (the explicit Euler half step of the linear part),
 ///   y_{n+1} = R(hA) y_n + h S(hA) [0; M^{-1} R_c(\hat y)]  =  \Phi y_n + \Gamma Q(\hat y),
-///   \Phi = R(hA) + \Gamma [K_a^c  C^c] R(hA/2),   \Gamma = h S(hA) [0; M^{-1}],
+///   \Phi = R(hA) + \Gamma [K_a^c  C^c] P,   \Gamma = h S(hA) [0; M^{-1}],
 ///   Q = Q_a^c(\hat q, \dot{\hat q}; v) - Q_a^c(0, 0; v_0) + Q_inertial^c + Q_contact^c,
 /// where R_c = Q + K_a^c q + C^c \dot q is the remainder of the model's file comment taken with
 /// a coarser Gauss rule (remainder_points) and K_a^c, C^c are that rule's own linearisation, so
 /// that its linear part cancels exactly as in the model; M, K, C of A keep the model's rule.
-/// Holding the remainder over the frame is first order in its dependence on the state; taking it
-/// at the predicted midpoint leaves the error of the part of the step that the prediction
-/// misses (the remainder's own contribution over half a frame).
+/// The prediction misses the remainder's own part of the half frame, O(h), so the held
+/// remainder errs by O(h) times its dependence on the state: the method is first order in that
+/// coupling (and exact to the table's order for a remainder that does not depend on the state).
 ///
 /// The air at the remainder's points is sampled where the hose is at the start of the frame (to
 /// O(h^2): the predicted midpoint shape moved back half a frame along its velocity), with the
@@ -24,11 +24,11 @@
 /// and the turbulence at every point (HoseEnvironment::Air otherwise:
 /// core/sim/hose_environment.hpp).
 ///
-/// The whole step costs one product with R(hA/2), one with \Phi, one with \Gamma (2n x n), and
-/// the remainder and flow fields at remainder_points points. Accuracy against the ARKODE
-/// integration of the same model and against the reference model: docs/validation.md §4.
-/// Valid range: as the model's; the frame step as for ImexIntegrator. Building is not real-time
-/// safe; Step() is (noexcept, no allocation).
+/// A step costs one product with the velocities' rows of P and with \Phi (3n x 2n, in one pass
+/// over y_n), one with \Gamma (2n x n), and the remainder and the flow fields at
+/// remainder_points points. Accuracy against the ARKODE integration of the same model and against
+/// the reference model: docs/validation.md §4. Valid range: as the model's; the frame step as for
+/// ImexIntegrator. Building is not real-time safe; Step() is (noexcept, no allocation).
 
 #include <array>
 #include <vector>
@@ -46,8 +46,8 @@ struct ModalHeldStepWorkspace;
 struct HeldStepParams {
   int remainder_points = 28;     ///< Gauss points of the remainder's rule; 0: the model's [-]
   int mean_field_stations = 11;  ///< stations of the wake and slipstream; 0: every point [-]
-  /// The products with R(hA/2) - I, \Phi - I and \Gamma in float (the state's increments
-  /// over the step rounded, not the state), else double.
+  /// The products with P - I, \Phi - I and \Gamma in float (the state's increments over the
+  /// step rounded, not the state), else double.
   bool single_precision = true;
 };
 
@@ -78,8 +78,8 @@ class ModalHeldStep {
   [[nodiscard]] const Eigen::MatrixXd& phi() const noexcept { return maps_.phi(); }
   /// \Gamma (2n x n) [s/kg ...].
   [[nodiscard]] const Eigen::MatrixXd& gamma() const noexcept { return maps_.gamma(); }
-  /// R(hA/2) (2n x 2n) [-].
-  [[nodiscard]] const Eigen::MatrixXd& half_step() const noexcept { return half_; }
+  /// The predictor P = I + (h/2) A (2n x 2n) [-].
+  [[nodiscard]] const Eigen::MatrixXd& predictor() const noexcept { return predictor_; }
   /// ModalModel::RootTension of q (n) as the affine function it is: T(0) + g . q with g found by
   /// evaluating it at the unit coordinates [N]. Real-time safe.
   [[nodiscard]] double RootTension(const double* q) const noexcept {
@@ -108,12 +108,12 @@ class ModalHeldStep {
   double dt_ = 0.0;
   ModalModel coarse_;                 // the model on the remainder's rule
   ModalRemainder remainder_;          // its remainder evaluator
-  Eigen::MatrixXd half_;              // R(hA/2) (2n x 2n)
+  Eigen::MatrixXd predictor_;         // P = I + (h/2) A (2n x 2n)
   HeldRemainderMaps maps_;            // Phi, Gamma
   double tension0_ = 0.0;             // root tension at q = 0 [N]
   Eigen::VectorXd tension_gradient_;  // its gradient in q (n) [N/m ...]
   bool single_ = true;                // the products in float
-  Eigen::MatrixXf deltas_f_;          // [R(hA/2) - I; Phi - I] (4n x 2n)
+  Eigen::MatrixXf deltas_f_;          // the velocities' rows of P - I, and Phi - I (3n x 2n)
   Eigen::MatrixXf gamma_f_;           // Gamma (2n x n)
   // flow fields and geometry
   FlowFieldParams flow_;
@@ -139,11 +139,14 @@ struct ModalHeldStepWorkspace {
   Eigen::VectorXf state_f;            ///< y_n in float (2n)
   Eigen::VectorXf forces_f;           ///< Q in float (n)
   Eigen::VectorXf delta_f;            ///< the increments of the prediction and of the step (4n)
-  std::array<Vec3, kMaxFlowPoints> p_T{};         ///< points and basket in T (n_r + 1) [m]
-  std::array<Vec3, kMaxFlowPoints> sum_T{};       ///< air relative to the tanker there, T [m/s]
-  std::array<Vec3, kMaxFlowPoints> term_T{};      ///< one flow term there, T (or R) [m/s]
-  std::array<Vec3, kMaxFlowPoints> scratch{};     ///< the points in the receiver's frame R [m]
-  std::array<double, kMaxFlowPoints> distance{};  ///< distances aft of the gust reference [m]
+  /// A vector over the points and the basket (n_r + 1).
+  using FlowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFlowPoints, 1>;
+  std::array<FlowVector, 3> start_A;           ///< where they were at the frame's start, A [m]
+  std::array<FlowVector, 3> air_A;             ///< the air there, A [m/s]
+  std::array<Vec3, kMaxFlowPoints> p_T{};      ///< the points in T (mean field at every point) [m]
+  std::array<Vec3, kMaxFlowPoints> term_T{};   ///< one flow term there (T, R or G axes) [m/s]
+  std::array<Vec3, kMaxFlowPoints> scratch{};  ///< the points in the receiver's frame R [m]
+  std::array<double, kMaxFlowPoints> distance{};        ///< distances aft of the gust reference [m]
   std::array<Vec3, kMaxMeanFieldStations> station_T{};  ///< stations in T (M) [m]
   std::array<Vec3, kMaxMeanFieldStations> mean_T{};     ///< wake and slipstream there, T [m/s]
 };

@@ -113,7 +113,7 @@ double StationAirError(const ApproachFrame& s, int stations) {
   // the hose at the predicted middle of the frame, as Step() takes it
   const std::vector<double> y = DisplacedState(s.config);
   const Eigen::VectorXd y_hat =
-      exact.half_step() * Eigen::Map<const Eigen::VectorXd>(y.data(), 2 * model.size());
+      exact.predictor() * Eigen::Map<const Eigen::VectorXd>(y.data(), 2 * model.size());
   exact.remainder().Kinematics(y_hat.data(), y_hat.data() + model.size(), we.remainder);
   approx.remainder().Kinematics(y_hat.data(), y_hat.data() + model.size(), wa.remainder);
   exact.SampleAir(we, s.inputs, s.frame, s.state, y.data());
@@ -144,7 +144,7 @@ TEST(ModalHeldStep, MeanFieldStationsConverge) {
 }
 
 TEST(ModalHeldStep, StepIsTheCollapsedMethod) {
-  // y_1 = R(hA) y + h S(hA) [0; M^-1 R_c(y_hat)], y_hat = R(hA/2) y, R_c the coarse model's
+  // y_1 = R(hA) y + h S(hA) [0; M^-1 R_c(y_hat)], y_hat = (I + hA/2) y, R_c the coarse model's
   // remainder with its frame loads: the same products regrouped (Phi folds K_a^c, C^c), a few
   // eps of the largest term h S M^-1 Q_a0 ~ 1e-3 relative to |y| ~ 0.5: 1e3 eps of |y|
   constexpr double kRegroupedRel = 1e3 * kEps;
@@ -168,7 +168,7 @@ TEST(ModalHeldStep, StepIsTheCollapsedMethod) {
   const ModalModel& coarse = held.remainder_model();
   const LinearRkOperators ops(model.FirstOrderMatrix(), s.integrator);
   const Eigen::Map<const Eigen::VectorXd> yv(y0.data(), 2 * n);
-  const Eigen::VectorXd y_hat = held.half_step() * yv;
+  const Eigen::VectorXd y_hat = held.predictor() * yv;
   ModalShape shape;
   coarse.Shape(y_hat.data(), y_hat.data() + n, shape, false);
   ModalLoadsInput loads = ws.loads;  // the air the step sampled
@@ -235,7 +235,7 @@ double HeldAgainstArkode(double rate_hz, double seconds) {
 }
 
 TEST(ModalHeldStep, ApproachesTheArkodeIntegrationAtFirstOrderInTheFrameStep) {
-  // the prediction R(hA/2) y_n misses the remainder's own part of the half frame, O(h), so the
+  // the prediction (I + hA/2) y_n misses the remainder's own part of the half frame, O(h), so the
   // held remainder errs by O(h) times its own dependence on the state: first order. Over the
   // gust's pulse (5-9 s) halving the frame step must cut the distance from the ARKODE
   // integration (third order, its own error far below) by 2, less 0.3 in the exponent for the
