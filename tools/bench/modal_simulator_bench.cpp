@@ -2,13 +2,22 @@
 /// Benchmark of one modal-simulator step (DESIGN §9): the default configuration (C-130/Gripen)
 /// with every flow field on (vortices, slipstreams, the receiver's bow wave with the receiver
 /// of approach.yaml, moderate turbulence), against the number of functions per direction
-/// (axial = lateral = 4, 8, 12, 16, 24), and the default size. Inputs cycle through the approach
-/// scenario. Report µs per step; the real-time factor at the default rate is 1 / (rate x step).
+/// (axial = lateral = 4, 8, 12, 16, 24), at the default size, and with each
+/// hose.integrator.method (arkode, stages, held). Inputs cycle through the approach scenario,
+/// computed before the timing. Report µs per step; the real-time factor at the default rate is
+/// 1 / (rate x step).
+///
+/// BM_ModalStepInMatVecs times the step and a bare dense mat-vec of the state's size (2n x 2n,
+/// Eigen, double) alternately in one loop, so that both see the same machine: its counter
+/// matvecs_per_step is the step's cost in mat-vecs of its own size.
 
+#include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
+#include <Eigen/Core>
 
 #include "core/config/config.hpp"
 #include "core/hose/modal_model.hpp"
@@ -19,46 +28,108 @@ namespace {
 
 const std::string kSource = AAR_SOURCE_DIR;
 
-void Run(benchmark::State& state, std::vector<std::string> sets) {
-  sets.push_back("flow.receiver_bow_wave.enabled=true");
-  sets.push_back("flow.turbulence.enabled=true");
-  sets.push_back("flow.turbulence.severity=moderate");
-  const aar::Config config = aar::LoadConfig(kSource + "/config/c130_gripen.yaml", sets);
-  const aar::Scenario scenario = aar::LoadScenario(kSource + "/config/scenarios/approach.yaml");
-  aar::ModalSimulator sim(config);
-  const auto frames = static_cast<long>(scenario.duration_s / sim.dt());
-  long k = 0;
-  for (auto _ : state) {
-    const aar::SimInputs in =
-        aar::ScenarioInputsAt(scenario, config, sim.dt() * static_cast<double>(k % frames));
-    benchmark::DoNotOptimize(sim.Step(in));
-    ++k;
+/// The simulator of the default configuration with every flow field on and `sets`, and the
+/// approach's inputs at every frame.
+struct StepSetup {
+  explicit StepSetup(std::vector<std::string> sets) {
+    sets.push_back("flow.receiver_bow_wave.enabled=true");
+    sets.push_back("flow.turbulence.enabled=true");
+    sets.push_back("flow.turbulence.severity=moderate");
+    config = aar::LoadConfig(kSource + "/config/c130_gripen.yaml", sets);
+    const aar::Scenario scenario = aar::LoadScenario(kSource + "/config/scenarios/approach.yaml");
+    sim = std::make_unique<aar::ModalSimulator>(config);
+    const auto frames = static_cast<long>(scenario.duration_s / sim->dt());
+    for (long k = 0; k < frames; ++k) {
+      inputs.push_back(aar::ScenarioInputsAt(scenario, config, sim->dt() * static_cast<double>(k)));
+    }
   }
-  state.counters["coordinates"] = static_cast<double>(sim.model().size());
-  state.counters["states"] = 2.0 * sim.model().size();
+  aar::Config config;
+  std::unique_ptr<aar::ModalSimulator> sim;
+  std::vector<aar::SimInputs> inputs;
+};
+
+void Run(benchmark::State& state, const std::vector<std::string>& sets) {
+  StepSetup s(sets);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.sim->Step(s.inputs[k]));
+    k = k + 1 == s.inputs.size() ? 0 : k + 1;
+  }
+  state.counters["coordinates"] = static_cast<double>(s.sim->model().size());
+  state.counters["states"] = 2.0 * s.sim->model().size();
   state.counters["realtime_factor"] =
-      benchmark::Counter(sim.dt(), benchmark::Counter::kIsIterationInvariantRate);
+      benchmark::Counter(s.sim->dt(), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+std::string Method(int method) {
+  return std::string("hose.integrator.method=") +
+         (method == 0 ? "arkode" : (method == 1 ? "stages" : "held"));
+}
+
+/// range(0) functions per direction (axial = lateral), range(1) the method (0 arkode, 1 stages,
+/// 2 held).
 void BM_ModalStepFunctions(benchmark::State& state) {
   const std::string n = std::to_string(state.range(0));
-  Run(state, {"hose.modes.axial=" + n, "hose.modes.lateral=" + n});
+  Run(state, {"hose.modes.axial=" + n, "hose.modes.lateral=" + n,
+              Method(static_cast<int>(state.range(1)))});
 }
 BENCHMARK(BM_ModalStepFunctions)
-    ->Arg(4)
-    ->Arg(8)
-    ->Arg(12)
-    ->Arg(16)
-    ->Arg(24)
+    ->ArgsProduct({{4, 8, 12, 16, 24}, {0, 2}})
     ->Unit(benchmark::kMicrosecond);
 
-void BM_ModalStepDefault(benchmark::State& state) { Run(state, {}); }
-BENCHMARK(BM_ModalStepDefault)->Unit(benchmark::kMicrosecond);
+/// The default size (6 axial, 12 + 12 lateral) with the method range(0).
+void BM_ModalStepDefault(benchmark::State& state) {
+  Run(state, {Method(static_cast<int>(state.range(0)))});
+}
+BENCHMARK(BM_ModalStepDefault)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+/// 6 axial and 24 + 24 lateral functions with the method range(0).
+void BM_ModalStepLateral24(benchmark::State& state) {
+  Run(state, {"hose.modes.lateral=24", Method(static_cast<int>(state.range(0)))});
+}
+BENCHMARK(BM_ModalStepLateral24)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_ModalStepDefaultSdirk2(benchmark::State& state) {
   Run(state, {"hose.integrator.implicit_table=ARKODE_SDIRK_2_1_2",
               "hose.integrator.explicit_table=ARKODE_ERK_NONE"});
 }
 BENCHMARK(BM_ModalStepDefaultSdirk2)->Unit(benchmark::kMicrosecond);
+
+/// The step with the method range(0) at range(1) lateral functions (6 axial), and between two
+/// steps eight bare mat-vecs of the state's size, each timed on its own.
+void BM_ModalStepInMatVecs(benchmark::State& state) {
+  const int method = static_cast<int>(state.range(0));
+  StepSetup s({"hose.modes.lateral=" + std::to_string(state.range(1)), Method(method)});
+  const auto size = static_cast<Eigen::Index>(2 * s.sim->model().size());
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(size, size);
+  Eigen::VectorXd x = Eigen::VectorXd::Random(size);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(size);
+  constexpr int kMatVecs = 8;
+  using Clock = std::chrono::steady_clock;
+  double step_s = 0.0;
+  double matvec_s = 0.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(s.sim->Step(s.inputs[k]));
+    benchmark::ClobberMemory();
+    const auto t1 = Clock::now();
+    for (int j = 0; j < kMatVecs; ++j) {
+      y.noalias() = a * x;
+      benchmark::DoNotOptimize(y.data());
+      benchmark::ClobberMemory();
+    }
+    const auto t2 = Clock::now();
+    step_s += std::chrono::duration<double>(t1 - t0).count();
+    matvec_s += std::chrono::duration<double>(t2 - t1).count() / kMatVecs;
+    k = k + 1 == s.inputs.size() ? 0 : k + 1;
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["states"] = static_cast<double>(size);
+  state.counters["step_us"] = 1e6 * step_s / n;
+  state.counters["matvec_us"] = 1e6 * matvec_s / n;
+  state.counters["matvecs_per_step"] = step_s / matvec_s;
+}
+BENCHMARK(BM_ModalStepInMatVecs)->ArgsProduct({{0, 1, 2}, {12, 24}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
