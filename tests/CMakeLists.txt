@@ -21,8 +21,9 @@ gtest_discover_tests(aar_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)
+list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS and X: tools/aar_ig/
 add_executable(aar_tools_tests ${aar_tools_test_sources})
-target_link_libraries(aar_tools_tests PRIVATE aar_core aar_cli aar_flowgen_lib aar_test_support
+target_link_libraries(aar_tools_tests PRIVATE aar_core aar_flowgen_lib aar_test_support
                                               GTest::gtest_main aar_warnings)
 target_compile_definitions(aar_tools_tests PRIVATE AAR_SIM_EXE="$<TARGET_FILE:aar_sim>"
                                                    AAR_FLOWGEN_EXE="$<TARGET_FILE:aar_flowgen>")
@@ -62,6 +63,15 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
                        PROPERTIES LABELS e2e FIXTURES_REQUIRED dds RUN_SERIAL TRUE
                                   TIMEOUT 120)
 endif()
+
+# a second DDS vendor against the node (label interop; tests/interop/), the image generator
+# headless (label ig; tests/tools/aar_ig/)
+if(AAR_BUILD_NODE)
+  add_subdirectory(interop)
+  add_subdirectory(tools/aar_ig)
+endif()
+# the installed tree, a vendor's project against it, the Debian packages (label install)
+add_subdirectory(install)
 
 # formatting is part of the test run: .clang-format is the single source of truth
 find_program(AAR_CLANG_FORMAT NAMES clang-format clang-format-14)

@@ -6,55 +6,23 @@
 
 #include <array>
 #include <cstddef>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/common/errors.hpp"
+#include "core/flow/slipstream.hpp"
+#include "core/flow/turbulence.hpp"
+#include "core/flow/wake_vortex.hpp"
+#include "core/hose/basis.hpp"
+#include "core/sim/sim_params.hpp"
+
 namespace aar {
-
-/// Raised by LoadConfig() and ApplyOverride(): one line naming the file (or --set), the key, the
-/// value and its unit, and the rule it broke.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Boundary condition of the hose at its root (the reel/exit of the pod).
-enum class RootCondition {
-  kClamped,  ///< displacement and slope fixed
-  kPinned,   ///< displacement fixed, free to rotate
-};
-
-/// How the modal simulator integrates a frame (core/sim/modal_simulator.hpp).
-enum class ModalIntegratorMethod {
-  kArkode,  ///< ARKODE ARKStep with the tables (core/solver/imex_integrator.hpp)
-  kStages,  ///< the same stages with precomputed operators (core/solver/linear_rk.hpp)
-  kHeld,    ///< the remainder held over the frame at its midpoint (core/sim/modal_held_step.hpp)
-};
-
-/// Core model of a trailing vortex.
-enum class VortexCoreModel {
-  kBurnhamHallock,  ///< v = Gamma r / (2 pi (r^2 + r_c^2))
-  kLambOseen,       ///< v = Gamma/(2 pi r) (1 - exp(-1.25643 r^2/r_c^2))
-};
-
-/// How the tanker's vortex pair drifts vertically with wake age.
-enum class VortexDescentModel {
-  kMutualInduction,  ///< w = Gamma0 / (2 pi b0) downward (the pair's mutual induction)
-  kFixed,            ///< w = flow.tanker_wake.descent_rate_mps: + down, 0, or - (upward)
-};
-
-/// Turbulence severity (MIL-HDBK-1797 probability-of-exceedance levels).
-enum class TurbulenceSeverity { kLight, kModerate, kSevere };
 
 /// How the node's loop advances.
 enum class TimingMode {
   kFree,      ///< free-running on the wall clock
   kLockstep,  ///< exactly one frame per host FrameTick
 };
-
-/// Sense of rotation of a propeller, seen from behind (looking forward).
-enum class RotationSense { kClockwise, kCounterClockwise };
 
 /// Flight condition of the tanker.
 struct FlightConfig {
@@ -237,11 +205,6 @@ struct Config {
   ReferenceConfig reference;    ///< nonlinear reference model
 };
 
-/// Largest number of basis functions per direction (compile-time cap of every modal array).
-inline constexpr int kMaxModesPerDirection = 32;
-/// Largest number of propellers.
-inline constexpr int kMaxPropellers = 8;
-
 /// Loads, overrides and validates a configuration. `overrides` are "dotted.key=value" strings
 /// (the --set option), applied after loading and before validation. Relative paths inside the
 /// file are resolved against the file's folder. Throws ConfigError. Not real-time safe.
@@ -254,5 +217,15 @@ Config LoadConfigFromString(const std::string& yaml_text, const std::string& ori
 
 /// The resolved configuration as YAML text, every key present, in SI units where the key says so.
 std::string ConfigToYaml(const Config& config);
+
+/// Sets the one scalar key `dotted` ("hose.normal_drag_coefficient") of `config` from the text
+/// `value`, by the schema's rule for that key as a file would have it (type, range, unit
+/// scale): a number must be a whole finite number in the file's unit, an integer a whole
+/// integer, a switch true or false, a word one of the key's words. Keys that hold a text, a
+/// path, a list or a mapping are refused, as are unknown keys; the cross-field rules are checked
+/// after the change. On a throw `config` is unchanged. Throws ConfigError naming `origin`, the
+/// key, the value and its unit. Not real-time safe.
+void SetConfigValue(Config& config, const std::string& dotted, const std::string& value,
+                    const std::string& origin);
 
 }  // namespace aar

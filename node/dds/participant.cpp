@@ -1,10 +1,14 @@
 #include "node/dds/participant.hpp"
 
+#include <filesystem>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "core/app/program.hpp"
 
 namespace aar::node {
 namespace dds = eprosima::fastdds::dds;
@@ -16,16 +20,31 @@ void LoadProfilesOnce(const std::string& file) {
   static std::set<std::string> loaded;
   const std::lock_guard<std::mutex> lock(mutex);
   if (loaded.count(file) != 0) return;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError("node.qos_profile = " + file + ": no such file");
+  }
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
       ReturnCode_t::RETCODE_OK) {
-    throw std::runtime_error(file + ": Fast DDS could not load this XML profile file");
+    throw InputError("node.qos_profile = " + file +
+                     ": Fast DDS could not load this XML profile file (not valid QoS XML)");
   }
   loaded.insert(file);
 }
 
 }  // namespace
 
-std::string DefaultQosProfileFile() { return AAR_DEFAULT_QOS_PROFILE; }
+std::string DefaultQosProfileFile() {
+  // an installed program (bin/) finds the profile it was installed with in share/aar/
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share/aar/config/dds/aar_loopback.xml";
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return AAR_DEFAULT_QOS_PROFILE;
+}
 
 Participant::Participant(const std::string& profile_file, int domain_id)
     : profile_file_(profile_file.empty() ? DefaultQosProfileFile() : profile_file) {
@@ -34,8 +53,8 @@ Participant::Participant(const std::string& profile_file, int domain_id)
   participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(domain_id),
                                                           "aar_participant");
   if (participant_ == nullptr) {
-    throw std::runtime_error(profile_file_ +
-                             ": cannot create a participant from profile 'aar_participant'");
+    throw InputError("node.qos_profile = " + profile_file_ +
+                     ": cannot create a participant from its profile 'aar_participant'");
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -68,8 +87,8 @@ dds::Topic* Participant::GetTopic(const std::string& name, dds::TypeSupport type
 dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const std::string& profile) {
   dds::DataWriter* writer = publisher_->create_datawriter_with_profile(topic, profile);
   if (writer == nullptr) {
-    throw std::runtime_error(profile_file_ + ": cannot create a writer on " + topic->get_name() +
-                             " from profile '" + profile + "'");
+    throw InputError("node.qos_profile = " + profile_file_ + ": cannot create a writer on " +
+                     topic->get_name() + " from its profile '" + profile + "'");
   }
   return writer;
 }
@@ -77,8 +96,8 @@ dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const std::string&
 dds::DataReader* Participant::CreateReader(dds::Topic* topic, const std::string& profile) {
   dds::DataReader* reader = subscriber_->create_datareader_with_profile(topic, profile);
   if (reader == nullptr) {
-    throw std::runtime_error(profile_file_ + ": cannot create a reader on " + topic->get_name() +
-                             " from profile '" + profile + "'");
+    throw InputError("node.qos_profile = " + profile_file_ + ": cannot create a reader on " +
+                     topic->get_name() + " from its profile '" + profile + "'");
   }
   return reader;
 }

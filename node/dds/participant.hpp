@@ -27,7 +27,9 @@ inline constexpr const char* kTopicHoseState = "aar/HoseState";          ///< pe
 inline constexpr const char* kTopicCouplingEvent = "aar/CouplingEvent";  ///< docking events
 inline constexpr const char* kTopicNodeHealth = "aar/NodeHealth";        ///< 1 Hz statistics
 
-/// The shipped loopback-only profile file (shared memory + UDP on 127.0.0.1, unicast discovery).
+/// The shipped loopback-only profile file (shared memory + UDP on 127.0.0.1, unicast discovery):
+/// share/aar/config/dds/aar_loopback.xml beside an installed program's bin/, else the source
+/// tree's config/dds/aar_loopback.xml.
 std::string DefaultQosProfileFile();
 
 /// One DomainParticipant with one Publisher and one Subscriber; owns every entity it creates and
@@ -35,7 +37,8 @@ std::string DefaultQosProfileFile();
 class Participant {
  public:
   /// Loads `profile_file` (once per process) and creates the participant on `domain_id`.
-  /// Throws std::runtime_error naming the file when the profile cannot be loaded or used.
+  /// Throws aar::InputError naming node.qos_profile and the file when the profile cannot be
+  /// loaded or used (bad input: exit code 2).
   Participant(const std::string& profile_file, int domain_id);
   ~Participant();
   Participant(const Participant&) = delete;

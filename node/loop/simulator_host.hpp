@@ -14,7 +14,7 @@ namespace aar::node {
 /// How a command was taken.
 enum class CommandOutcome {
   kDone,         ///< carried out now
-  kQueued,       ///< handed to a worker; takes effect at a later step boundary
+  kQueued,       ///< handed to a worker; its outcome comes later (TakeQueuedOutcome)
   kRejected,     ///< refused (a value out of range, a worker busy with another command)
   kUnsupported,  ///< this host cannot do it
 };
@@ -23,8 +23,8 @@ enum class CommandOutcome {
 class SimulatorHost {
  public:
   virtual ~SimulatorHost() = default;
-  /// The simulator to step this frame. Real-time safe.
-  virtual HoseSimulator& active() noexcept = 0;
+  /// The simulator to step this frame (one whose Step() is real-time safe). Real-time safe.
+  virtual RealTimeSimulator& active() noexcept = 0;
   /// Called after every step (`status`: how it went), before the outputs are queued: the host
   /// may swap in a re-linearised simulator here. Real-time safe.
   virtual void AfterStep(SimStatus status) noexcept = 0;
@@ -35,6 +35,12 @@ class SimulatorHost {
   /// Load "key=value;key=value" parameters (`text`, NUL-terminated, at most `size` bytes).
   /// Real-time safe.
   virtual CommandOutcome LoadParameters(const char* text, std::size_t size) noexcept = 0;
+  /// After a command that returned kQueued: true once it has finished (the next call returns
+  /// false again), with `accepted` saying whether it took effect. Real-time safe.
+  virtual bool TakeQueuedOutcome(bool& accepted) noexcept {
+    (void)accepted;
+    return false;
+  }
 };
 
 /// A host around one simulator that never changes: the loop's tests and any simulator without a
@@ -42,8 +48,8 @@ class SimulatorHost {
 class FixedSimulatorHost final : public SimulatorHost {
  public:
   /// Steps `sim` (not owned; must outlive the host).
-  explicit FixedSimulatorHost(HoseSimulator& sim) noexcept : sim_(sim) {}
-  HoseSimulator& active() noexcept override { return sim_; }
+  explicit FixedSimulatorHost(RealTimeSimulator& sim) noexcept : sim_(sim) {}
+  RealTimeSimulator& active() noexcept override { return sim_; }
   void AfterStep(SimStatus) noexcept override {}
   CommandOutcome ResetToSteady() noexcept override { return CommandOutcome::kUnsupported; }
   CommandOutcome SetHoseLength(double) noexcept override { return CommandOutcome::kUnsupported; }
@@ -52,7 +58,7 @@ class FixedSimulatorHost final : public SimulatorHost {
   }
 
  private:
-  HoseSimulator& sim_;
+  RealTimeSimulator& sim_;
 };
 
 }  // namespace aar::node

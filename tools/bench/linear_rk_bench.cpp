@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/solver/imex_integrator.hpp"
@@ -24,7 +25,7 @@ Eigen::MatrixXd ModalMatrix(int lateral) {
   const aar::Config config =
       aar::LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml",
                       {"hose.modes.lateral=" + std::to_string(lateral)});
-  return aar::ModalSimulator(config).model().FirstOrderMatrix();
+  return aar::ModalSimulator(aar::HoseSimParamsFromConfig(config)).model().FirstOrderMatrix();
 }
 
 void NoRemainder(double, const double*, double* g, void* user) noexcept {

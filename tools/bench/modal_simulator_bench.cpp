@@ -20,6 +20,8 @@
 #include <Eigen/Core>
 
 #include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
+#include "core/config/scenario_file.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/scenario.hpp"
@@ -37,10 +39,12 @@ struct StepSetup {
     sets.push_back("flow.turbulence.severity=moderate");
     config = aar::LoadConfig(kSource + "/config/c130_gripen.yaml", sets);
     const aar::Scenario scenario = aar::LoadScenario(kSource + "/config/scenarios/approach.yaml");
-    sim = std::make_unique<aar::ModalSimulator>(config);
+    const aar::ScenarioGeometry geometry = aar::ScenarioGeometryFromConfig(config);
+    sim = std::make_unique<aar::ModalSimulator>(aar::HoseSimParamsFromConfig(config));
     const auto frames = static_cast<long>(scenario.duration_s / sim->dt());
     for (long k = 0; k < frames; ++k) {
-      inputs.push_back(aar::ScenarioInputsAt(scenario, config, sim->dt() * static_cast<double>(k)));
+      inputs.push_back(
+          aar::ScenarioInputsAt(scenario, geometry, sim->dt() * static_cast<double>(k)));
     }
   }
   aar::Config config;

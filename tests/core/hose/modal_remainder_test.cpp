@@ -6,20 +6,19 @@
 
 #include <gtest/gtest.h>
 
-#include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/test_config.hpp"
 
 namespace aar {
 namespace {
-
-const std::string kDefaultConfig = std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml";
 
 // Machine epsilon of double [-].
 constexpr double kEps = 2.220446049250313e-16;
 
 /// The default model with the given number of lateral functions.
 ModalModel DefaultModel(int lateral_functions) {
-  ModalModelParams p = ModalModelParamsFromConfig(LoadConfig(kDefaultConfig));
+  ModalModelParams p = ModalModelParamsFromConfig(test::TestConfig());
   p.lateral_functions = lateral_functions;
   return ModalModel(p, SolveFreeSteadyState(p.steady));
 }

@@ -9,15 +9,18 @@
 #include <gtest/gtest.h>
 
 #include "core/config/config.hpp"
+#include "core/config/model_params.hpp"
+#include "core/config/scenario_file.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/scenario_run.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/test_config.hpp"
 
 namespace aar {
 namespace {
 
-const std::string kDefaultConfig = std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml";
+const std::string kDefaultConfig = test::TestConfigPath();
 const std::string kScenarios = std::string(AAR_SOURCE_DIR) + "/config/scenarios/";
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
@@ -33,17 +36,21 @@ Config EveryFlowField(std::vector<std::string> sets = {}) {
 struct ApproachFrame {
   explicit ApproachFrame(const Config& c, double time = 20.0)
       : config(c),
+        params(HoseSimParamsFromConfig(config)),
+        geometry(ScenarioGeometryFromConfig(config)),
         scenario(LoadScenario(kScenarios + "approach.yaml")),
-        sim(config),
-        environment(config),
+        sim(params),
+        environment(params.environment),
         state(environment.MakeState()),
-        inputs(ScenarioInputsAt(scenario, config, time)),
+        inputs(ScenarioInputsAt(scenario, geometry, time)),
         frame(environment.Frame(inputs.tanker, state)) {
     integrator.dt = sim.dt();
-    integrator.implicit_table = config.hose.implicit_table;
-    integrator.explicit_table = config.hose.explicit_table;
+    integrator.implicit_table = params.integrator.implicit_table;
+    integrator.explicit_table = params.integrator.explicit_table;
   }
   Config config;
+  HoseSimParams params;
+  ScenarioGeometry geometry;
   Scenario scenario;
   ModalSimulator sim;
   HoseEnvironment environment;
@@ -57,11 +64,12 @@ struct ApproachFrame {
 /// swing (8.7 s, the basket 2.4 m from its steady position, docs/validation.md §2).
 std::vector<double> DisplacedState(const Config& config) {
   const Scenario gust = LoadScenario(kScenarios + "gust.yaml");
-  ModalSimulator sim(config);
-  for (int k = 0; k < 870; ++k) sim.Step(ScenarioInputsAt(gust, config, 0.01 * k));
+  ModalSimulator sim(HoseSimParamsFromConfig(config));
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  for (int k = 0; k < 870; ++k) sim.Step(ScenarioInputsAt(gust, geometry, 0.01 * k));
   ModalSimState state = sim.MakeState();
   sim.Snapshot(state);
-  return state.y;
+  return std::vector<double>(state.y.data(), state.y.data() + state.y.size());
 }
 
 TEST(ModalHeldStep, AirAtEveryPointIsTheEnvironmentsAir) {
@@ -84,7 +92,8 @@ TEST(ModalHeldStep, AirAtEveryPointIsTheEnvironmentsAir) {
     p[static_cast<std::size_t>(i)] = ModalRemainder::Point(ws.remainder, i);
   p.back() = ws.remainder.x0;
   std::vector<Vec3> air(p.size());
-  ASSERT_TRUE(s.environment.Air(s.inputs, s.frame, s.state, p, air));
+  EnvironmentWorkspace scratch;
+  ASSERT_TRUE(s.environment.Air(s.inputs, s.frame, s.state, scratch, p, air));
   for (int i = 0; i < points; ++i) {
     EXPECT_LT(
         (ws.loads.air_A[static_cast<std::size_t>(i)] - air[static_cast<std::size_t>(i)]).norm(),
@@ -93,10 +102,11 @@ TEST(ModalHeldStep, AirAtEveryPointIsTheEnvironmentsAir) {
   }
   EXPECT_LT((ws.loads.air_basket_A - air.back()).norm(), kSameSumsTol);
   // the bow wave takes part: without it the air near the basket differs
-  const HoseEnvironment no_bow(LoadConfig(
-      kDefaultConfig, {"flow.turbulence.enabled=true", "flow.turbulence.severity=moderate"}));
+  const HoseEnvironment no_bow(
+      test::TestSimParams({"flow.turbulence.enabled=true", "flow.turbulence.severity=moderate"})
+          .environment);
   std::vector<Vec3> calm(p.size());
-  ASSERT_TRUE(no_bow.Air(s.inputs, s.frame, s.state, p, calm));
+  ASSERT_TRUE(no_bow.Air(s.inputs, s.frame, s.state, scratch, p, calm));
   constexpr double kBowWaveSeen = 0.1;  // [m/s], a small part of its ~1-5 m/s near the nose
   double bow = 0.0;
   for (std::size_t i = 0; i < air.size(); ++i) bow = std::max(bow, (air[i] - calm[i]).norm());
@@ -203,7 +213,7 @@ TEST(ModalHeldStep, SinglePrecisionStaysWithinAMicrometreOfDouble) {
   EnvironmentState state = s.environment.MakeState();
   double worst = 0.0;
   for (int k = 0; k < 500; ++k) {
-    const SimInputs in = ScenarioInputsAt(gust, s.config, 8.7 + 0.01 * k);
+    const SimInputs in = ScenarioInputsAt(gust, s.geometry, 8.7 + 0.01 * k);
     const HoseFrame frame = s.environment.Frame(in.tanker, state);
     ASSERT_EQ(a.Step(wa, in, frame, state, frame_loads, ya.data()), SimStatus::kOk);
     ASSERT_EQ(b.Step(wb, in, frame, state, frame_loads, yb.data()), SimStatus::kOk);
@@ -221,12 +231,13 @@ double HeldAgainstArkode(double rate_hz, double seconds) {
   const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, {rate});
   const Config held_config =
       LoadConfigForScenario(kDefaultConfig, scenario, {rate, "hose.integrator.method=held"});
-  ModalSimulator arkode(arkode_config);
-  ModalSimulator held(held_config);
+  ModalSimulator arkode(HoseSimParamsFromConfig(arkode_config));
+  ModalSimulator held(HoseSimParamsFromConfig(held_config));
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(arkode_config);
   const auto frames = static_cast<int>(std::lround(seconds * rate_hz));
   double worst = 0.0;
   for (int k = 0; k < frames; ++k) {
-    const SimInputs in = ScenarioInputsAt(scenario, arkode_config, k / rate_hz);
+    const SimInputs in = ScenarioInputsAt(scenario, geometry, k / rate_hz);
     arkode.Step(in);
     held.Step(in);
     worst = std::max(worst, (arkode.outputs().p_AD - held.outputs().p_AD).norm());
@@ -261,7 +272,7 @@ TEST(ModalHeldStep, StepsAllocateNothing) {
   EnvironmentState state = s.environment.MakeState();
   test::AllocationCounter counter;
   for (int k = 0; k < 1000; ++k) {
-    const SimInputs in = ScenarioInputsAt(s.scenario, s.config, 0.04 * k);
+    const SimInputs in = ScenarioInputsAt(s.scenario, s.geometry, 0.04 * k);
     const HoseFrame frame = s.environment.Frame(in.tanker, state);
     held.Step(ws, in, frame, state, frame_loads, y.data());
     s.environment.Advance(frame, state);

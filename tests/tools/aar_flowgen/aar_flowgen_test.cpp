@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/receiver_table_file.hpp"
 #include "core/flow/receiver_table.hpp"
 #include "tests/support/run_command.hpp"
 
@@ -74,6 +75,12 @@ TEST(AarFlowgen, BuildsATableThatTheLoaderAccepts) {
 TEST(AarFlowgen, MissingGeometryFileExitsTwo) {
   ExpectBadInput(test::RunCommand(kFlowgen + " --geometry /nonexistent/g.yaml --out /tmp/x.txt"),
                  {"aar_flowgen:", "/nonexistent/g.yaml: cannot open geometry file"});
+}
+
+TEST(AarFlowgen, AFolderAsGeometryFileExitsTwo) {
+  const std::string dir = std::string(AAR_BINARY_DIR);
+  ExpectBadInput(test::RunCommand(kFlowgen + " --geometry " + dir + " --out /tmp/aar_no.txt"),
+                 {"aar_flowgen:", dir + ": not a regular file"});
 }
 
 TEST(AarFlowgen, UnknownKeyExitsTwo) {
