@@ -8,10 +8,10 @@
 /// 1 / (rate x step).
 ///
 /// BM_ModalStepInMatVecs times the step and a bare dense mat-vec of the state's size (2n x 2n,
-/// Eigen, double) alternately in one loop, so that both see the same machine: its counter
-/// matvecs_per_step is the step's cost in mat-vecs of its own size.
+/// Eigen, double) alternately in one loop, in the thread's processor time, so that both see the
+/// same machine: its counter matvecs_per_step is the step's cost in mat-vecs of its own size.
 
-#include <chrono>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,8 +99,17 @@ void BM_ModalStepDefaultSdirk2(benchmark::State& state) {
 }
 BENCHMARK(BM_ModalStepDefaultSdirk2)->Unit(benchmark::kMicrosecond);
 
-/// The step with the method range(0) at range(1) lateral functions (6 axial), and between two
-/// steps eight bare mat-vecs of the state's size, each timed on its own.
+/// Processor time of the calling thread [s]: unlike the wall clock it does not count the time
+/// the thread waits for a core on a shared machine.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The step with the method range(0) at range(1) lateral functions (6 axial), alternating with
+/// bare mat-vecs of the state's size: each iteration is a block of kSteps consecutive steps and
+/// then kSteps x kMatVecs mat-vecs, each block timed in the thread's processor time.
 void BM_ModalStepInMatVecs(benchmark::State& state) {
   const int method = static_cast<int>(state.range(0));
   StepSetup s({"hose.modes.lateral=" + std::to_string(state.range(1)), Method(method)});
@@ -108,31 +117,33 @@ void BM_ModalStepInMatVecs(benchmark::State& state) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(size, size);
   Eigen::VectorXd x = Eigen::VectorXd::Random(size);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(size);
+  constexpr int kSteps = 16;
   constexpr int kMatVecs = 8;
-  using Clock = std::chrono::steady_clock;
   double step_s = 0.0;
   double matvec_s = 0.0;
   std::size_t k = 0;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
-    benchmark::DoNotOptimize(s.sim->Step(s.inputs[k]));
+    const double t0 = ThreadCpuSeconds();
+    for (int j = 0; j < kSteps; ++j) {
+      benchmark::DoNotOptimize(s.sim->Step(s.inputs[k]));
+      k = k + 1 == s.inputs.size() ? 0 : k + 1;
+    }
     benchmark::ClobberMemory();
-    const auto t1 = Clock::now();
-    for (int j = 0; j < kMatVecs; ++j) {
+    const double t1 = ThreadCpuSeconds();
+    for (int j = 0; j < kSteps * kMatVecs; ++j) {
       y.noalias() = a * x;
       benchmark::DoNotOptimize(y.data());
       benchmark::ClobberMemory();
     }
-    const auto t2 = Clock::now();
-    step_s += std::chrono::duration<double>(t1 - t0).count();
-    matvec_s += std::chrono::duration<double>(t2 - t1).count() / kMatVecs;
-    k = k + 1 == s.inputs.size() ? 0 : k + 1;
+    const double t2 = ThreadCpuSeconds();
+    step_s += t1 - t0;
+    matvec_s += t2 - t1;
   }
-  const auto n = static_cast<double>(state.iterations());
+  const auto steps = static_cast<double>(state.iterations()) * kSteps;
   state.counters["states"] = static_cast<double>(size);
-  state.counters["step_us"] = 1e6 * step_s / n;
-  state.counters["matvec_us"] = 1e6 * matvec_s / n;
-  state.counters["matvecs_per_step"] = step_s / matvec_s;
+  state.counters["step_us"] = 1e6 * step_s / steps;
+  state.counters["matvec_us"] = 1e6 * matvec_s / (steps * kMatVecs);
+  state.counters["matvecs_per_step"] = kMatVecs * step_s / matvec_s;
 }
 BENCHMARK(BM_ModalStepInMatVecs)->ArgsProduct({{0, 1, 2}, {12, 24}})->Unit(benchmark::kMicrosecond);
 
