@@ -28,6 +28,7 @@ ModalRemainder::ModalRemainder(const ModalModel& model)
       q_aero0_(model.steady_aero_forces()),
       k_aero_(model.aero_stiffness()),
       damping_(model.damping()) {
+  companions_ = model.companions();
   s_.resize(n_quad_);
   w_ds_.resize(n_quad_);
   for (int c = 0; c < 3; ++c) {
@@ -68,6 +69,11 @@ ModalRemainder::ModalRemainder(const ModalModel& model)
     db_[dd] = model.QuadratureBasisSlope(d).leftCols(n_dir_[dd]);
     b_end_[dd] = model.EndBasis(d).head(n_dir_[dd]);
     e_end_[dd] = model.EndFrame(d);
+    if (d > 0) {
+      cu_[dd] = model.QuadratureCompanion(d).leftCols(n_dir_[dd]);
+      kappa_d_[dd] = model.QuadratureCompanionCurvature(d);
+      cu_end_[dd] = model.EndCompanion(d).head(n_dir_[dd]);
+    }
   }
 }
 
@@ -98,6 +104,21 @@ void ModalRemainder::Kinematics(const double* q, const double* q_dot,
     }
     ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
     ws.x0_dot += b_end_[dd].dot(vd) * e_end_[dd];
+    if (d > 0 && companions_) {
+      // the companion's tangential motion U q, its slope (kappa . e_d) B q and its rate U q dot
+      ws.da.array() = kappa_d_[dd].array() * ws.a.array();
+      ws.a.noalias() = cu_[dd] * qd;
+      ws.av.noalias() = cu_[dd] * vd;
+      for (int c = 0; c < 3; ++c) {
+        const auto cc = static_cast<std::size_t>(c);
+        const auto& t = e_[0][cc].array();
+        ws.r[cc].array() += ws.a.array() * t;
+        ws.dr_ds[cc].array() += ws.da.array() * t + ws.a.array() * de_[0][cc].array();
+        ws.r_dot[cc].array() += ws.av.array() * t;
+      }
+      ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
+      ws.x0_dot += cu_end_[dd].dot(vd) * e_end_[0];
+    }
   }
   const int nr = n_ - 2;
   const Vec3 theta = q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1];
@@ -117,6 +138,14 @@ void ModalRemainder::Positions(const double* q, ModalRemainderWorkspace& ws) con
       ws.r[cc].array() += ws.a.array() * e_[dd][cc].array();
     }
     ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
+    if (d > 0 && companions_) {
+      ws.a.noalias() = cu_[dd] * qd;
+      for (int c = 0; c < 3; ++c) {
+        const auto cc = static_cast<std::size_t>(c);
+        ws.r[cc].array() += ws.a.array() * e_[0][cc].array();
+      }
+      ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
+    }
   }
 }
 
@@ -127,9 +156,14 @@ void ModalRemainder::Coupling(const double* q, const double* q_dot,
   for (int d = 0; d < 3; ++d) {
     const auto dd = static_cast<std::size_t>(d);
     const int nd = n_dir_[dd];
-    ws.x0 += b_end_[dd].dot(Eigen::Map<const Eigen::VectorXd>(q + offset_[dd], nd)) * e_end_[dd];
-    ws.x0_dot +=
-        b_end_[dd].dot(Eigen::Map<const Eigen::VectorXd>(q_dot + offset_[dd], nd)) * e_end_[dd];
+    const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], nd);
+    const Eigen::Map<const Eigen::VectorXd> vd(q_dot + offset_[dd], nd);
+    ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
+    ws.x0_dot += b_end_[dd].dot(vd) * e_end_[dd];
+    if (d > 0 && companions_) {
+      ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
+      ws.x0_dot += cu_end_[dd].dot(vd) * e_end_[0];
+    }
   }
   const int nr = n_ - 2;
   ws.axis_D = RotateByVector(q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1], axis0_);
@@ -180,8 +214,9 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
     basket_force += -m * a_cg + in.contact_force_A;
     basket_moment += d_cg.cross(-m * a_cg) + in.contact_point_A.cross(in.contact_force_A);
   }
-  // projections onto the test functions
-  for (int d = 0; d < 3; ++d) {
+  // projections onto the test functions, the tangential direction last: its share also goes to
+  // the transverse functions' companions (which move along e_t)
+  for (int d = 2; d >= 0; --d) {
     const auto dd = static_cast<std::size_t>(d);
     const auto& e = e_[dd];
     ws.projected.array() =
@@ -189,7 +224,16 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
                          e[2].array() * ws.load[2].array());
     Eigen::Map<Eigen::VectorXd> o(out + offset_[dd], n_dir_[dd]);
     for (int j = 0; j < n_dir_[dd]; ++j) o(j) = b_[dd].col(j).dot(ws.projected);
-    o += e_end_[dd].dot(basket_force) * b_end_[dd];
+    const double end = e_end_[dd].dot(basket_force);
+    o += end * b_end_[dd];
+    if (d == 0 && companions_) {
+      for (int t = 1; t < 3; ++t) {
+        const auto tt = static_cast<std::size_t>(t);
+        Eigen::Map<Eigen::VectorXd> ot(out + offset_[tt], n_dir_[tt]);
+        for (int j = 0; j < n_dir_[tt]; ++j) ot(j) += cu_[tt].col(j).dot(ws.projected);
+        ot += end * cu_end_[tt];
+      }
+    }
   }
   out[n_ - 2] = e_rot_[0].dot(basket_moment);
   out[n_ - 1] = e_rot_[1].dot(basket_moment);

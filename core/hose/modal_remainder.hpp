@@ -9,7 +9,9 @@
 ///   Q_j = \sum_d \sum_i w_i B_{d,j}(u_i) e_{d,i} . (f_a(v_rel,i, r'_i) - \mu a_i)
 ///         + b_{d,j}(1) e_d(L) . (F_basket,a + F_basket,i) + rotations,
 /// with v_rel,i = v_i - w x r_i - \dot r_i and a_i the apparent acceleration of the moving frame
-/// (core/drogue/basket_body.hpp). Remainder R of the model (its file comment):
+/// (core/drogue/basket_body.hpp); with the inextensional companions U_{d,k} e_t of the transverse
+/// functions in the kinematics and in the test functions as the model has them. Remainder R of the
+/// model (its file comment):
 ///   R = Q_a(q, \dot q; v) - Q_a(0, 0; v_0) [+ K_a q + C \dot q] [+ Q_inertial + Q_contact].
 /// Valid range and sources as the model's. Building is not real-time safe; the evaluations are
 /// (noexcept, no allocation).
@@ -87,10 +89,16 @@ class ModalRemainder {
   std::array<SampleMatrix, 3> b_, db_;  // B, B'/L per direction (n_quad x n_d)
   std::array<ModalVector, 3> b_end_;    // B(1) per direction (n_d)
   std::array<Vec3, 3> e_end_{};         // frame at the coupling point
-  Vec3 axis0_ = -Vec3::UnitX();         // basket trim axis
-  std::array<Vec3, 2> e_rot_{};         // basket rotation axes
-  CoordinateVector q_aero0_;            // Q_a(0, 0; v_0) (n)
-  Eigen::MatrixXd k_aero_, damping_;    // K_a, C (n x n)
+  // the transverse functions' inextensional companions (d = 1, 2; entry 0 unused): U_{d,k} at
+  // the points (n_quad x n_d), kappa . e_d there (n_quad), U_{d,k}(L) (n_d)
+  bool companions_ = false;
+  std::array<SampleMatrix, 3> cu_;
+  std::array<PointVector, 3> kappa_d_;
+  std::array<ModalVector, 3> cu_end_;
+  Vec3 axis0_ = -Vec3::UnitX();       // basket trim axis
+  std::array<Vec3, 2> e_rot_{};       // basket rotation axes
+  CoordinateVector q_aero0_;          // Q_a(0, 0; v_0) (n)
+  Eigen::MatrixXd k_aero_, damping_;  // K_a, C (n x n)
 };
 
 }  // namespace aar

@@ -80,16 +80,6 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
       single_(params.single_precision),
       flow_(environment.flow()),
       r_TH_(environment.exit_T()) {
-  {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(n_);
-    tension0_ = model.RootTension(q.data());
-    tension_gradient_.resize(n_);
-    for (int j = 0; j < n_; ++j) {
-      q(j) = 1.0;
-      tension_gradient_(j) = model.RootTension(q.data()) - tension0_;
-      q(j) = 0.0;
-    }
-  }
   if (single_) {
     const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2 * n_, 2 * n_);
     // the velocities' rows of (h/2) A and Phi - I: both products with y_n in one pass over it
@@ -112,12 +102,14 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
   for (int m = 0; m < stations; ++m) {
     const double s = station_s_[static_cast<std::size_t>(m)];
     station_r0_[static_cast<std::size_t>(m)] = model.SteadyPoint(s);
-    // ModalModel::PointAt: r_0(s) + sum_d sum_k q_{d,k} B_{d,k}(s/L) e_d(s)
+    // ModalModel::PointAt: r_0(s) + sum_d sum_k q_{d,k} [B_{d,k}(s/L) e_d(s) + U_{d,k}(s) e_t(s)]
+    // (U = 0 for d = t and without companions)
+    const Vec3 e_t = model.FrameVector(0, s);
     for (int d = 0; d < 3; ++d) {
       const Vec3 e = model.FrameVector(d, s);
       for (int k = 0; k < model.functions()[static_cast<std::size_t>(d)]; ++k) {
         station_map_.block<3, 1>(3 * m, model.DirectionOffset(d) + k) =
-            model.BasisValue(d, k, s / length) * e;
+            model.BasisValue(d, k, s / length) * e + model.Companion(d, k, s) * e_t;
       }
     }
   }
@@ -138,7 +130,9 @@ ModalHeldStepWorkspace::ModalHeldStepWorkspace(const ModalHeldStep& step)
       station_A(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(step.stations().size()))),
       state_f(Eigen::VectorXf::Zero(step.size())),
       forces_f(Eigen::VectorXf::Zero(step.size() / 2)),
-      delta_f(Eigen::VectorXf::Zero(3 * step.size() / 2)) {}
+      delta_f(Eigen::VectorXf::Zero(3 * step.size() / 2)) {
+  loads = step.remainder_model().steady_air();
+}
 
 bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& inputs,
                               const HoseFrame& frame, const EnvironmentState& environment,

@@ -80,12 +80,6 @@ class ModalHeldStep {
   [[nodiscard]] const Eigen::MatrixXd& gamma() const noexcept { return maps_.gamma(); }
   /// The predictor P = I + (h/2) A (2n x 2n) [-].
   [[nodiscard]] const Eigen::MatrixXd& predictor() const noexcept { return predictor_; }
-  /// ModalModel::RootTension of q (n) as the affine function it is: T(0) + g . q with g found by
-  /// evaluating it at the unit coordinates [N]. Real-time safe.
-  [[nodiscard]] double RootTension(const double* q) const noexcept {
-    return tension0_ + tension_gradient_.dot(Eigen::Map<const Eigen::VectorXd>(q, n_));
-  }
-
   /// One frame: y (2n, the model's (q, q dot)) <- y_{n+1} with the inputs, frame and
   /// environment state of the frame's start; `frame_loads` supplies a_origin_A, w_A, dw_A, the
   /// contact load and the density (its air and frame_forces are not read). Returns kBadInput
@@ -106,15 +100,13 @@ class ModalHeldStep {
  private:
   int n_ = 0;
   double dt_ = 0.0;
-  ModalModel coarse_;                 // the model on the remainder's rule
-  ModalRemainder remainder_;          // its remainder evaluator
-  Eigen::MatrixXd predictor_;         // P = I + (h/2) A (2n x 2n)
-  HeldRemainderMaps maps_;            // Phi, Gamma
-  double tension0_ = 0.0;             // root tension at q = 0 [N]
-  Eigen::VectorXd tension_gradient_;  // its gradient in q (n) [N/m ...]
-  bool single_ = true;                // the products in float
-  Eigen::MatrixXf deltas_f_;          // the velocities' rows of P - I, and Phi - I (3n x 2n)
-  Eigen::MatrixXf gamma_f_;           // Gamma (2n x n)
+  ModalModel coarse_;          // the model on the remainder's rule
+  ModalRemainder remainder_;   // its remainder evaluator
+  Eigen::MatrixXd predictor_;  // P = I + (h/2) A (2n x 2n)
+  HeldRemainderMaps maps_;     // Phi, Gamma
+  bool single_ = true;         // the products in float
+  Eigen::MatrixXf deltas_f_;   // the velocities' rows of P - I, and Phi - I (3n x 2n)
+  Eigen::MatrixXf gamma_f_;    // Gamma (2n x n)
   // flow fields and geometry
   FlowFieldParams flow_;
   Vec3 r_TH_ = Vec3::Zero();  // hose exit in T [m]

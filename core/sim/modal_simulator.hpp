@@ -180,6 +180,8 @@ class ModalSimWorkspace {
   ModalLoadsInput loads;                              ///< the air and the frame over a step
   ModalShape shape;                                   ///< the hose at the quadrature points
   CoordinateVector remainder;                         ///< explicit remainder R (n)
+  CoordinateVector published;                         ///< published coefficients c (n)
+  CoordinateVector published_rate;                    ///< their rates c dot (n)
   std::array<Vec3, kMaxFlowPoints> points{};          ///< where the air is sampled, in A [m]
   std::array<Vec3, kMaxFlowPoints> air_samples{};     ///< the air there, in A [m/s]
   EnvironmentWorkspace environment;                   ///< the flow field's scratch
@@ -196,7 +198,10 @@ class ModalSimWorkspace {
 SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& workspace,
                     const SimInputs& inputs) noexcept;
 
-/// The outputs of `state`: coefficients, basket pose and velocities in W and A, root tension.
+/// The outputs of `state`: the published coefficients (ModalModel::PublishedCoefficients, for
+/// every method), basket pose and velocities in W and A, and the root tension by the axial force
+/// balance (ModalModel::RootTension) in the air and frame motion of the last step, on the
+/// model's rule (on the remainder's rule for the held method, whose air is sampled there).
 /// Real-time safe.
 void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
                   ModalSimWorkspace& workspace, SimOutputs& outputs) noexcept;

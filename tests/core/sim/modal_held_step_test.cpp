@@ -276,7 +276,6 @@ TEST(ModalHeldStep, StepsAllocateNothing) {
     const HoseFrame frame = s.environment.Frame(in.tanker, state);
     held.Step(ws, in, frame, state, frame_loads, y.data());
     s.environment.Advance(frame, state);
-    (void)held.RootTension(y.data());
   }
   EXPECT_EQ(counter.count(), 0u);
 }

@@ -23,6 +23,7 @@
 #include "core/sim/scenario_run.hpp"
 #include "core/solver/imex_integrator.hpp"
 #include "tests/support/alloc_counter.hpp"
+#include "tests/support/golden.hpp"
 #include "tests/support/test_config.hpp"
 
 namespace aar {
@@ -190,8 +191,13 @@ TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
   a.Snapshot(sa);
   b.Snapshot(sb);
   EXPECT_EQ(Hash(sa.y), Hash(sb.y));
-  std::printf("final state hash of approach.yaml with turbulence: %016llx\n",
-              static_cast<unsigned long long>(Hash(sa.y)));
+  // and the same bits as the stored run: a change of the numerics shows here first
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(Hash(sa.y)));
+  EXPECT_EQ(hash, test::StoredGolden("modal.approach.turbulence.final_state"))
+      << "the final state of approach.yaml with turbulence changed: if the numerics changed on "
+         "purpose, store the new hash in "
+      << test::GoldenPath() << " and give the reason in the commit";
   // replay from a snapshot is bit-identical too
   ModalSimulator c(HoseSimParamsFromConfig(config));
   ModalSimState mid = c.MakeState();
@@ -541,6 +547,8 @@ TEST(ModalSimulatorRelinearisation, AdoptStateAllocatesNothing) {
 }
 
 TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
+  // the coordinates are carried over; the published tangent coefficients also carry the
+  // companions' motion, which depends on each model's steady curvature, so the state is compared
   const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
   const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
   ModalSimulator a(HoseSimParamsFromConfig(config));
@@ -549,14 +557,16 @@ TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
   p.hose_length_m = 28.0;
   ModalSimulator b(HoseSimParamsFromConfig(config), p, a.description().revision + 1);
   b.AdoptState(a);
-  for (int d = 0; d < 3; ++d) {
-    const DirectionCoefficients& ca = a.outputs().coefficients[static_cast<std::size_t>(d)];
-    const DirectionCoefficients& cb = b.outputs().coefficients[static_cast<std::size_t>(d)];
-    ASSERT_EQ(ca.n, cb.n);
-    for (int k = 0; k < ca.n; ++k) {
-      EXPECT_EQ(cb.c[static_cast<std::size_t>(k)], ca.c[static_cast<std::size_t>(k)]);
-      EXPECT_EQ(cb.c_dot[static_cast<std::size_t>(k)], ca.c_dot[static_cast<std::size_t>(k)]);
-    }
+  ModalSimState sa = a.MakeState();
+  ModalSimState sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  const int n = a.model().size();
+  ASSERT_EQ(b.model().size(), n);
+  // hose coordinates and their rates: (q, q dot) without the two basket rotations each
+  for (int j = 0; j < 2 * n; ++j) {
+    if (j % n >= n - 2) continue;
+    EXPECT_EQ(sb.y[static_cast<std::size_t>(j)], sa.y[static_cast<std::size_t>(j)]) << j;
   }
   EXPECT_EQ(b.outputs().hose_length_m, 28.0);
   EXPECT_EQ(b.description().length_m, 28.0);
