@@ -14,6 +14,7 @@
 #include "core/flow/turbulence.hpp"
 #include "core/flow/wake_vortex.hpp"
 #include "core/hose/basis.hpp"
+#include "core/sim/sim_params.hpp"
 
 namespace aar {
 
@@ -68,6 +69,9 @@ struct HoseConfig {
   bool normal_mode_basis = false;  ///< basis: eigenfunctions of seed (7) (false) or normal modes
   std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< ARKODE DIRK table name
   std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
+  ModalIntegratorMethod integrator_method = ModalIntegratorMethod::kArkode;  ///< frame integration
+  int remainder_points = 28;  ///< held method: Gauss points of the remainder; 0 = the model's [-]
+  int mean_field_stations = 11;  ///< held method: wake/slipstream stations; 0 = every point [-]
   RelinearisationConfig relinearisation;  ///< re-linearisation about new flight conditions
 };
 

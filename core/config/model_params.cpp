@@ -179,6 +179,9 @@ HoseSimParams HoseSimParamsFromConfig(const Config& config,
   p.modal = ModalModelParamsFromConfig(config);
   p.integrator.implicit_table = config.hose.implicit_table;
   p.integrator.explicit_table = config.hose.explicit_table;
+  p.integrator.method = config.hose.integrator_method;
+  p.integrator.remainder_points = config.hose.remainder_points;
+  p.integrator.mean_field_stations = config.hose.mean_field_stations;
   p.relinearisation = RelinearisationParamsFromConfig(config);
   p.reference = ReferenceModelParamsFromConfig(config);
   p.reference_integrator.rtol = config.reference.rtol;

@@ -12,6 +12,7 @@
 #include "core/common/realtime_check.hpp"
 #include "core/drogue/basket_body.hpp"
 #include "core/solver/imex_integrator.hpp"
+#include "core/solver/linear_rk.hpp"
 
 namespace aar {
 namespace {
@@ -33,17 +34,130 @@ void ModalRhs(double, const double* y, double* g, void* user) noexcept {
   out.tail(n).noalias() = hose.mass_inverse() * ws->remainder.head(n);
 }
 
+/// The same g with the remainder in one pass (ModalRemainder), for LinearRkStep.
+void OnePassRhs(double, const double* y, double* g, void* user) noexcept {
+  auto* ws = static_cast<ModalSimWorkspace*>(user);
+  const ModalSimModel& model = ws->model();
+  const ModalRemainder& remainder = *model.remainder();
+  const int n = model.size();
+  double* r = ws->remainder.data();
+  remainder.Kinematics(y, y + n, *ws->one_pass);
+  remainder.Forces(*ws->one_pass, ws->loads, false, r);
+  remainder.AddLinearPart(y, y + n, r);
+  Eigen::Map<Eigen::VectorXd> rv(r, n);
+  rv += ws->loads.frame_forces.head(n);
+  Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
+  out.head(n).setZero();
+  out.tail(n).noalias() = model.hose().mass_inverse() * rv;
+}
+
+/// The step and tables of `model`'s integration.
+ImexParams IntegratorParams(const HoseSimParams& params) {
+  ImexParams ip;
+  ip.dt = params.environment.dt_s;
+  ip.implicit_table = params.integrator.implicit_table;
+  ip.explicit_table = params.integrator.explicit_table;
+  return ip;
+}
+
+/// The basket of (q, q dot) into shape.x0, x0_dot, axis_D, omega_D: with the whole hose for the
+/// ARKODE and stages methods, the basket alone for the held one.
+void BasketShape(const ModalSimModel& model, ModalSimWorkspace& ws, const double* q,
+                 const double* v) noexcept {
+  const ModalHeldStep* held = model.held();
+  if (held == nullptr) {
+    model.hose().Shape(q, v, ws.shape);
+    return;
+  }
+  ModalRemainderWorkspace& rw = ws.held->remainder;
+  held->remainder().Coupling(q, v, rw);
+  ws.shape.x0 = rw.x0;
+  ws.shape.x0_dot = rw.x0_dot;
+  ws.shape.axis_D = rw.axis_D;
+  ws.shape.omega_D = rw.omega_D;
+}
+
+/// The frame's loads of `in`, `frame` that every method takes: the exit's motion and the density.
+void FrameLoads(const ModalSimModel& model, const SimInputs& in, const HoseFrame& frame,
+                ModalLoadsInput& loads) noexcept {
+  // the steady part of the exit's acceleration is in the steady state (apparent gravity)
+  loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - model.a_steady_A();
+  loads.w_A = frame.w_A;
+  loads.dw_A = frame.dw_A;
+  loads.density = Isa(model.params().atmosphere, in.tanker.pressure_altitude_m).density;
+}
+
+/// The loads of one frame of the ARKODE or stages method at state.y: the hose at the start of
+/// the frame in ws.shape, the air along it as it is then (held over the frame) and the frame's
+/// loads in ws.loads.
+SimStatus StageLoads(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,
+                     const SimInputs& in, const HoseFrame& frame) noexcept {
+  const ModalModel& hose = model.hose();
+  const int n = model.size();
+  ModalShape& shape = ws.shape;
+  ModalLoadsInput& loads = ws.loads;
+  const double* q = state.y.data();
+  hose.Shape(q, q + n, shape);
+  const int nq = hose.points();
+  for (int i = 0; i < nq; ++i) {
+    ws.points[static_cast<std::size_t>(i)] = shape.r[static_cast<std::size_t>(i)];
+  }
+  ws.points[static_cast<std::size_t>(nq)] = shape.x0;
+  const std::span<const Vec3> p(ws.points.data(), static_cast<std::size_t>(nq + 1));
+  const std::span<Vec3> air(ws.air_samples.data(), static_cast<std::size_t>(nq + 1));
+  if (!model.environment().Air(in, frame, state.environment, ws.environment, p, air)) {
+    return SimStatus::kBadInput;
+  }
+  for (int i = 0; i < nq; ++i) {
+    loads.air_A[static_cast<std::size_t>(i)] = ws.air_samples[static_cast<std::size_t>(i)];
+  }
+  loads.air_basket_A = ws.air_samples[static_cast<std::size_t>(nq)];
+  FrameLoads(model, in, frame, loads);
+  hose.FrameAndContactForces(shape, loads, loads.frame_forces.data());
+  return SimStatus::kOk;
+}
+
+/// The integrator's status as the simulator's.
+SimStatus StatusOf(IntegratorStatus st) noexcept {
+  if (st == IntegratorStatus::kOk) return SimStatus::kOk;
+  return st == IntegratorStatus::kNonFinite ? SimStatus::kNonFinite : SimStatus::kSolverFailure;
+}
+
+/// One frame of the ARKODE or stages method from `y` in place, with the loads in ws.loads.
+SimStatus StageStep(const ModalSimModel& model, ModalSimWorkspace& ws, double t,
+                    double* y) noexcept {
+  return StatusOf(ws.integrator
+                      ? ws.integrator->Step(t, y)
+                      : LinearRkStep(*model.stages(), *ws.stages, t, y, &OnePassRhs, &ws));
+}
+
+/// One frame of the held method from state.y into ws.y_next, with the generalised loads in
+/// ws.loads.frame_forces (zero: none) held over the frame.
+SimStatus HeldFrame(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,
+                    const SimInputs& in, const HoseFrame& frame) noexcept {
+  FrameLoads(model, in, frame, ws.loads);
+  ws.y_next = state.y;
+  return model.held()->Step(*ws.held, in, frame, state.environment, ws.loads, ws.y_next.data());
+}
+
 /// A 6-vector of a force (or impulse) and a moment about the coupling point.
 using Wrench = Eigen::Matrix<double, 6, 1>;
 
+/// Whether the frame may need the docking step: a receiver is there or the basket is not free.
+bool DockingInPlay(const ModalSimState& state, const SimInputs& in) noexcept {
+  return in.receiver_present || state.docking.report.phase != DockingPhase::kFree;
+}
+
 /// Runs the frame's docking step for the receiver of `in` against the basket of ws.shape (the
-/// frame start) and adds the contact loads to loads.frame_forces (the coupling spring follows
-/// the integrator step, CouplingSpringStage); the docking state
-/// after the frame is left in ws.docking_next, the loads in `wrench` and the first moments of the
-/// impulse in `moments`. Returns whether any load acts.
+/// frame start). The basket's free accelerations (v_0 dot, omega dot without contact) are
+/// `free_acceleration` when given (the held method's mean over its free step), else evaluated
+/// at the frame start from the model's remainder in ws.loads (ws.shape is scratch then). The
+/// docking state after the frame is left in ws.docking_next, the contact loads (constant over
+/// the frame; the coupling spring follows the step, CouplingSpringStage) in `wrench` and the
+/// first moments of the impulse in `moments`. Returns whether any load acts.
 bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,
-                  const SimInputs& in, const HoseFrame& frame, Wrench& wrench,
-                  Wrench& moments) noexcept {
+                  const SimInputs& in, const HoseFrame& frame, const Wrench* free_acceleration,
+                  Wrench& wrench, Wrench& moments) noexcept {
   const ModalModel& hose = model.hose();
   const DockingParams& docking = model.docking();
   const ModalDockingState& ds = state.docking;
@@ -52,7 +166,7 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
   moments.setZero();
   ws.docking_next = ds.docking;
   ws.docking_out.events.Clear();
-  if (!in.receiver_present && ds.report.phase == DockingPhase::kFree) {
+  if (!DockingInPlay(state, in)) {
     ws.docking_out.phase = DockingPhase::kFree;
     ws.docking_out.coupled_receiver_id = 0;
     ws.docking_out.captured = false;
@@ -79,7 +193,10 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
   const ProbeMotion& probe = di.probes[0];
   const bool near = coupled || (probe.active && ProbeNearBasket(docking, probe, b.p_AD,
                                                                 (probe.v_AP - b.v_AD).norm(), dt));
-  if (near) {
+  if (near && free_acceleration != nullptr) {
+    b.a_free_AD = free_acceleration->head<3>();
+    b.dw_free_A = free_acceleration->tail<3>();
+  } else if (near) {
     // the basket's free accelerations: q ddot = M^-1 (R - K q - C q dot) (ws.shape is scratch
     // from here on)
     const double* q = state.y.data();
@@ -100,23 +217,31 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
   StepDocking(docking, ws.docking_next, ws.docking, di, dt, ws.docking_out);
   const DockingOutputs& out = ws.docking_out;
   const ContactLoads& cl = out.loads;
-  bool acts = false;
   if (cl.impulse_A.squaredNorm() > 0.0 || cl.angular_impulse_A.squaredNorm() > 0.0) {
     wrench.head<3>() = cl.force_A;
     wrench.tail<3>() = cl.moment_A;
     moments.head<3>() = cl.impulse_moment_A;
     moments.tail<3>() = cl.angular_impulse_moment_A;
-    acts = true;
+    return true;
   }
-  if (acts) {
-    ws.loads.frame_forces.head(n).noalias() += model.basket_jacobian().transpose() * wrench;
-  }
-  return acts;
+  return false;
+}
+
+/// The impulse's timing within the frame: the held mean force moves the basket by G J dt / 2 by
+/// the frame's end, the sub-stepped contact by G S (docs/docking.md); added to ws.y_next.
+void ImpulseTiming(const ModalSimModel& model, ModalSimWorkspace& ws,
+                   const Wrench& moments) noexcept {
+  const int n = model.size();
+  Wrench impulse;
+  impulse.head<3>() = ws.docking_out.loads.impulse_A;
+  impulse.tail<3>() = ws.docking_out.loads.angular_impulse_A;
+  ws.y_next.head(n).noalias() += model.basket_response() * (moments - 0.5 * model.dt() * impulse);
 }
 
 /// While the probe stays latched over the whole frame: the coupling spring's constant force over
-/// the frame, solved implicitly from the frame's discrete response (core/sim/sim_docking.hpp) and
-/// added to ws.y_next by superposition; added to `wrench` too.
+/// the frame, solved implicitly from the frame's discrete response of the model's method
+/// (core/sim/sim_docking.hpp, ModalSimModel::wrench_response) and added to ws.y_next by
+/// superposition; added to `wrench` too.
 void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
                          ModalSimWorkspace& ws, Wrench& wrench) noexcept {
   const DockingOutputs& out = ws.docking_out;
@@ -135,9 +260,9 @@ void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
   const Vec3 v_free = phi_t * ws.y_next.tail(n);
   const Mat3 g_tt = model.mobility().topLeftCorner<3, 3>();
   const Vec3 force =
-      ImplicitCouplingForce(CouplingSpringFor(model.docking(), g_tt), ws.force_response_x,
-                            ws.force_response_v, x_free, v_free, hold_end, hold_velocity_end);
-  ws.y_next.noalias() += ws.force_response * force;
+      ImplicitCouplingForce(CouplingSpringFor(model.docking(), g_tt), model.force_response_x(),
+                            model.force_response_v(), x_free, v_free, hold_end, hold_velocity_end);
+  ws.y_next.noalias() += model.wrench_response().leftCols<3>() * force;
   wrench.head<3>() += force;
 }
 
@@ -285,7 +410,22 @@ ModalSimModel::ModalSimModel(const HoseSimParams& params, const LinearisationPoi
       a_steady_A_(Vec3(0.0, 0.0, kStandardGravity) - point.apparent_gravity_A),
       a_(hose_.FirstOrderMatrix()) {
   BuildDescription(revision);
+  const ModalIntegratorParams& integrator = params.integrator;
+  switch (integrator.method) {
+    case ModalIntegratorMethod::kArkode:
+      break;
+    case ModalIntegratorMethod::kStages:
+      stages_ = std::make_unique<const LinearRkOperators>(a_, IntegratorParams(params));
+      remainder_ = std::make_unique<const ModalRemainder>(hose_);
+      break;
+    case ModalIntegratorMethod::kHeld:
+      held_ = std::make_unique<const ModalHeldStep>(
+          hose_, environment_, IntegratorParams(params),
+          HeldStepParams{integrator.remainder_points, integrator.mean_field_stations});
+      break;
+  }
   BuildBasketResponse();
+  MeasureWrenchResponse();
 }
 
 void ModalSimModel::BuildBasketResponse() {
@@ -308,6 +448,40 @@ void ModalSimModel::BuildBasketResponse() {
   held_mobility_.bottomRightCorner<3, 3>() =
       mobility_.bottomRightCorner<3, 3>() - g_rt * g_tt.inverse() * g_rt.transpose();
 }
+
+void ModalSimModel::MeasureWrenchResponse() {
+  // one frame of this model's method from rest in steady air per direction, under a constant
+  // force (moment) at the coupling point; the remainder is of second order in a displacement
+  // this small, so the response is the linear model's discrete one
+  constexpr double kProbeLoad = 100.0;  // [N or N m]
+  ModalSimWorkspace ws(*this);
+  ModalLoadsInput& loads = ws.loads;
+  // the frame's end from rest under the generalised load `wrench` (zero at rest in steady air
+  // but for round-off, which the difference below removes)
+  const auto end_under = [&](const Eigen::Matrix<double, 6, 1>& wrench) {
+    loads = hose_.steady_air();
+    loads.frame_forces.head(n_) = phi_.transpose() * wrench;
+    ws.y_next.setZero();
+    const SimStatus st = held_ ? held_->StepInSteadyAir(*ws.held, loads, ws.y_next.data())
+                               : StageStep(*this, ws, 0.0, ws.y_next.data());
+    if (st != SimStatus::kOk) {
+      throw std::runtime_error("the modal integrator failed on the coupling's unit response");
+    }
+    return ModalStateVector(ws.y_next);
+  };
+  const ModalStateVector at_rest = end_under(Eigen::Matrix<double, 6, 1>::Zero());
+  wrench_response_ = WrenchResponse::Zero(2 * n_, 6);
+  for (int i = 0; i < 6; ++i) {
+    Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+    wrench(i) = kProbeLoad;
+    wrench_response_.col(i) = (end_under(wrench) - at_rest) / kProbeLoad;
+  }
+  const auto phi_t = phi_.topRows<3>();
+  force_response_x_ = phi_t * wrench_response_.topLeftCorner(n_, 3);
+  force_response_v_ = phi_t * wrench_response_.bottomLeftCorner(n_, 3);
+}
+
+ModalSimModel::~ModalSimModel() = default;
 
 void ModalSimModel::BuildDescription(std::uint32_t revision) {
   HoseDescriptionData& d = description_;
@@ -413,33 +587,19 @@ ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
       model_(&model) {
   // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
   loads = model.hose().steady_air();
-  ImexParams ip;
-  ip.dt = model.dt();
-  ip.implicit_table = model.params().integrator.implicit_table;
-  ip.explicit_table = model.params().integrator.explicit_table;
-  integrator = std::make_unique<ImexIntegrator>(model.first_order_matrix(), &ModalRhs, this, ip);
-  // the response to a constant force at the coupling point: one step from rest in steady air
-  // per direction (the remainder is of second order in a displacement this small)
-  constexpr double kProbeForce = 100.0;  // [N]
-  const int n = model.size();
-  force_response =
-      Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 2 * kMaxModalCoordinates, 3>::Zero(2 * n, 3);
-  for (int i = 0; i < 3; ++i) {
-    Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
-    wrench(i) = kProbeForce;
-    loads.frame_forces.setZero();
-    loads.frame_forces.head(n) = model.basket_jacobian().transpose() * wrench;
-    y_next.setZero();
-    if (integrator->Step(0.0, y_next.data()) != IntegratorStatus::kOk) {
-      throw std::runtime_error("the modal integrator failed on the coupling's unit response");
-    }
-    force_response.col(i) = y_next / kProbeForce;
+  switch (model.method()) {
+    case ModalIntegratorMethod::kArkode:
+      integrator = std::make_unique<ImexIntegrator>(model.first_order_matrix(), &ModalRhs, this,
+                                                    IntegratorParams(model.params()));
+      break;
+    case ModalIntegratorMethod::kStages:
+      stages = std::make_unique<LinearRkWorkspace>(*model.stages());
+      one_pass = std::make_unique<ModalRemainderWorkspace>();
+      break;
+    case ModalIntegratorMethod::kHeld:
+      held = std::make_unique<ModalHeldStepWorkspace>(*model.held());
+      break;
   }
-  loads = model.hose().steady_air();
-  y_next.setZero();
-  const auto phi_t = model.basket_jacobian().topRows<3>();
-  force_response_x = phi_t * force_response.topRows(n);
-  force_response_v = phi_t * force_response.bottomRows(n);
 }
 
 ModalSimWorkspace::~ModalSimWorkspace() = default;
@@ -456,7 +616,12 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.status = state.status;
   const double* q = state.y.data();
   const double* v = q + n;
-  hose.Shape(q, v, shape);
+  // the hose on the rule its air was sampled on (the held step's remainder rule, else the
+  // model's), for the root tension; the basket is the same on either rule
+  const ModalHeldStep* held = model.held();
+  const ModalModel& tension_model = held != nullptr ? held->remainder_model() : hose;
+  const ModalLoadsInput& loads = held != nullptr ? workspace.held->loads : workspace.loads;
+  tension_model.Shape(q, v, shape, held == nullptr);
   o.p_WH = frame.p_WH;
   o.q_WA = Quat(frame.R_WA);
   o.v_WH = frame.v_WH;
@@ -490,7 +655,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
   o.hose_length_m = hose.params().steady.length;
   // the axial force balance at the end of the step, in the air and frame motion of the step
-  o.tension_root_N = hose.RootTension(shape, q, workspace.loads);
+  o.tension_root_N = tension_model.RootTension(shape, q, loads);
   PublishDocking(state.docking.report, o);
 }
 
@@ -510,53 +675,46 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
   const int n = model.size();
   const HoseFrame frame = environment.Frame(in.tanker, state.environment);
   if (!in.freeze) {
-    // the air along the hose as it is at the start of the frame, held over the frame
-    ModalShape& shape = ws.shape;
-    ModalLoadsInput& loads = ws.loads;
-    const double* q = state.y.data();
-    hose.Shape(q, q + n, shape);
-    const int nq = hose.points();
-    for (int i = 0; i < nq; ++i) {
-      ws.points[static_cast<std::size_t>(i)] = shape.r[static_cast<std::size_t>(i)];
-    }
-    ws.points[static_cast<std::size_t>(nq)] = shape.x0;
-    const std::span<const Vec3> p(ws.points.data(), static_cast<std::size_t>(nq + 1));
-    const std::span<Vec3> air(ws.air_samples.data(), static_cast<std::size_t>(nq + 1));
-    if (!environment.Air(in, frame, state.environment, ws.environment, p, air)) {
-      state.status = SimStatus::kBadInput;
-      return state.status;
-    }
-    for (int i = 0; i < nq; ++i) {
-      loads.air_A[static_cast<std::size_t>(i)] = ws.air_samples[static_cast<std::size_t>(i)];
-    }
-    loads.air_basket_A = ws.air_samples[static_cast<std::size_t>(nq)];
-    // the steady part of the exit's acceleration is in the steady state (apparent gravity)
-    loads.a_origin_A = frame.R_WA.transpose() * frame.a_WH - model.a_steady_A();
-    loads.w_A = frame.w_A;
-    loads.dw_A = frame.dw_A;
-    loads.density = Isa(model.params().atmosphere, in.tanker.pressure_altitude_m).density;
-    hose.FrameAndContactForces(shape, loads, loads.frame_forces.data());
     Wrench wrench, moments;
-    const bool docking_loads = DockingStage(model, state, ws, in, frame, wrench, moments);
-    ws.y_next = state.y;
-    const IntegratorStatus st = ws.integrator->Step(state.time_s, ws.y_next.data());
-    if (st != IntegratorStatus::kOk) {
-      state.status =
-          st == IntegratorStatus::kNonFinite ? SimStatus::kNonFinite : SimStatus::kSolverFailure;
-      return state.status;
+    bool docking_loads = false;
+    if (model.held() == nullptr) {
+      SimStatus st = StageLoads(model, state, ws, in, frame);
+      if (st == SimStatus::kOk) {
+        docking_loads = DockingStage(model, state, ws, in, frame, nullptr, wrench, moments);
+        if (docking_loads) {
+          ws.loads.frame_forces.head(n).noalias() += model.basket_jacobian().transpose() * wrench;
+        }
+        ws.y_next = state.y;
+        st = StageStep(model, ws, state.time_s, ws.y_next.data());
+      }
+      if (st != SimStatus::kOk) {
+        state.status = st;
+        return state.status;
+      }
+    } else {
+      // the free frame first: the held step is linear in a load held over the frame, so the
+      // contact's part is added after it from the model's response to it
+      ws.loads.frame_forces.head(n).setZero();
+      const SimStatus st = HeldFrame(model, state, ws, in, frame);
+      if (st != SimStatus::kOk) {
+        state.status = st;
+        return state.status;
+      }
+      if (DockingInPlay(state, in)) {
+        BasketShape(model, ws, state.y.data(), state.y.data() + n);
+        // the basket's mean free accelerations over the frame
+        const Wrench a_free =
+            model.basket_jacobian() * (ws.y_next.tail(n) - state.y.tail(n)) / model.dt();
+        docking_loads = DockingStage(model, state, ws, in, frame, &a_free, wrench, moments);
+        if (docking_loads) ws.y_next.noalias() += model.wrench_response() * wrench;
+      } else {
+        DockingStage(model, state, ws, in, frame, nullptr, wrench, moments);
+      }
     }
-    if (docking_loads) {
-      // the impulse's timing within the frame: the held mean force moves the basket by
-      // G J dt / 2 by the frame's end, the sub-stepped contact by G S (docs/docking.md)
-      Wrench impulse;
-      impulse.head<3>() = ws.docking_out.loads.impulse_A;
-      impulse.tail<3>() = ws.docking_out.loads.angular_impulse_A;
-      ws.y_next.head(n).noalias() +=
-          model.basket_response() * (moments - 0.5 * model.dt() * impulse);
-    }
+    if (docking_loads) ImpulseTiming(model, ws, moments);
     CouplingSpringStage(model, state, ws, wrench);
-    hose.Shape(ws.y_next.data(), ws.y_next.data() + n, shape);
-    const double excursion = (shape.x0 - hose.steady().p_drogue_A).norm();
+    BasketShape(model, ws, ws.y_next.data(), ws.y_next.data() + n);
+    const double excursion = (ws.shape.x0 - hose.steady().p_drogue_A).norm();
     const double rotation = std::hypot(ws.y_next(n - 2), ws.y_next(n - 1));
     if (!(excursion < kMaxExcursionShare * hose.params().steady.length) ||
         !(rotation < kMaxBasketRotation)) {
@@ -564,7 +722,7 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
       return state.status;
     }
     state.y = ws.y_next;
-    CommitDocking(model, state, ws, shape, wrench);
+    CommitDocking(model, state, ws, ws.shape, wrench);
   } else {
     state.docking.report.events.Clear();
   }

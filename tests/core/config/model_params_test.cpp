@@ -48,6 +48,18 @@ TEST(ModelParams, FlowSwitchesReachTheParameters) {
                   .turbulence_enabled);
 }
 
+TEST(ModelParams, TheIntegratorMethodAndItsCountsReachTheParameters) {
+  const HoseSimParams p =
+      test::TestSimParams({"hose.integrator.method=held", "hose.integrator.remainder_points=20",
+                           "hose.integrator.mean_field_stations=7"});
+  EXPECT_EQ(p.integrator.method, ModalIntegratorMethod::kHeld);
+  EXPECT_EQ(p.integrator.remainder_points, 20);
+  EXPECT_EQ(p.integrator.mean_field_stations, 7);
+  EXPECT_EQ(test::TestSimParams({"hose.integrator.method=stages"}).integrator.method,
+            ModalIntegratorMethod::kStages);
+  EXPECT_EQ(test::TestSimParams().integrator.method, ModalIntegratorMethod::kArkode);
+}
+
 TEST(ModelParams, AnUnreadableTableIsAnInputError) {
   const Config c = test::TestConfig(
       {"flow.receiver_bow_wave.enabled=true", "receiver.flow_table=/nonexistent/table.txt"});

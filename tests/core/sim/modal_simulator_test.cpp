@@ -213,21 +213,59 @@ TEST(ModalSimulator, NoGrowthAtTheFrameStepWithTheStiffAxialModes) {
 }
 
 TEST(ModalSimulator, AllocatesNothingOverTenThousandStepsWithEveryFlowFieldOn) {
-  const Config config = LoadConfig(
-      kDefaultConfig, {"flow.receiver_bow_wave.enabled=true", "flow.turbulence.enabled=true",
-                       "flow.turbulence.severity=moderate"});
-  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
-  ModalSimulator sim(HoseSimParamsFromConfig(config));
-  ModalSimState snapshot = sim.MakeState();
-  test::AllocationCounter counter;
-  for (int k = 0; k < 10000; ++k) {
-    const SimInputs in =
-        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), 0.01 * (k % 4000));
-    sim.Step(in);
-    sim.Snapshot(snapshot);
+  for (const char* method : {"arkode", "stages", "held"}) {
+    SCOPED_TRACE(method);
+    const Config config = LoadConfig(
+        kDefaultConfig,
+        {"flow.receiver_bow_wave.enabled=true", "flow.turbulence.enabled=true",
+         "flow.turbulence.severity=moderate", std::string("hose.integrator.method=") + method});
+    const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+    ModalSimulator sim(HoseSimParamsFromConfig(config));
+    ModalSimState snapshot = sim.MakeState();
+    test::AllocationCounter counter;
+    for (int k = 0; k < 10000; ++k) {
+      const SimInputs in =
+          ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), 0.01 * (k % 4000));
+      sim.Step(in);
+      sim.Snapshot(snapshot);
+    }
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_EQ(sim.outputs().status, SimStatus::kOk);
   }
-  EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(sim.outputs().status, SimStatus::kOk);
+}
+
+TEST(ModalSimulator, TheStagesMethodGivesTheArkodeStates) {
+  // the same stages from the same tables with the remainder evaluated in one pass: round-off of
+  // a few eps of |y| per stage, amplified by the condition of I - h a_ii A (< 10), over 4 stages
+  // and 2000 frames of the approach with every flow field on: 2000 x 4 x 10 eps = 1.8e-11
+  constexpr int kFrames = 2000;
+  constexpr double kSameMethodRel = kFrames * 4 * 10 * kEps;
+  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+  const std::vector<std::string> every = {"flow.receiver_bow_wave.enabled=true",
+                                          "flow.turbulence.enabled=true",
+                                          "flow.turbulence.severity=moderate"};
+  std::vector<std::string> stages_sets = every;
+  stages_sets.push_back("hose.integrator.method=stages");
+  const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, every);
+  const Config stages_config = LoadConfigForScenario(kDefaultConfig, scenario, stages_sets);
+  ModalSimulator arkode(HoseSimParamsFromConfig(arkode_config));
+  ModalSimulator stages(HoseSimParamsFromConfig(stages_config));
+  ModalSimState a = arkode.MakeState();
+  ModalSimState b = stages.MakeState();
+  double largest = 0.0;
+  double difference = 0.0;
+  for (int k = 0; k < kFrames; ++k) {
+    const SimInputs in =
+        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(arkode_config), 0.01 * k);
+    ASSERT_EQ(arkode.Step(in), SimStatus::kOk);
+    ASSERT_EQ(stages.Step(in), SimStatus::kOk);
+    arkode.Snapshot(a);
+    stages.Snapshot(b);
+    largest = std::max(largest, a.y.cwiseAbs().maxCoeff());
+    difference = std::max(difference, (a.y - b.y).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(difference, kSameMethodRel * largest);
+  EXPECT_GT(largest, 0.0);
 }
 
 TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
@@ -294,6 +332,30 @@ TEST(ModalSimulator, OneModelServesEverySeedBitForBit) {
   on_shared.Reset();  // the seed holds after a reset
   own.Reset();
   EXPECT_EQ(own.state().environment.turbulence.x[0], on_shared.state().environment.turbulence.x[0]);
+}
+
+TEST(ModalSimulator, TheHeldMethodIsDeterministicAndReplays) {
+  const Scenario scenario = LoadScenario(kScenarios + "approach.yaml");
+  const Config config = LoadConfigForScenario(
+      kDefaultConfig, scenario, {"flow.turbulence.enabled=true", "hose.integrator.method=held"});
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  ModalSimulator a(HoseSimParamsFromConfig(config));
+  ModalSimulator b(HoseSimParamsFromConfig(config));
+  ModalSimState mid = b.MakeState();
+  for (int k = 0; k < 600; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, geometry, 0.01 * k);
+    a.Step(in);
+    b.Step(in);
+    if (k == 299) b.Snapshot(mid);
+  }
+  ModalSimState sa = a.MakeState(), sb = b.MakeState();
+  a.Snapshot(sa);
+  b.Snapshot(sb);
+  EXPECT_EQ(Hash(sa.y), Hash(sb.y));
+  b.Restore(mid);
+  for (int k = 300; k < 600; ++k) b.Step(ScenarioInputsAt(scenario, geometry, 0.01 * k));
+  b.Snapshot(sb);
+  EXPECT_EQ(Hash(sa.y), Hash(sb.y));
 }
 
 TEST(ModalSimulator, NonFiniteInputIsRejectedAndTheStateKept) {
@@ -635,7 +697,24 @@ using test::Approach;
 using test::DockingRun;
 using test::EventLog;
 
-TEST(ModalDocking, ACentredApproachInTheWindowCapturesWithoutAJump) {
+/// The docking tests of the modal simulator, run with every integration method
+/// (hose.integrator.method): each takes the contact and the coupling spring through its own
+/// frame response.
+class ModalDocking : public ::testing::TestWithParam<const char*> {
+ protected:
+  /// `overrides` with this test's method.
+  static std::vector<std::string> With(std::vector<std::string> overrides = {}) {
+    overrides.push_back(std::string("hose.integrator.method=") + GetParam());
+    return overrides;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, ModalDocking, ::testing::Values("arkode", "stages", "held"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           return std::string(param.param);
+                         });
+
+TEST_P(ModalDocking, ACentredApproachInTheWindowCapturesWithoutAJump) {
   // issue acceptance: across the capture the basket may not move by more than 1 mm beyond the
   // probe's own motion in that frame
   constexpr double kJump = 1e-3;      // [m]
@@ -643,7 +722,7 @@ TEST(ModalDocking, ACentredApproachInTheWindowCapturesWithoutAJump) {
   constexpr double kCentring = 2e-3;  // offset after 1 s: 15 mm e^{-5} and the spring [m]
   for (const char* rate : {"node.rate_hz=50", "node.rate_hz=100", "node.rate_hz=1000"}) {
     SCOPED_TRACE(rate);
-    DockingRun run({"node.publish_rate_hz=50", rate});
+    DockingRun run(With({"node.publish_rate_hz=50", rate}));
     EventLog log;
     const Vec3 x0 = TrailLateralDrop(run.sim().outputs().p_AD);
     const Vec3 axis = TrailLateralDrop(run.axis_A());
@@ -715,10 +794,10 @@ std::int64_t PullOut(DockingRun& run, EventLog& log, const Vec3& v_A, double max
   return -1;
 }
 
-TEST(ModalDocking, ABackOutDisconnectsAtThePullOutForceWithinOneFrame) {
+TEST_P(ModalDocking, ABackOutDisconnectsAtThePullOutForceWithinOneFrame) {
   for (const char* rate : {"node.rate_hz=50", "node.rate_hz=1000"}) {
     SCOPED_TRACE(rate);
-    DockingRun run({"node.publish_rate_hz=50", rate});
+    DockingRun run(With({"node.publish_rate_hz=50", rate}));
     EventLog log;
     CaptureAndHold(run, log);
     const DockingParams& p = run.params().docking;
@@ -749,10 +828,10 @@ TEST(ModalDocking, ABackOutDisconnectsAtThePullOutForceWithinOneFrame) {
   }
 }
 
-TEST(ModalDocking, AViolentDropBackBreaksAway) {
+TEST_P(ModalDocking, AViolentDropBackBreaksAway) {
   // the receiver drops back at 1.5 m/s and sideways at 1 m/s within one frame: the coupling has
   // to take the basket along at once, a pull far above the 4500 N weak link
-  DockingRun run;
+  DockingRun run(With());
   EventLog log;
   CaptureAndHold(run, log);
   const Vec3 across = (run.axis_A().cross(Vec3::UnitZ())).normalized();
@@ -769,9 +848,9 @@ TEST(ModalDocking, AViolentDropBackBreaksAway) {
               e->angle_rad / kDegToRad);
 }
 
-TEST(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
+TEST_P(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
   // the tip aimed at the rim tube (rim radius across the axis) at 1.5 m/s
-  DockingRun run;
+  DockingRun run(With());
   EventLog log;
   const double rim = run.params().docking.contact.basket.rim_radius;
   const Vec3 start = run.sim().outputs().p_AD;
@@ -789,17 +868,17 @@ TEST(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
               log.First(DockingEventKind::kContact)->impulse_Ns);
 }
 
-TEST(ModalDocking, TooSlowAClosureDoesNotLatch) {
+TEST_P(ModalDocking, TooSlowAClosureDoesNotLatch) {
   // 0.5 m/s, below the 1 m/s window: the seat stops the tip, no capture
-  DockingRun run;
+  DockingRun run(With());
   EventLog log;
   EXPECT_EQ(Approach(run, log, 0.5, Vec3::Zero(), 1.0, 1.0, 3.0), -1);
   EXPECT_EQ(log.Count(DockingEventKind::kCapture), 0);
   EXPECT_EQ(run.sim().outputs().docking.captures, 0U);
 }
 
-TEST(ModalDocking, ContactCaptureAndReleaseAllocateNothing) {
-  DockingRun run;
+TEST_P(ModalDocking, ContactCaptureAndReleaseAllocateNothing) {
+  DockingRun run(With());
   EventLog log;
   log.events.reserve(64);
   log.frames.reserve(64);
