@@ -35,11 +35,12 @@ hose:
   integrator:                   # ARKODE Butcher tables by name (implicit part, explicit part)
     implicit_table: ARKODE_ARK324L2SA_DIRK_4_2_3   # L-stable, order 3 (Kennedy & Carpenter 2003)
     explicit_table: ARKODE_ARK324L2SA_ERK_4_2_3    # its explicit partner; ARKODE_ERK_NONE = DIRK only
-    method: arkode              # arkode (ARKStep); stages: the same stages with precomputed operators (same results);
-                                # held: the remainder taken once per frame at its predicted midpoint and held
-                                # (~10x cheaper; its accuracy against arkode and the reference: docs/validation.md §4)
-    remainder_points: 28        # held: Gauss points of the remainder (0 = the model's 4n+16): within 0.12 mm of the
-                                # model's rule on the five scenarios (docs/validation.md §4)
+    method: held                # held: the remainder taken once per frame at its predicted midpoint and held (~9x
+                                # cheaper than arkode, within 2.7 mm of it and as far from the reference on the five
+                                # scenarios: docs/validation.md §4); arkode (ARKStep); stages: the same stages as arkode
+                                # with precomputed operators (same results)
+    remainder_points: 20        # held: Gauss points of the remainder (0 = the model's 4n+16): within 0.25 mm of 28
+                                # points (0.12 mm from the model's rule) on the five scenarios, 16 reach 1.8 mm (docs/validation.md §4)
     mean_field_stations: 11     # held: Chebyshev-Lobatto stations of the wake and slipstream, interpolated along the hose
                                 # (0 = at every point): within 0.5 mm of every point on the five scenarios (docs/validation.md §4)
   relinearisation:              # DESIGN §4.9: re-linearise about the measured flight condition (docs/validation.md §5)

@@ -703,8 +703,8 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
       if (DockingInPlay(state, in)) {
         BasketShape(model, ws, state.y.data(), state.y.data() + n);
         // the basket's mean free accelerations over the frame
-        const Wrench a_free =
-            model.basket_jacobian() * (ws.y_next.tail(n) - state.y.tail(n)) / model.dt();
+        ws.acceleration.head(n) = (ws.y_next.tail(n) - state.y.tail(n)) / model.dt();
+        const Wrench a_free = model.basket_jacobian() * ws.acceleration.head(n);
         docking_loads = DockingStage(model, state, ws, in, frame, &a_free, wrench, moments);
         if (docking_loads) ws.y_next.noalias() += model.wrench_response() * wrench;
       } else {

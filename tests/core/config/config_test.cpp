@@ -328,7 +328,7 @@ TEST(Config, IntegratorMethodIsReadWithItsCounts) {
   EXPECT_EQ(c.hose.integrator_method, ModalIntegratorMethod::kHeld);
   EXPECT_EQ(c.hose.remainder_points, 0);
   EXPECT_EQ(c.hose.mean_field_stations, 9);
-  EXPECT_EQ(LoadConfig(kDefaultConfig).hose.integrator_method, ModalIntegratorMethod::kArkode);
+  EXPECT_EQ(LoadConfig(kDefaultConfig).hose.integrator_method, ModalIntegratorMethod::kHeld);
 }
 
 TEST(ConfigRejects, MissingFile) {

@@ -57,7 +57,9 @@ TEST(ModelParams, TheIntegratorMethodAndItsCountsReachTheParameters) {
   EXPECT_EQ(p.integrator.mean_field_stations, 7);
   EXPECT_EQ(test::TestSimParams({"hose.integrator.method=stages"}).integrator.method,
             ModalIntegratorMethod::kStages);
-  EXPECT_EQ(test::TestSimParams().integrator.method, ModalIntegratorMethod::kArkode);
+  EXPECT_EQ(test::TestSimParams().integrator.method, ModalIntegratorMethod::kHeld);
+  EXPECT_EQ(test::TestSimParams({"hose.integrator.method=arkode"}).integrator.method,
+            ModalIntegratorMethod::kArkode);
 }
 
 TEST(ModelParams, AnUnreadableTableIsAnInputError) {

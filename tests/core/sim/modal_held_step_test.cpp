@@ -228,7 +228,8 @@ TEST(ModalHeldStep, SinglePrecisionStaysWithinAMicrometreOfDouble) {
 double HeldAgainstArkode(double rate_hz, double seconds) {
   const Scenario scenario = LoadScenario(kScenarios + "gust.yaml");
   const std::string rate = "node.rate_hz=" + std::to_string(rate_hz);
-  const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, {rate});
+  const Config arkode_config =
+      LoadConfigForScenario(kDefaultConfig, scenario, {rate, "hose.integrator.method=arkode"});
   const Config held_config =
       LoadConfigForScenario(kDefaultConfig, scenario, {rate, "hose.integrator.method=held"});
   ModalSimulator arkode(HoseSimParamsFromConfig(arkode_config));

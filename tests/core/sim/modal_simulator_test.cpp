@@ -246,7 +246,9 @@ TEST(ModalSimulator, TheStagesMethodGivesTheArkodeStates) {
                                           "flow.turbulence.severity=moderate"};
   std::vector<std::string> stages_sets = every;
   stages_sets.push_back("hose.integrator.method=stages");
-  const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, every);
+  std::vector<std::string> arkode_sets = every;
+  arkode_sets.push_back("hose.integrator.method=arkode");
+  const Config arkode_config = LoadConfigForScenario(kDefaultConfig, scenario, arkode_sets);
   const Config stages_config = LoadConfigForScenario(kDefaultConfig, scenario, stages_sets);
   ModalSimulator arkode(HoseSimParamsFromConfig(arkode_config));
   ModalSimulator stages(HoseSimParamsFromConfig(stages_config));
