@@ -289,8 +289,9 @@ int RunBatch(const BatchOptions& options) {
       options.jobs > 0 ? options.jobs : std::max(1U, std::thread::hardware_concurrency());
   std::fprintf(stderr,
                "aar_sim batch: %s: %zu runs (shard %zu/%zu), %zu shared models, %u worker "
-               "threads\n",
-               batch.source.c_str(), runs.size(), shard.index, shard.count, models.size(), jobs);
+               "%s\n",
+               batch.source.c_str(), runs.size(), shard.index, shard.count, models.size(), jobs,
+               jobs == 1 ? "thread" : "threads");
 
   const auto started = std::chrono::steady_clock::now();
   // the shared models, built in parallel: one per configuration, read-only afterwards
@@ -377,9 +378,9 @@ int RunBatch(const BatchOptions& options) {
     }
   }
   std::fprintf(stderr,
-               "aar_sim batch: %zu of %zu runs complete in %.2f s wall time on %u threads "
+               "aar_sim batch: %zu of %zu runs complete in %.2f s wall time on %u %s "
                "(%.0f frames/s); wrote %s.csv and %s.json\n",
-               runs.size() - bad, runs.size(), wall_s, jobs,
+               runs.size() - bad, runs.size(), wall_s, jobs, jobs == 1 ? "thread" : "threads",
                wall_s > 0.0 ? static_cast<double>(total_frames) / wall_s : 0.0, stem.c_str(),
                stem.c_str());
   return static_cast<int>(bad == 0 ? kExitOk : kExitFailure);

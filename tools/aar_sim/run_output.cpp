@@ -1,10 +1,13 @@
 #include "tools/aar_sim/run_output.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/app/gnuplot.hpp"
@@ -73,16 +76,60 @@ void WriteCoefficientHeader(std::ostream& out, const SimOutputs& first) {
   out << "\n";
 }
 
-/// One row of coefficients.csv.
-void WriteCoefficientRow(std::ostream& out, const SimOutputs& o) {
-  out << o.sim_time_s;
+/// A line of a CSV file built in memory and written at once: numbers by std::to_chars in the
+/// text a stream of the same precision writes (%.{precision}g), without the stream's locale
+/// machinery per number, which costs more than a held step per row of coefficients.
+class CsvLine {
+ public:
+  /// Numbers with `precision` significant digits [-].
+  explicit CsvLine(int precision) : precision_(precision) {}
+  /// Appends `v` as %.{precision}g.
+  CsvLine& operator<<(double v) {
+    char buffer[64];
+    const std::to_chars_result r =
+        std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, precision_);
+    text_.append(buffer, r.ptr);
+    return *this;
+  }
+  /// Appends an integer in decimal.
+  template <class I>
+  requires std::is_integral_v<I> CsvLine& operator<<(I v) {
+    char buffer[32];
+    const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    text_.append(buffer, r.ptr);
+    return *this;
+  }
+  /// Appends one character.
+  CsvLine& operator<<(char c) {
+    text_.push_back(c);
+    return *this;
+  }
+  /// Appends a string.
+  CsvLine& operator<<(const char* text) {
+    text_.append(text);
+    return *this;
+  }
+  /// Writes the line to `out` and starts the next one.
+  void WriteTo(std::ostream& out) {
+    out.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    text_.clear();
+  }
+
+ private:
+  int precision_;
+  std::string text_;
+};
+
+/// One row of coefficients.csv into `line`.
+void WriteCoefficientRow(CsvLine& line, const SimOutputs& o) {
+  line << o.sim_time_s;
   for (const auto& c : o.coefficients) {
-    for (int j = 0; j < c.n; ++j) out << ',' << c.c[static_cast<std::size_t>(j)];
+    for (int j = 0; j < c.n; ++j) line << ',' << c.c[static_cast<std::size_t>(j)];
   }
   for (const auto& c : o.coefficients) {
-    for (int j = 0; j < c.n; ++j) out << ',' << c.c_dot[static_cast<std::size_t>(j)];
+    for (int j = 0; j < c.n; ++j) line << ',' << c.c_dot[static_cast<std::size_t>(j)];
   }
-  out << '\n';
+  line << '\n';
 }
 
 /// The probe tip relative to the hose exit in A, as (trail, lateral, drop) [m]; NaN without a
@@ -131,8 +178,8 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   }
   const SimOutputs& first = sim.outputs();
   const Vec3 steady_tld = TrailLateralDrop(first.p_AD);
-  history.precision(10);
-  coefficients.precision(12);
+  CsvLine history_line(10);
+  CsvLine coefficient_line(12);
   history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
              "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
              "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
@@ -155,12 +202,14 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
         lateral_min = std::min(lateral_min, tld.y());
         lateral_max = std::max(lateral_max, tld.y());
         tension_max = std::max(tension_max, o.tension_root_N);
-        history << o.sim_time_s << ',' << o.frame << ',' << tld.x() << ',' << tld.y() << ','
-                << tld.z() << ',' << o.p_WD.x() << ',' << o.p_WD.y() << ',' << o.p_WD.z() << ','
-                << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ',' << o.tension_root_N
-                << ',' << SimStatusName(o.status) << ',' << (in.receiver_present ? 1 : 0) << ','
-                << probe_tld.x() << ',' << probe_tld.y() << ',' << probe_tld.z() << ','
-                << static_cast<int>(o.coupling) << '\n';
+        history_line << o.sim_time_s << ',' << o.frame << ',' << tld.x() << ',' << tld.y() << ','
+                     << tld.z() << ',' << o.p_WD.x() << ',' << o.p_WD.y() << ',' << o.p_WD.z()
+                     << ',' << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ','
+                     << o.tension_root_N << ',' << SimStatusName(o.status) << ','
+                     << (in.receiver_present ? 1 : 0) << ',' << probe_tld.x() << ','
+                     << probe_tld.y() << ',' << probe_tld.z() << ',' << static_cast<int>(o.coupling)
+                     << '\n';
+        history_line.WriteTo(history);
         for (int i = 0; i < o.coupling_events.count; ++i) {
           const DockingEvent& e = o.coupling_events.events[static_cast<std::size_t>(i)];
           ++event_counts[static_cast<std::size_t>(e.kind)];
@@ -170,7 +219,8 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
                  << ',' << e.impulse_Ns << ',' << e.offset_m << ',' << (e.whip_risk ? 1 : 0) << ','
                  << p.x() << ',' << p.y() << ',' << p.z() << '\n';
         }
-        WriteCoefficientRow(coefficients, o);
+        WriteCoefficientRow(coefficient_line, o);
+        coefficient_line.WriteTo(coefficients);
         if (options.on_frame) options.on_frame(k + 1, o.sim_time_s);
         if (o.status != SimStatus::kOk && first_rejected < 0) {
           first_rejected = k;
