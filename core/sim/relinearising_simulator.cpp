@@ -6,6 +6,16 @@
 #include <utility>
 
 namespace aar {
+namespace {
+
+/// Processor time of the calling (stepping) thread [s], the clock of RunScenario's step times.
+double ThreadCpuSeconds() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
 
 RelinearisingSimulator::RelinearisingSimulator(const HoseSimParams& params)
     : RelinearisingSimulator(
@@ -44,7 +54,7 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
   if (!RelinearisationDue(*active_, last_swap_frame_, params_.relinearisation)) return status;
   const std::uint64_t frame = active_->outputs().frame;
   const LinearisationPoint measured = active_->MeasuredLinearisationPoint();
-  const std::clock_t start = std::clock();
+  const double start = ThreadCpuSeconds();
   try {
     auto next =
         std::make_unique<ModalSimulator>(params_, measured, active_->description().revision + 1);
@@ -57,7 +67,7 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
     ++failed_rebuilds_;
     last_swap_frame_ = frame;
   }
-  rebuild_cpu_s_ += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  rebuild_cpu_s_ += ThreadCpuSeconds() - start;
   return status;
 }
 

@@ -61,7 +61,8 @@ class RelinearisingSimulator final : public HoseSimulator {
   [[nodiscard]] std::int64_t relinearisations() const noexcept { return relinearisations_; }
   /// Rebuilds that failed and were skipped [-].
   [[nodiscard]] std::int64_t failed_rebuilds() const noexcept { return failed_rebuilds_; }
-  /// Process CPU time spent building and adopting new models since construction or Reset() [s].
+  /// Processor time of the stepping thread spent building and adopting new models (within
+  /// Step()) since construction or Reset() [s].
   [[nodiscard]] double rebuild_cpu_s() const noexcept { return rebuild_cpu_s_; }
   /// outputs().frame at the last swap (or failed rebuild); 0 before the first [-].
   [[nodiscard]] std::uint64_t last_swap_frame() const noexcept { return last_swap_frame_; }

@@ -411,15 +411,27 @@ int RunCompare(const CompareOptions& options) {
   j["modal_rebuild_cpu_s"] = relinearising ? relinearising->rebuild_cpu_s() : 0.0;
   j["cpu_ratio_reference_over_modal"] =
       mod.cpu_per_simulated_s > 0.0 ? ref.cpu_per_simulated_s / mod.cpu_per_simulated_s : 0.0;
+  // the steps alone, the model builds counted apart (aar_node builds them off its loop thread)
+  const double modal_simulated = static_cast<double>(mod.summary.frames) * modal->dt();
+  const double rebuild_s = relinearising ? relinearising->rebuild_cpu_s() : 0.0;
+  const double modal_steps =
+      modal_simulated > 0.0 ? std::max(0.0, mod.summary.cpu_seconds - rebuild_s) / modal_simulated
+                            : 0.0;
+  j["modal_step_cpu_s_per_simulated_s"] = modal_steps;
+  j["cpu_ratio_reference_over_modal_steps"] =
+      modal_steps > 0.0 ? ref.cpu_per_simulated_s / modal_steps : 0.0;
   j["modes_sweep"] = sweep_json;
   if (!convergence.empty()) j["reference_convergence"] = convergence;
   std::ofstream(options.out + "/summary.json") << j.dump(2) << "\n";
   if (options.plot) WritePlot(options.out, scenario.description);
   std::fprintf(stderr,
                "aar_sim compare: basket difference rms %.4f max %.4f m, root tension rms %.1f N; "
-               "CPU per simulated s: reference %.3e, modal %.3e (ratio %.0f); wrote %s\n",
+               "CPU per simulated s: reference %.3e, modal %.3e (ratio %.0f; steps alone %.3e, "
+               "ratio %.0f, without %lld model builds); wrote %s\n",
                diff.basket_rms_m, diff.basket_max_m, diff.tension_rms_N, ref.cpu_per_simulated_s,
                mod.cpu_per_simulated_s, j["cpu_ratio_reference_over_modal"].get<double>(),
+               modal_steps, j["cpu_ratio_reference_over_modal_steps"].get<double>(),
+               static_cast<long long>(relinearising ? relinearising->relinearisations() : 0),
                options.out.c_str());
   return ref.complete && mod.complete ? 0 : 1;
 }
