@@ -185,8 +185,9 @@ void WriteSummary(const std::string& stem, const BatchFile& batch,
   for (const BatchGridAxis& axis : batch.grid) csv << ',' << CsvField(axis.key);
   csv << ",folder\n";
   nlohmann::json table = nlohmann::json::array();
+  const nlohmann::json no_summary = nlohmann::json::object();  // a run that failed before stepping
   for (const PlannedRun& p : runs) {
-    const nlohmann::json& s = p.summary;
+    const nlohmann::json& s = p.summary.is_object() ? p.summary : no_summary;
     const std::string status = p.failed ? "failed" : s.value("complete", false) ? "ok" : "rejected";
     const std::string seed =
         p.run.seed_index >= 0
@@ -255,38 +256,53 @@ int RunBatch(const BatchOptions& options) {
   }
   const bool reference = batch.model == "reference";
 
+  const unsigned jobs =
+      options.jobs > 0 ? options.jobs : std::max(1U, std::thread::hardware_concurrency());
   std::vector<PlannedRun> runs;
-  std::vector<SharedModel> models;
-  std::map<std::string, std::size_t> model_of_key;
-  std::int64_t total_frames = 0;
   for (BatchRun& run : ExpandBatch(batch)) {
     if (!InBatchShard(shard, run.index)) continue;
     PlannedRun p;
-    std::vector<std::string> sets = options.config.sets;
-    sets.insert(sets.end(), run.sets.begin(), run.sets.end());
-    p.config = LoadConfigForScenario(options.config.path, scenarios[run.scenario], sets);
-    if (run.seed_index >= 0 && !p.config.flow.turbulence.enabled) {
-      throw InputError(batch.seeds_where + ": seeds: run " + std::to_string(run.index) + " (" +
-                       batch.scenarios[run.scenario] +
+    p.run = std::move(run);
+    runs.push_back(std::move(p));
+  }
+  // every run's configuration (a YAML parse each), loaded on the worker threads: serial, they
+  // took a share of the batch that grew with its runs
+  std::vector<std::exception_ptr> load_errors(runs.size());
+  ParallelFor(runs.size(), jobs, [&](std::size_t i) {
+    PlannedRun& p = runs[i];
+    try {
+      std::vector<std::string> sets = options.config.sets;
+      sets.insert(sets.end(), p.run.sets.begin(), p.run.sets.end());
+      p.config = LoadConfigForScenario(options.config.path, scenarios[p.run.scenario], sets);
+    } catch (...) {
+      load_errors[i] = std::current_exception();
+    }
+  });
+  std::vector<SharedModel> models;
+  std::map<std::string, std::size_t> model_of_key;
+  std::int64_t total_frames = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    // the errors in run order, as when the runs are loaded one by one
+    if (load_errors[i]) std::rethrow_exception(load_errors[i]);
+    PlannedRun& p = runs[i];
+    if (p.run.seed_index >= 0 && !p.config.flow.turbulence.enabled) {
+      throw InputError(batch.seeds_where + ": seeds: run " + std::to_string(p.run.index) + " (" +
+                       batch.scenarios[p.run.scenario] +
                        ") has flow.turbulence.enabled = false, so its seeds would be identical "
                        "runs: enable turbulence under sets or in the scenario");
     }
-    p.frames = ScenarioFrames(scenarios[run.scenario], 1.0 / p.config.node.rate_hz);
+    p.frames = ScenarioFrames(scenarios[p.run.scenario], 1.0 / p.config.node.rate_hz);
     total_frames += p.frames;
     if (!reference) {
       const auto [it, added] = model_of_key.try_emplace(ModelKey(p.config), models.size());
-      if (added) models.push_back(SharedModel{runs.size(), nullptr, "", 0});
+      if (added) models.push_back(SharedModel{i, nullptr, "", 0});
       p.model = it->second;
       ++models[p.model].users;
     }
-    p.run = std::move(run);
-    runs.push_back(std::move(p));
   }
   std::error_code ec;
   std::filesystem::create_directories(options.out + "/runs", ec);
   if (ec) throw InputError(options.out + ": cannot create the folder: " + ec.message());
-  const unsigned jobs =
-      options.jobs > 0 ? options.jobs : std::max(1U, std::thread::hardware_concurrency());
   std::fprintf(stderr,
                "aar_sim batch: %s: %zu runs (shard %zu/%zu), %zu shared models, %u worker "
                "%s\n",

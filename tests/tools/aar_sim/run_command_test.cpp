@@ -114,9 +114,11 @@ TEST(AarSimRun, RejectedStepsFailWithALineAndASummaryThatSaysSo) {
   const auto dir = std::filesystem::path(AAR_BINARY_DIR) / "run_rejected";
   std::filesystem::create_directories(dir);
   const std::string scenario = WriteDescribedScenario(dir / "s.yaml", "short");
-  const auto r =
-      test::RunArgv({kSim, "run", "--config", kDefault, "--scenario", scenario, "--out",
-                     (dir / "out").string(), "--set", "hose.linear_density_kg_per_m=1e-9"});
+  // ARKODE builds this near-massless hose and rejects its steps; the stages and held methods
+  // refuse it when the model is built (their precomputed stage operators are singular)
+  const auto r = test::RunArgv(
+      {kSim, "run", "--config", kDefault, "--scenario", scenario, "--out", (dir / "out").string(),
+       "--set", "hose.linear_density_kg_per_m=1e-9", "--set", "hose.integrator.method=arkode"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("the simulator rejected"), std::string::npos) << r.err;
   const auto j = Summary((dir / "out").string());
