@@ -4,6 +4,13 @@
 /// flow fields and the tanker motion, integrated by a fixed-step IMEX Runge-Kutta method
 /// (core/hose/modal_model.hpp has the equations). This is the object aar_node runs.
 ///
+/// ModalIntegratorParams::method chooses how a frame is taken with the configured tables: by
+/// ARKODE's ARKStep (kArkode, core/solver/imex_integrator.hpp), by the same stages with the
+/// implicit solves precomputed as dense operators and the remainder in one pass (kStages,
+/// core/solver/linear_rk.hpp, core/hose/modal_remainder.hpp: the same states to round-off), or
+/// with the remainder taken once per frame at the predicted midpoint and held (kHeld,
+/// core/sim/modal_held_step.hpp: a different method, its accuracy in docs/validation.md §4).
+///
 /// Model, state and workspace are separate (as MuJoCo's mjModel/mjData): a ModalSimModel is
 /// everything built from parameters and a linearisation point and never changes (matrices, steady
 /// state, environment, description); a ModalSimState is only what is integrated (a copyable
@@ -19,8 +26,10 @@
 #include <Eigen/Core>
 
 #include "core/hose/modal_model.hpp"
+#include "core/hose/modal_remainder.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/linearisation_point.hpp"
+#include "core/sim/modal_held_step.hpp"
 #include "core/sim/sim_docking.hpp"
 #include "core/sim/sim_params.hpp"
 #include "core/sim/simulator.hpp"
@@ -28,6 +37,8 @@
 namespace aar {
 
 class ImexIntegrator;
+class LinearRkOperators;
+struct LinearRkWorkspace;
 
 /// The steady state at the flight condition of `tanker` (LinearisationTanker): the free stream at
 /// its TAS, alpha and beta, the mean field of `environment` (vortices, slipstreams; turbulence
@@ -69,6 +80,9 @@ using BasketJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxModalC
 /// (n x 6).
 using BasketResponse = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxModalCoordinates, 6>;
 
+/// The state's one-frame response to a wrench at the coupling point (2n x 6).
+using WrenchResponse = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 2 * kMaxModalCoordinates, 6>;
+
 /// The docking part of the integrated state (a copyable value).
 struct ModalDockingState {
   DockingState docking;                           ///< contact, latch, episodes, counters
@@ -93,17 +107,22 @@ struct ModalSimState {
   ModalDockingState docking;          ///< probe contact and coupling
 };
 
-/// The immutable part of a modal simulator (see the file comment). Construction is not real-time
-/// safe (~30 ms: steady state, bases, linearisation); every const member is thread-safe.
+/// The immutable part of a modal simulator (see the file comment), with the operators of its
+/// integration method that depend only on the linearisation. Construction is not real-time safe
+/// (~30 ms: steady state, bases, linearisation, the method's operators); every const member is
+/// thread-safe.
 class ModalSimModel {
  public:
   /// Builds steady state, basis and linearisation about `point` from validated `params`. The
   /// forcing is then the departure from `point`: the exit's acceleration minus
   /// g_0 z - point.apparent_gravity_A, the air minus the steady air at the point. `revision` is
-  /// the HoseModel revision of this model's description. Throws ConfigError or
-  /// std::runtime_error.
+  /// the HoseModel revision of this model's description. Throws ConfigError,
+  /// std::invalid_argument or std::runtime_error.
   ModalSimModel(const HoseSimParams& params, const LinearisationPoint& point,
                 std::uint32_t revision = 1);
+  ~ModalSimModel();
+  ModalSimModel(const ModalSimModel&) = delete;
+  ModalSimModel& operator=(const ModalSimModel&) = delete;
 
   /// The parameters it was built from.
   [[nodiscard]] const HoseSimParams& params() const noexcept { return params_; }
@@ -135,6 +154,23 @@ class ModalSimModel {
   /// The mobility with the coupling point held (zero translation; rotation about x_0: the Schur
   /// complement G_rr - G_rt G_tt^-1 G_tr).
   [[nodiscard]] const BasketMobility& held_mobility() const noexcept { return held_mobility_; }
+  /// The state's one-frame response to a constant unit force at the coupling point along A's
+  /// x, y, z and a unit moment about it (2n x 6), measured with this model's own method() from
+  /// rest in steady air: the linear model's exact discrete response [m/N, m/(s N), per N m].
+  [[nodiscard]] const WrenchResponse& wrench_response() const noexcept { return wrench_response_; }
+  /// D_x: the coupling point's position after one frame per unit force (from wrench_response())
+  /// [m/N].
+  [[nodiscard]] const Mat3& force_response_x() const noexcept { return force_response_x_; }
+  /// D_v: its velocity after one frame per unit force [m/(s N)].
+  [[nodiscard]] const Mat3& force_response_v() const noexcept { return force_response_v_; }
+  /// How a frame is integrated (params().integrator.method).
+  [[nodiscard]] ModalIntegratorMethod method() const noexcept { return params_.integrator.method; }
+  /// The precomputed stage operators of the stages method (null for the others).
+  [[nodiscard]] const LinearRkOperators* stages() const noexcept { return stages_.get(); }
+  /// The one-pass remainder of the stages method (null for the others).
+  [[nodiscard]] const ModalRemainder* remainder() const noexcept { return remainder_.get(); }
+  /// The held step's maps and remainder (null for the other methods).
+  [[nodiscard]] const ModalHeldStep* held() const noexcept { return held_.get(); }
 
   /// A state at rest at the steady state, time 0, filters at this model's point (allocates: the
   /// turbulence history). Not real-time safe.
@@ -159,6 +195,7 @@ class ModalSimModel {
  private:
   void BuildDescription(std::uint32_t revision);
   void BuildBasketResponse();
+  void MeasureWrenchResponse();
 
   HoseSimParams params_;
   LinearisationPoint point_;
@@ -172,10 +209,16 @@ class ModalSimModel {
   BasketResponse response_;
   BasketMobility mobility_ = BasketMobility::Zero();
   BasketMobility held_mobility_ = BasketMobility::Zero();
+  WrenchResponse wrench_response_;
+  Mat3 force_response_x_ = Mat3::Zero();
+  Mat3 force_response_v_ = Mat3::Zero();
+  std::unique_ptr<const LinearRkOperators> stages_;  // stages method
+  std::unique_ptr<const ModalRemainder> remainder_;  // stages method
+  std::unique_ptr<const ModalHeldStep> held_;        // held method
 };
 
-/// Scratch of one stepping thread for one model: the integrator's memory and every buffer of a
-/// step, sized at construction. Not copyable (owns ARKODE memory).
+/// Scratch of one stepping thread for one model: the integrator's memory (of the model's method)
+/// and every buffer of a step, sized at construction. Not copyable (owns ARKODE memory).
 class ModalSimWorkspace {
  public:
   /// Sets the integrator up for `model` (which must outlive the workspace) and takes its
@@ -190,40 +233,41 @@ class ModalSimWorkspace {
   [[nodiscard]] const ModalSimModel& model() const noexcept { return *model_; }
 
   // the buffers of one step, used by ModalStep, ModalOutputs and AdoptModalState only
-  std::unique_ptr<ImexIntegrator> integrator;      ///< fixed-step IMEX integrator
-  ModalStateVector y_next;                         ///< candidate state of a step
-  ModalLoadsInput loads;                           ///< the air and the frame over a step
-  ModalShape shape;                                ///< the hose at the quadrature points
-  CoordinateVector remainder;                      ///< explicit remainder R (n)
-  CoordinateVector published;                      ///< published coefficients c (n)
-  CoordinateVector published_rate;                 ///< their rates c dot (n)
-  std::array<Vec3, kMaxFlowPoints> points{};       ///< where the air is sampled, in A [m]
-  std::array<Vec3, kMaxFlowPoints> air_samples{};  ///< the air there, in A [m/s]
-  EnvironmentWorkspace environment;                ///< the flow field's scratch
-  CoordinateVector acceleration;                   ///< q ddot without contact (n)
-  DockingInputs docking_in;                        ///< the docking step's inputs
-  DockingState docking_next;                       ///< the docking state after the step
-  DockingWorkspace docking;                        ///< its scratch
-  DockingOutputs docking_out;                      ///< its outputs
-  /// The state's one-frame response to a constant unit force at the coupling point along A's
-  /// x, y, z (2n x 3), from the integrator at rest: the linear model's exact discrete response
-  /// [m/N, m/(s N)].
-  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 2 * kMaxModalCoordinates, 3> force_response;
-  Mat3 force_response_x = Mat3::Zero();  ///< D_x: of the coupling point's position [m/N]
-  Mat3 force_response_v = Mat3::Zero();  ///< D_v: of its velocity [m/(s N)]
+  std::unique_ptr<ImexIntegrator> integrator;         ///< ARKODE (arkode method; else null)
+  std::unique_ptr<LinearRkWorkspace> stages;          ///< stage vectors (stages method; else null)
+  std::unique_ptr<ModalRemainderWorkspace> one_pass;  ///< one-pass kinematics (stages; else null)
+  std::unique_ptr<ModalHeldStepWorkspace> held;       ///< held step's scratch (held; else null)
+  ModalStateVector y_next;                            ///< candidate state of a step
+  ModalLoadsInput loads;                              ///< the air and the frame over a step
+  ModalShape shape;                                   ///< the hose at the quadrature points
+  CoordinateVector remainder;                         ///< explicit remainder R (n)
+  CoordinateVector published;                         ///< published coefficients c (n)
+  CoordinateVector published_rate;                    ///< their rates c dot (n)
+  std::array<Vec3, kMaxFlowPoints> points{};          ///< where the air is sampled, in A [m]
+  std::array<Vec3, kMaxFlowPoints> air_samples{};     ///< the air there, in A [m/s]
+  EnvironmentWorkspace environment;                   ///< the flow field's scratch
+  CoordinateVector acceleration;                      ///< q ddot without contact (n)
+  DockingInputs docking_in;                           ///< the docking step's inputs
+  DockingState docking_next;                          ///< the docking state after the step
+  DockingWorkspace docking;                           ///< its scratch
+  DockingOutputs docking_out;                         ///< its outputs
 
  private:
   const ModalSimModel* model_;
 };
 
 /// Advances `state` (made by `model`) by one frame of model.dt() with the inputs at the start of
-/// the frame, using `workspace` (made for `model`). A step that would make the state non-finite
-/// or leave the valid range is rejected and leaves the state unchanged but for its status.
+/// the frame, using `workspace` (made for `model`), by the model's method(). A step that would
+/// make the state non-finite or leave the valid range is rejected and leaves the state unchanged
+/// but for its status.
 /// Real-time safe: no allocation, no exception, no I/O.
 SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& workspace,
                     const SimInputs& inputs) noexcept;
 
-/// The outputs of `state`: coefficients, basket pose and velocities in W and A, root tension.
+/// The outputs of `state`: the published coefficients (ModalModel::PublishedCoefficients, for
+/// every method), basket pose and velocities in W and A, and the root tension by the axial force
+/// balance (ModalModel::RootTension) in the air and frame motion of the last step, on the
+/// model's rule (on the remainder's rule for the held method, whose air is sampled there).
 /// Real-time safe.
 void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
                   ModalSimWorkspace& workspace, SimOutputs& outputs) noexcept;

@@ -45,10 +45,21 @@ struct EnvironmentParams {
   FlowFieldParams flow;                 ///< the flow field at the configured flight condition
 };
 
-/// ARKODE tables of the modal model's fixed-step IMEX integration (core/solver/imex_integrator).
+/// How the modal simulator integrates a frame (core/sim/modal_simulator.hpp).
+enum class ModalIntegratorMethod {
+  kArkode,  ///< ARKODE ARKStep with the tables (core/solver/imex_integrator.hpp)
+  kStages,  ///< the same stages with precomputed operators (core/solver/linear_rk.hpp)
+  kHeld,    ///< the remainder held over the frame at its midpoint (core/sim/modal_held_step.hpp)
+};
+
+/// The modal model's fixed-step integration: the ARKODE tables that define the method and how
+/// the frame is taken with them.
 struct ModalIntegratorParams {
-  std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< DIRK table name
-  std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
+  std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";    ///< DIRK table name
+  std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";     ///< ERK table or ARKODE_ERK_NONE
+  ModalIntegratorMethod method = ModalIntegratorMethod::kArkode;  ///< how a frame is integrated
+  int remainder_points = 28;  ///< held method: Gauss points of the remainder; 0 = the model's [-]
+  int mean_field_stations = 11;  ///< held method: wake/slipstream stations; 0 = every point [-]
 };
 
 /// Tolerances of the reference model's adaptive integration.
