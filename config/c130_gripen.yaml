@@ -32,6 +32,7 @@ hose:
     axial: 6                    # basis functions along the tangent
     lateral: 12                 # basis functions per transverse direction
   basis: eigenfunctions         # seed eq. (7) (eigenfunctions) or normal_modes of the tensioned hose
+  slack_tension_fraction: 0.25  # ASSUMPTION: the modal outputs flag slack_predicted below a quarter of the steady root tension, where the transverse wave speed sqrt(T/mu) is half the linearised one (docs/validation.md §5)
   integrator:                   # ARKODE Butcher tables by name (implicit part, explicit part)
     implicit_table: ARKODE_ARK324L2SA_DIRK_4_2_3   # L-stable, order 3 (Kennedy & Carpenter 2003)
     explicit_table: ARKODE_ARK324L2SA_ERK_4_2_3    # its explicit partner; ARKODE_ERK_NONE = DIRK only
@@ -42,7 +43,10 @@ hose:
                                 # is (0.46 m)^2 / 30 m = 0.7 cm (the A^2/L of docs/validation.md §2) before the next swap
     load_factor_change: 0.05    # ASSUMPTION: 5 % more weight sags the hose ~0.5 m deeper; above the 4 % a gust pulse (config/scenarios/gust.yaml) leaves after the filter
     density_change: 0.02        # ASSUMPTION: 2 % of density = ~200 m of altitude, a 2 % change of every aerodynamic load
-    filter_time_s: 1.0          # ASSUMPTION: below the pendulum period of the hose (~10 s), above the gust pulses (~2 s) it should ignore
+    filter_time_s: 1.0          # ASSUMPTION: the least time constant tau of the two-stage filter of the measured condition; above the gust pulses (~2 s) it should ignore
+    filter_mode_periods: 1.0    # tau >= 1 period of the lowest mode (5 s at 0.20 Hz): an oscillation at or above that mode passes at most 1/(1 + pi^2) = 9 % (docs/validation.md §5)
+    release_fraction: 0.5       # ASSUMPTION: hysteresis: the trigger disarms below half a threshold, so a residue swinging across a threshold and back never swaps
+    hold_s: 1.0                 # ASSUMPTION: the trigger stays armed 1 s before a swap: longer than the half period (0.5 s at 1 Hz) of a residue that crosses a threshold
     min_interval_s: 1.0         # ASSUMPTION: a rebuild costs ~30 ms off the real-time thread; at most one per second
 
 drogue:

@@ -112,6 +112,7 @@ void Visit(V& v, Config& c) {
       m.Integer("lateral", h.lateral_modes, 1, kMaxModesPerDirection);
     });
     s.Enum("basis", h.normal_mode_basis, {{"eigenfunctions", false}, {"normal_modes", true}});
+    s.Number("slack_tension_fraction", h.slack_tension_fraction, "(fraction)", Closed(0.0, 1.0));
     s.Section("integrator", [&](auto& m) {
       m.Text("implicit_table", h.implicit_table);
       m.Text("explicit_table", h.explicit_table);
@@ -125,6 +126,9 @@ void Visit(V& v, Config& c) {
       m.Number("load_factor_change", r.load_factor_change, "(fraction)", {0.0, 1.0, true, false});
       m.Number("density_change", r.density_change, "(fraction)", {0.0, 1.0, true, false});
       m.Number("filter_time_s", r.filter_time_s, "s", Closed(0.0, 600.0));
+      m.Number("filter_mode_periods", r.filter_mode_periods, "(periods)", Closed(0.0, 100.0));
+      m.Number("release_fraction", r.release_fraction, "(fraction)", {0.0, 1.0, false, true});
+      m.Number("hold_s", r.hold_s, "s", Closed(0.0, 600.0));
       m.Number("min_interval_s", r.min_interval_s, "s", Closed(0.0, 3600.0));
     });
   });

@@ -48,7 +48,10 @@ struct RelinearisationConfig {
       0.05235987755982989;           ///< apparent-gravity turn that triggers (key _deg) [rad]
   double load_factor_change = 0.05;  ///< relative change of |g_app| that triggers [-]
   double density_change = 0.02;      ///< |rho - rho_model| / rho_model that triggers [-]
-  double filter_time_s = 1.0;        ///< first-order filter of the measured condition [s]
+  double filter_time_s = 1.0;        ///< least time constant tau of the condition's filter [s]
+  double filter_mode_periods = 1.0;  ///< tau >= this many periods of the lowest mode [-]
+  double release_fraction = 0.5;     ///< the trigger disarms below this share of a threshold [-]
+  double hold_s = 1.0;               ///< the trigger must stay armed this long to swap [s]
   double min_interval_s = 1.0;       ///< least time between two re-linearisations [s]
 };
 
@@ -66,6 +69,7 @@ struct HoseConfig {
   int axial_modes = 6;                                    ///< basis functions along the tangent [-]
   int lateral_modes = 12;          ///< basis functions per transverse direction [-]
   bool normal_mode_basis = false;  ///< basis: eigenfunctions of seed (7) (false) or normal modes
+  double slack_tension_fraction = 0.25;  ///< modal slack flag below this share of T_0(0) [-]
   std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< ARKODE DIRK table name
   std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
   RelinearisationConfig relinearisation;  ///< re-linearisation about new flight conditions

@@ -158,6 +158,9 @@ RelinearisationParams RelinearisationParamsFromConfig(const Config& config) {
   r.load_factor_change = c.load_factor_change;
   r.density_change = c.density_change;
   r.filter_time_s = c.filter_time_s;
+  r.filter_mode_periods = c.filter_mode_periods;
+  r.release_fraction = c.release_fraction;
+  r.hold_s = c.hold_s;
   r.min_interval_s = c.min_interval_s;
   return r;
 }
@@ -186,6 +189,7 @@ HoseSimParams HoseSimParamsFromConfig(const Config& config,
   p.probe_tip_R = Vec3(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
                        config.receiver.probe_tip_m[2]);
   p.docking = DockingParamsFromConfig(config);
+  p.slack_tension_fraction = config.hose.slack_tension_fraction;
   return p;
 }
 

@@ -151,6 +151,18 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
     }
     projection_inverse_ = llt.solve(Eigen::MatrixXd::Identity(total, total));
   }
+  {
+    // the axial strain fit of AdoptCoordinates: min int (d eps / d c_t . dc - r)^2 ds with
+    // d eps / d c_{t,k} = t . (B_k'/L e_t + B_k kappa) = B_k'/L to first order
+    const int nt = n_dir_[0];
+    const Eigen::MatrixXd j = db_[0].topLeftCorner(n_quad_, nt);
+    const Eigen::MatrixXd jw = j.transpose() * w_ds_.head(n_quad_).asDiagonal();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(jw * j);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) {
+      throw std::invalid_argument("modal model: the axial functions do not span a strain field");
+    }
+    strain_fit_ = ldlt.solve(jw);
+  }
 
   // linearisation by central differences of the nonlinear forces at q = 0
   k_elastic_ = Eigen::MatrixXd::Zero(n_, n_);
@@ -742,6 +754,20 @@ void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_pr
     }
     ProjectTranslation(position.data(), scratch.x0 - steady_.p_drogue_A, q_out);
     ProjectTranslation(velocity.data(), scratch.x0_dot, v_out);
+    if (same_points) {
+      // the axial residue: the projection fits positions, whose axial part is 1e-4 m of a strain
+      // that carries EA (100 N per 1e-5 at EA = 1e7 N); the axial coordinates are corrected so
+      // that the strain and its rate at the points are those of the previous hose (one
+      // Gauss-Newton step: the strain is linear in c_t but for second-order terms)
+      PointVector strain_prev(n_quad_), rate_prev(n_quad_), strain(n_quad_), rate(n_quad_);
+      previous.Strains(q_prev, v_prev, scratch, strain_prev, rate_prev);
+      Strains(q_out, v_out, scratch, strain, rate);
+      const int na = n_dir_[0];
+      strain_prev -= strain;
+      rate_prev -= rate;
+      Eigen::Map<Eigen::VectorXd>(q_out + offset_[0], na).noalias() += strain_fit_ * strain_prev;
+      Eigen::Map<Eigen::VectorXd>(v_out + offset_[0], na).noalias() += strain_fit_ * rate_prev;
+    }
   } else {
     std::copy(q_prev, q_prev + nt, q_out);
     std::copy(v_prev, v_prev + nt, v_out);
@@ -756,6 +782,24 @@ void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_pr
   q_out[nt + 1] = theta.dot(e_rot_[1]);
   v_out[nt] = omega_prev.dot(e_rot_[0]);
   v_out[nt + 1] = omega_prev.dot(e_rot_[1]);
+}
+
+void ModalModel::Strains(const double* q, const double* v, ModalShape& scratch, PointVector& strain,
+                         PointVector& rate) const noexcept {
+  // the linear model's strain t_0 . r' - 1 (its elastic force is K q, linear about the steady
+  // state): the second-order strain of a transverse displacement, |r'| - t_0 . r', is no force
+  // of it, and carried into another model's axial coordinates it would become a real extension
+  Shape(q, v, scratch, false);
+  for (int i = 0; i < n_quad_; ++i) {
+    strain(i) =
+        e_t_[static_cast<std::size_t>(i)].dot(scratch.dr_ds[static_cast<std::size_t>(i)]) - 1.0;
+  }
+  // r' is affine in q: the rate's r' is that of v taken as coordinates, less the steady r'
+  Shape(v, v, scratch, false);
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    rate(i) = e_t_[k].dot(scratch.dr_ds[k]) - stretch0_(i);
+  }
 }
 
 double ModalModel::BasisValue(int direction, int k, double u) const noexcept {

@@ -261,11 +261,20 @@ class ModalModel {
   /// whose normal matrix is the translational block of M (factorised at construction); the
   /// basket rotations are the rotation from this trim axis to the basket axis of `previous`
   /// (its roll about the axis is not a coordinate of either model) and its angular velocity
-  /// across that axis. A different length: the hose coefficients are carried over unchanged in
-  /// u = s/L (a physical projection would force the strain Delta L / L into the hose), the basket
-  /// as above. `scratch` is overwritten. Real-time safe (no allocation).
+  /// across that axis. The axial coordinates are then corrected so that the linear axial strain
+  /// (Strains) and its rate at the quadrature points are those of `previous` (the quadrature-
+  /// weighted least squares over the axial functions, whose strain is B'/L): the positions carry
+  /// the strain only in their tiny axial part, and the tension and the axial modes would feel
+  /// its residue as EA times it. A different length: the hose coefficients are carried over
+  /// unchanged in u = s/L (a physical projection would force the strain Delta L / L into the
+  /// hose), the basket as above. `scratch` is overwritten. Real-time safe (no allocation).
   void AdoptCoordinates(const ModalModel& previous, const double* q_prev, const double* v_prev,
                         double* q_out, double* v_out, ModalShape& scratch) const noexcept;
+  /// The linear model's axial strain t_0 . r' - 1 and its rate t_0 . (r dot)' at the quadrature
+  /// points (n_quad) for (q, q dot) [-, 1/s] (t_0 the steady tangent: the strain whose EA times
+  /// is the model's axial force). `scratch` is overwritten. Real-time safe.
+  void Strains(const double* q, const double* v, ModalShape& scratch, PointVector& strain,
+               PointVector& rate) const noexcept;
   /// The mass-weighted least-squares coefficients (n - 2 translational ones) of a vector field
   /// `field_A` given at the quadrature points (n_quad) and `end_A` at the coupling point [m or
   /// m/s]; the basket rotations are not touched. Real-time safe.
@@ -367,7 +376,8 @@ class ModalModel {
   std::array<Vec3, 2> e_rot_{};  // basket rotation axes
   Eigen::MatrixXd mass_, mass_inverse_, k_elastic_, k_aero_, stiffness_, damping_;
   Eigen::MatrixXd projection_inverse_;  // inverse of the translational block of M (n-2 x n-2)
-  CoordinateVector q_el0_, q_aero0_;    // residuals at q = 0
+  Eigen::MatrixXd strain_fit_;  // axial coordinates of a strain field at the points (n_t x n_quad)
+  CoordinateVector q_el0_, q_aero0_;  // residuals at q = 0
   ModalLoadsInput steady_input_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/atmosphere/isa.hpp"
 
@@ -54,29 +55,67 @@ double GravityDirectionChange(const Vec3& a, const Vec3& b) noexcept {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-bool NeedsRelinearisation(const LinearisationPoint& model, const LinearisationPoint& measured,
-                          const RelinearisationParams& params) noexcept {
+FlightConditionFilter FilterAtRest(const FlightConditionValues& values) noexcept {
+  return FlightConditionFilter{values, values};
+}
+
+double FilterTimeConstant(const RelinearisationParams& params, double lowest_mode_hz) noexcept {
+  if (!(lowest_mode_hz > 0.0) || !std::isfinite(lowest_mode_hz)) return params.filter_time_s;
+  return std::max(params.filter_time_s, params.filter_mode_periods / lowest_mode_hz);
+}
+
+namespace {
+
+/// One backward-Euler step of one stage: x += gain (u - x).
+void Follow(const FlightConditionValues& u, double gain, FlightConditionValues& x) noexcept {
+  x.a_A += gain * (u.a_A - x.a_A);
+  x.true_airspeed_mps += gain * (u.true_airspeed_mps - x.true_airspeed_mps);
+  x.sideslip_rad += gain * (u.sideslip_rad - x.sideslip_rad);
+  x.pressure_altitude_m += gain * (u.pressure_altitude_m - x.pressure_altitude_m);
+  x.heading_rate_radps += gain * (u.heading_rate_radps - x.heading_rate_radps);
+}
+
+/// |change| / threshold, with a zero threshold counting any change as infinitely far.
+double Share(double change, double threshold) noexcept {
+  const double a = std::abs(change);
+  if (threshold > 0.0) return a / threshold;
+  return a > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+}  // namespace
+
+void AdvanceFilter(const FlightConditionValues& input, double dt_s, double tau_s,
+                   FlightConditionFilter& filter) noexcept {
+  const double gain = dt_s / (0.5 * tau_s + dt_s);
+  Follow(input, gain, filter.first);
+  Follow(filter.first, gain, filter.mean);
+}
+
+double RelinearisationDeparture(const LinearisationPoint& model, const LinearisationPoint& measured,
+                                const RelinearisationParams& params) noexcept {
   // a length counts as changed above round-off of its arithmetic
   constexpr double kLengthRelTolerance = 1e-9;
-  if (!params.enabled) return false;
-  if (std::abs(measured.true_airspeed_mps - model.true_airspeed_mps) > params.airspeed_change_mps) {
-    return true;
+  if (!params.enabled) return 0.0;
+  if (std::abs(measured.hose_length_m - model.hose_length_m) >
+      kLengthRelTolerance * model.hose_length_m) {
+    return std::numeric_limits<double>::infinity();
   }
-  if (GravityDirectionChange(model.apparent_gravity_A, measured.apparent_gravity_A) >
-      params.gravity_direction_change_rad) {
-    return true;
-  }
+  // the largest share; a NaN share (a non-finite measurement) never wins, so it cannot arm
+  double d = 0.0;
+  const auto take = [&d](double share) { d = share > d ? share : d; };
+  take(Share(measured.true_airspeed_mps - model.true_airspeed_mps, params.airspeed_change_mps));
+  take(Share(GravityDirectionChange(model.apparent_gravity_A, measured.apparent_gravity_A),
+             params.gravity_direction_change_rad));
   const double g_model = model.apparent_gravity_A.norm();
-  if (std::abs(measured.apparent_gravity_A.norm() - g_model) >
-      params.load_factor_change * g_model) {
-    return true;
-  }
-  if (std::abs(measured.density_kg_per_m3 - model.density_kg_per_m3) >
-      params.density_change * model.density_kg_per_m3) {
-    return true;
-  }
-  return std::abs(measured.hose_length_m - model.hose_length_m) >
-         kLengthRelTolerance * model.hose_length_m;
+  take(Share((measured.apparent_gravity_A.norm() - g_model) / g_model, params.load_factor_change));
+  take(Share((measured.density_kg_per_m3 - model.density_kg_per_m3) / model.density_kg_per_m3,
+             params.density_change));
+  return d;
+}
+
+bool NeedsRelinearisation(const LinearisationPoint& model, const LinearisationPoint& measured,
+                          const RelinearisationParams& params) noexcept {
+  return RelinearisationDeparture(model, measured, params) > 1.0;
 }
 
 }  // namespace aar

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -174,30 +175,47 @@ void CommitDocking(const ModalSimModel& model, ModalSimState& state, const Modal
 
 /// The filters at the model's own point (so that a new model is not re-linearised at once).
 FlightConditionFilter FilterAt(const ModalSimModel& model) noexcept {
-  FlightConditionFilter f;
-  f.a_A = model.a_steady_A();
-  f.true_airspeed_mps = model.point().true_airspeed_mps;
-  f.sideslip_rad = model.point().sideslip_rad;
-  f.pressure_altitude_m = model.point().pressure_altitude_m;
-  f.heading_rate_radps = model.point().heading_rate_radps;
-  return f;
+  FlightConditionValues v;
+  v.a_A = model.a_steady_A();
+  v.true_airspeed_mps = model.point().true_airspeed_mps;
+  v.sideslip_rad = model.point().sideslip_rad;
+  v.pressure_altitude_m = model.point().pressure_altitude_m;
+  v.heading_rate_radps = model.point().heading_rate_radps;
+  return FilterAtRest(v);
 }
 
-/// One backward-Euler step of the filters towards the inputs of this frame.
+/// One step of the filters towards the inputs of this frame.
 void UpdateFilter(const ModalSimModel& model, const AircraftKinematics& tanker,
                   const HoseFrame& frame, FlightConditionFilter& f) noexcept {
-  const double dt = model.dt();
-  const double gain = dt / (model.params().relinearisation.filter_time_s + dt);
   // the exit's acceleration without w_dot x r: a rotational acceleration (a roll-in's step in
   // roll rate: 8.7 rad/s^2 over one frame at the 12.4 m of the pod) is a transient whose
   // integral is the change of rate, not a flight condition
   const Vec3 r_W = tanker.q_WB * model.environment().exit_T();
   const Vec3 a_quasi_W = tanker.a_WB + frame.w_WT_W.cross(frame.w_WT_W.cross(r_W));
-  f.a_A += gain * (frame.R_WA.transpose() * a_quasi_W - f.a_A);
-  f.true_airspeed_mps += gain * (tanker.true_airspeed_mps - f.true_airspeed_mps);
-  f.sideslip_rad += gain * (tanker.beta_rad - f.sideslip_rad);
-  f.pressure_altitude_m += gain * (tanker.pressure_altitude_m - f.pressure_altitude_m);
-  f.heading_rate_radps += gain * (frame.heading_rate - f.heading_rate_radps);
+  FlightConditionValues u;
+  u.a_A = frame.R_WA.transpose() * a_quasi_W;
+  u.true_airspeed_mps = tanker.true_airspeed_mps;
+  u.sideslip_rad = tanker.beta_rad;
+  u.pressure_altitude_m = tanker.pressure_altitude_m;
+  u.heading_rate_radps = frame.heading_rate;
+  AdvanceFilter(u, model.dt(), model.filter_time_s(), f);
+}
+
+/// True when `tension_root_N` [N] lies below the model's slack threshold (SimOutputs).
+bool SlackPredicted(const ModalSimModel& model, double tension_root_N) noexcept {
+  return tension_root_N <
+         model.params().slack_tension_fraction * model.hose().steady().tension_root;
+}
+
+/// The lowest damped natural frequency of y' = A y [Hz] (0 when no mode oscillates).
+double LowestModeHz(const Eigen::MatrixXd& a) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+  double lowest = 0.0;
+  for (int i = 0; i < a.rows(); ++i) {
+    const double f = solver.eigenvalues()(i).imag() / (2.0 * std::numbers::pi);
+    if (f > 0.0 && (lowest == 0.0 || f < lowest)) lowest = f;
+  }
+  return lowest;
 }
 
 /// Modal parameters at `point` (those of `params`, with the point's steady-state parameters).
@@ -283,7 +301,8 @@ ModalSimModel::ModalSimModel(const HoseSimParams& params, const LinearisationPoi
       }()),
       n_(hose_.size()),
       a_steady_A_(Vec3(0.0, 0.0, kStandardGravity) - point.apparent_gravity_A),
-      a_(hose_.FirstOrderMatrix()) {
+      a_(hose_.FirstOrderMatrix()),
+      filter_time_s_(FilterTimeConstant(params.relinearisation, LowestModeHz(a_))) {
   BuildDescription(revision);
   BuildBasketResponse();
 }
@@ -353,7 +372,7 @@ ModalSimState ModalSimModel::MakeState(std::uint64_t turbulence_seed) const {
 }
 
 LinearisationPoint ModalSimModel::Measured(const ModalSimState& state) const noexcept {
-  const FlightConditionFilter& f = state.filter;
+  const FlightConditionValues& f = state.filter.mean;
   const AirProperties air = Isa(params_.atmosphere, f.pressure_altitude_m);
   LinearisationPoint m;
   m.true_airspeed_mps = f.true_airspeed_mps;
@@ -491,6 +510,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.hose_length_m = hose.params().steady.length;
   // the axial force balance at the end of the step, in the air and frame motion of the step
   o.tension_root_N = hose.RootTension(shape, q, workspace.loads);
+  o.slack_predicted = SlackPredicted(model, o.tension_root_N);
   PublishDocking(state.docking.report, o);
 }
 

@@ -42,15 +42,6 @@ SteadyStateResult SolveSteadyStateAt(const SteadyStateParams& params,
 /// sideslip, air, apparent gravity (magnitude and direction) and hose length.
 SteadyStateParams SteadyStateParamsAt(const HoseSimParams& params, const LinearisationPoint& point);
 
-/// First-order low-pass filters of the flight condition (ModalSimModel::Measured), a value.
-struct FlightConditionFilter {
-  Vec3 a_A = Vec3::Zero();           ///< acceleration of the exit, in A [m/s^2]
-  double true_airspeed_mps = 0.0;    ///< TAS [m/s]
-  double sideslip_rad = 0.0;         ///< beta [rad]
-  double pressure_altitude_m = 0.0;  ///< [m]
-  double heading_rate_radps = 0.0;   ///< psi_dot of frame A [rad/s]
-};
-
 /// A natural mode of the linearised hose-basket system.
 struct LinearMode {
   double frequency_hz = 0.0;   ///< damped natural frequency [Hz]
@@ -120,6 +111,9 @@ class ModalSimModel {
   [[nodiscard]] double dt() const noexcept { return environment_.dt(); }
   /// Number of generalised coordinates n [-].
   [[nodiscard]] int size() const noexcept { return n_; }
+  /// Time constant tau of the flight-condition filter [s]: FilterTimeConstant() of the
+  /// relinearisation parameters and the lowest damped natural frequency of this model.
+  [[nodiscard]] double filter_time_s() const noexcept { return filter_time_s_; }
   /// Steady exit acceleration contained in the point's apparent gravity, in A [m/s^2].
   [[nodiscard]] const Vec3& a_steady_A() const noexcept { return a_steady_A_; }
   /// Docking parameters.
@@ -146,10 +140,9 @@ class ModalSimModel {
   [[nodiscard]] std::uint64_t turbulence_seed() const noexcept {
     return environment_.flow().turbulence.params().seed;
   }
-  /// The flight condition `state` measured, from its filters: apparent gravity g_0 z - a_A, TAS,
-  /// sideslip, heading rate and pressure altitude (ISA density, viscosity), this model's hose
-  /// length. The filters are x += dt / (tau + dt) (u - x) per step (backward Euler of
-  /// tau x' = u - x, stable for every dt; tau = relinearisation.filter_time_s). Real-time safe.
+  /// The flight condition `state` measured, from its filter's mean (AdvanceFilter with
+  /// filter_time_s()): apparent gravity g_0 z - a_A, TAS, sideslip, heading rate and pressure
+  /// altitude (ISA density, viscosity), this model's hose length. Real-time safe.
   [[nodiscard]] LinearisationPoint Measured(const ModalSimState& state) const noexcept;
   /// Natural frequencies and damping ratios of the linearised system, lowest first. Not real-time
   /// safe.
@@ -166,6 +159,7 @@ class ModalSimModel {
   int n_ = 0;
   Vec3 a_steady_A_ = Vec3::Zero();
   Eigen::MatrixXd a_;
+  double filter_time_s_ = 0.0;
   HoseDescriptionData description_;
   BasketJacobian phi_;
   BasketResponse response_;

@@ -26,12 +26,34 @@ std::uint64_t RelinearisationIntervalFrames(const RelinearisationParams& params,
   return static_cast<std::uint64_t>(std::llround(params.min_interval_s / dt_s));
 }
 
-bool RelinearisationDue(const ModalSimulator& sim, std::uint64_t last_swap_frame,
-                        const RelinearisationParams& params) noexcept {
-  if (sim.outputs().frame - last_swap_frame < RelinearisationIntervalFrames(params, sim.dt())) {
-    return false;
+void RestartTrigger(RelinearisationTrigger& trigger, std::uint64_t frame) noexcept {
+  trigger.last_swap_frame = frame;
+  trigger.armed = false;
+  trigger.armed_since_frame = frame;
+}
+
+bool AdvanceTrigger(RelinearisationTrigger& trigger, double departure, std::uint64_t frame,
+                    const RelinearisationParams& params, double dt_s) noexcept {
+  if (departure >= 1.0) {
+    if (!trigger.armed) {
+      trigger.armed = true;
+      trigger.armed_since_frame = frame;
+    }
+  } else if (!(departure >= params.release_fraction)) {
+    trigger.armed = false;
   }
-  return NeedsRelinearisation(sim.point(), sim.MeasuredLinearisationPoint(), params);
+  if (!trigger.armed) return false;
+  if (frame - trigger.last_swap_frame < RelinearisationIntervalFrames(params, dt_s)) return false;
+  const auto hold = static_cast<std::uint64_t>(std::llround(params.hold_s / dt_s));
+  // a new hose length is a command, not a measurement: no hold
+  return std::isinf(departure) || frame - trigger.armed_since_frame >= hold;
+}
+
+bool RelinearisationDue(const ModalSimulator& sim, RelinearisationTrigger& trigger,
+                        const RelinearisationParams& params) noexcept {
+  return AdvanceTrigger(
+      trigger, RelinearisationDeparture(sim.point(), sim.MeasuredLinearisationPoint(), params),
+      sim.outputs().frame, params, sim.dt());
 }
 
 std::uint64_t RelinearisingSimulator::MinIntervalFrames() const noexcept {
@@ -41,7 +63,7 @@ std::uint64_t RelinearisingSimulator::MinIntervalFrames() const noexcept {
 SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
   const SimStatus status = active_->Step(inputs);
   if (status != SimStatus::kOk) return status;
-  if (!RelinearisationDue(*active_, last_swap_frame_, params_.relinearisation)) return status;
+  if (!RelinearisationDue(*active_, trigger_, params_.relinearisation)) return status;
   const std::uint64_t frame = active_->outputs().frame;
   const LinearisationPoint measured = active_->MeasuredLinearisationPoint();
   const std::clock_t start = std::clock();
@@ -51,11 +73,11 @@ SimStatus RelinearisingSimulator::Step(const SimInputs& inputs) noexcept {
     next->AdoptState(*active_);
     active_ = std::move(next);
     ++relinearisations_;
-    last_swap_frame_ = frame;
+    RestartTrigger(trigger_, frame);
   } catch (const std::exception&) {
     // no equilibrium at the measured point: keep the running model, try again after the interval
     ++failed_rebuilds_;
-    last_swap_frame_ = frame;
+    RestartTrigger(trigger_, frame);
   }
   rebuild_cpu_s_ += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   return status;
@@ -65,7 +87,7 @@ void RelinearisingSimulator::Reset() {
   active_ = std::make_unique<ModalSimulator>(start_, turbulence_seed_);
   relinearisations_ = 0;
   failed_rebuilds_ = 0;
-  last_swap_frame_ = 0;
+  trigger_ = RelinearisationTrigger{};
   rebuild_cpu_s_ = 0.0;
 }
 

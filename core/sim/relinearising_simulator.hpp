@@ -2,11 +2,12 @@
 /// \file
 /// The offline re-linearising modal simulator (DESIGN §4.9): a ModalSimulator that, after each
 /// step, applies the rule of core/sim/linearisation_point.hpp —
-///   after step k (outputs().frame = k + 1 frames taken), if frame - frame_of_last_swap >=
-///   llround(min_interval_s / dt) (frame_of_last_swap = 0 at the start and after Reset()) and
-///   NeedsRelinearisation(point(), MeasuredLinearisationPoint(), params.relinearisation), build
-///   ModalSimulator(params, measured point, revision + 1), call its AdoptState(running one) and
-///   step k + 1 with it —
+///   after step k (outputs().frame = k + 1 frames taken), update the RelinearisationTrigger with
+///   RelinearisationDeparture(point(), MeasuredLinearisationPoint(), params.relinearisation);
+///   when RelinearisationDue (armed for llround(hold_s / dt) frames and at least
+///   llround(min_interval_s / dt) frames since the last swap, frame 0 at the start and after
+///   Reset()), build ModalSimulator(params, measured point, revision + 1), call its
+///   AdoptState(running one) and step k + 1 with it —
 /// and rebuilds synchronously. aar_node reproduces the same rule with the rebuild off the
 /// real-time thread (same frames, so lock-step runs stay bit-identical); this class is for
 /// aar_sim and the tests. MakeHoseSimulator(params, kModal) returns it when
@@ -26,10 +27,31 @@ namespace aar {
 std::uint64_t RelinearisationIntervalFrames(const RelinearisationParams& params,
                                             double dt_s) noexcept;
 
-/// The rule of the file comment after a step of `sim` that succeeded: at least
-/// RelinearisationIntervalFrames() frames since `last_swap_frame` (0 at the start) and
-/// NeedsRelinearisation(point, measured point). Real-time safe.
-bool RelinearisationDue(const ModalSimulator& sim, std::uint64_t last_swap_frame,
+/// The hysteresis of the rule (core/sim/linearisation_point.hpp), a plain value: armed when the
+/// departure reaches its threshold, disarmed below release_fraction of it.
+struct RelinearisationTrigger {
+  std::uint64_t last_swap_frame = 0;    ///< frame of the last swap (0: the start) [-]
+  bool armed = false;                   ///< a departure has reached its threshold [-]
+  std::uint64_t armed_since_frame = 0;  ///< frame at which it was armed [-]
+};
+
+/// The trigger after a swap (or a failed rebuild) at `frame`: disarmed, interval from `frame`.
+/// Real-time safe.
+void RestartTrigger(RelinearisationTrigger& trigger, std::uint64_t frame) noexcept;
+
+/// The hysteresis after frame `frame` [-] with the departure `departure` [-]
+/// (RelinearisationDeparture): arms at departure >= 1 (remembering the frame), disarms below
+/// params.release_fraction (or at a NaN), keeps its state in between; returns true when armed
+/// for at least llround(hold_s / dt_s) frames (no hold for an infinite departure, a new hose
+/// length) and at least RelinearisationIntervalFrames() frames after trigger.last_swap_frame.
+/// Real-time safe.
+bool AdvanceTrigger(RelinearisationTrigger& trigger, double departure, std::uint64_t frame,
+                    const RelinearisationParams& params, double dt_s) noexcept;
+
+/// The rule of the file comment after a step of `sim` that succeeded: updates `trigger` with the
+/// departure of the measured point from sim.point() (AdvanceTrigger) and returns true when a swap
+/// is due. The caller makes the swap and calls RestartTrigger. Real-time safe.
+bool RelinearisationDue(const ModalSimulator& sim, RelinearisationTrigger& trigger,
                         const RelinearisationParams& params) noexcept;
 
 /// A modal simulator that re-linearises itself about the measured flight condition.
@@ -64,7 +86,9 @@ class RelinearisingSimulator final : public HoseSimulator {
   /// Process CPU time spent building and adopting new models since construction or Reset() [s].
   [[nodiscard]] double rebuild_cpu_s() const noexcept { return rebuild_cpu_s_; }
   /// outputs().frame at the last swap (or failed rebuild); 0 before the first [-].
-  [[nodiscard]] std::uint64_t last_swap_frame() const noexcept { return last_swap_frame_; }
+  [[nodiscard]] std::uint64_t last_swap_frame() const noexcept { return trigger_.last_swap_frame; }
+  /// The trigger's hysteresis state.
+  [[nodiscard]] const RelinearisationTrigger& trigger() const noexcept { return trigger_; }
   /// llround(min_interval_s / dt): least frames between two swaps [-].
   [[nodiscard]] std::uint64_t MinIntervalFrames() const noexcept;
 
@@ -75,7 +99,7 @@ class RelinearisingSimulator final : public HoseSimulator {
   std::unique_ptr<ModalSimulator> active_;
   std::int64_t relinearisations_ = 0;
   std::int64_t failed_rebuilds_ = 0;
-  std::uint64_t last_swap_frame_ = 0;
+  RelinearisationTrigger trigger_;
   double rebuild_cpu_s_ = 0.0;
 };
 

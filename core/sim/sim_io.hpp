@@ -75,13 +75,18 @@ struct SimOutputs {
   Vec3 v_WH = Vec3::Zero();           ///< root velocity in W [m/s]
   /// Coefficients along the steady tangent, in-plane normal and binormal.
   std::array<DirectionCoefficients, 3> coefficients{};
-  Vec3 p_WD = Vec3::Zero();                       ///< basket coupling point in W [m]
-  Quat q_WD = Quat::Identity();                   ///< basket attitude, D -> W [-]
-  Vec3 v_WD = Vec3::Zero();                       ///< coupling point velocity in W [m/s]
-  Vec3 w_WD_D = Vec3::Zero();                     ///< basket angular rate, in D [rad/s]
-  Vec3 p_AD = Vec3::Zero();                       ///< coupling point in A, from the exit [m]
-  double hose_length_m = 0.0;                     ///< deployed length [m]
-  double tension_root_N = 0.0;                    ///< tension at the root [N]
+  Vec3 p_WD = Vec3::Zero();      ///< basket coupling point in W [m]
+  Quat q_WD = Quat::Identity();  ///< basket attitude, D -> W [-]
+  Vec3 v_WD = Vec3::Zero();      ///< coupling point velocity in W [m/s]
+  Vec3 w_WD_D = Vec3::Zero();    ///< basket angular rate, in D [rad/s]
+  Vec3 p_AD = Vec3::Zero();      ///< coupling point in A, from the exit [m]
+  double hose_length_m = 0.0;    ///< deployed length [m]
+  double tension_root_N = 0.0;   ///< tension at the root [N]
+  /// The modal model leaves its validity: its root tension is below slack_tension_fraction of
+  /// the steady root tension of its linearisation (HoseSimParams), so a hose that the linear
+  /// model keeps taut is predicted to go slack (the reference, which models slack, never sets
+  /// it) [-].
+  bool slack_predicted = false;
   CouplingState coupling = CouplingState::kFree;  ///< docking state [-]
   std::uint32_t coupled_receiver_id = 0;          ///< the latched receiver (0: none)
   Vec3 contact_force_A = Vec3::Zero();  ///< mean contact and coupling force on the basket, in A [N]

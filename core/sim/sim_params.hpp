@@ -33,7 +33,10 @@ struct RelinearisationParams {
   double gravity_direction_change_rad = 0.05235987755982989;  ///< apparent-gravity turn [rad]
   double load_factor_change = 0.05;  ///< relative change of |g_app| that triggers [-]
   double density_change = 0.02;      ///< |rho - rho_model| / rho_model that triggers [-]
-  double filter_time_s = 1.0;        ///< first-order filter of the measured condition [s]
+  double filter_time_s = 1.0;        ///< least time constant tau of the condition's filter [s]
+  double filter_mode_periods = 1.0;  ///< tau >= this many periods of the lowest mode [-]
+  double release_fraction = 0.5;     ///< the trigger disarms below this share of a threshold [-]
+  double hold_s = 1.0;               ///< the trigger must stay armed this long to swap [s]
   double min_interval_s = 1.0;       ///< least time between two re-linearisations [s]
 };
 
@@ -68,6 +71,9 @@ struct HoseSimParams {
   ReferenceModelParams reference;         ///< the lumped-mass reference model
   ReferenceIntegratorParams reference_integrator;  ///< its integration
   Vec3 probe_tip_R = Vec3(5.6, -0.7, -0.9);        ///< receiver's probe tip in R [m]
+  /// The modal outputs flag slack (SimOutputs::slack_predicted) below this share of the steady
+  /// root tension [-].
+  double slack_tension_fraction = 0.25;
   DockingParams docking;  ///< probe and basket contact, latch (docs/docking.md)
 };
 

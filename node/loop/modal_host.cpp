@@ -91,7 +91,7 @@ bool ModalHost::Submit(const Request& request) noexcept {
 
 void ModalHost::Swap(Built* built) noexcept {
   outstanding_ = false;
-  last_swap_frame_ = active_->sim->outputs().frame;
+  RestartTrigger(trigger_, active_->sim->outputs().frame);
   if (built->kind == RequestKind::kParameters) {
     parameters_in_flight_ = false;
     outcome_ready_ = true;
@@ -133,7 +133,7 @@ void ModalHost::AfterStep(SimStatus status) noexcept {
     r.point.hose_length_m = length_m + std::copysign(step, reel_target_m_ - length_m);
     last_reel_frame_ = sim.outputs().frame;
     submitted = Submit(r);
-  } else if (status == SimStatus::kOk && RelinearisationDue(sim, last_swap_frame_, rule_)) {
+  } else if (status == SimStatus::kOk && RelinearisationDue(sim, trigger_, rule_)) {
     r.kind = RequestKind::kFlight;
     submitted = Submit(r);
   }

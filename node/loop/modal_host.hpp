@@ -41,6 +41,7 @@
 
 #include "core/config/config.hpp"
 #include "core/sim/modal_simulator.hpp"
+#include "core/sim/relinearising_simulator.hpp"
 #include "node/loop/records.hpp"
 #include "node/loop/simulator_host.hpp"
 #include "node/rt/spsc_ring.hpp"
@@ -136,7 +137,7 @@ class ModalHost final : public SimulatorHost {
   double reel_target_m_;                    // the length the reel moves to [m]
   std::uint64_t reel_interval_frames_ = 1;  // frames between two reel steps [-]
   std::uint64_t last_reel_frame_ = 0;
-  std::uint64_t last_swap_frame_ = 0;
+  RelinearisationTrigger trigger_;  // the rule's hysteresis (frame of the last swap)
   std::atomic<std::uint64_t> swaps_{0};
   std::atomic<std::uint64_t> failures_{0};
   std::atomic<std::uint64_t> refused_parameters_{0};

@@ -136,7 +136,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
              "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
              "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
-             "probe_drop_m,coupling\n";
+             "probe_drop_m,coupling,slack_predicted\n";
   events.precision(10);
   events << "time_s,kind,receiver,closure_speed_mps,force_N,location,impulse_Ns,offset_m,"
             "whip_risk,p_trail_m,p_lateral_m,p_drop_m\n";
@@ -147,6 +147,8 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   std::int64_t first_rejected = -1;  // frame of the first rejected step
   bool any_receiver = false;         // a receiver flew in some frame
   SimStatus first_status = SimStatus::kOk;
+  std::int64_t slack_frames = 0;  // rows with slack_predicted
+  double first_slack_s = -1.0;    // the first of them [s]
   const auto summary = RunScenario(
       sim, scenario, geometry, [&](std::int64_t k, const SimInputs& in, const SimOutputs& o) {
         any_receiver = any_receiver || in.receiver_present;
@@ -160,7 +162,11 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
                 << o.v_WD.x() << ',' << o.v_WD.y() << ',' << o.v_WD.z() << ',' << o.tension_root_N
                 << ',' << SimStatusName(o.status) << ',' << (in.receiver_present ? 1 : 0) << ','
                 << probe_tld.x() << ',' << probe_tld.y() << ',' << probe_tld.z() << ','
-                << static_cast<int>(o.coupling) << '\n';
+                << static_cast<int>(o.coupling) << ',' << (o.slack_predicted ? 1 : 0) << '\n';
+        if (o.slack_predicted) {
+          if (slack_frames == 0) first_slack_s = o.sim_time_s;
+          ++slack_frames;
+        }
         for (int i = 0; i < o.coupling_events.count; ++i) {
           const DockingEvent& e = o.coupling_events.events[static_cast<std::size_t>(i)];
           ++event_counts[static_cast<std::size_t>(e.kind)];
@@ -208,6 +214,8 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   j["basket_lateral_peak_to_peak_m"] = lateral_max - lateral_min;
   j["tension_root_max_N"] = tension_max;
   j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
+  j["slack_predicted_frames"] = slack_frames;
+  if (slack_frames > 0) j["first_slack_predicted_s"] = first_slack_s;
   j["model_revision"] = sim.outputs().model_revision;
   j["final_state_hash"] = FinalStateHash(sim);
   nlohmann::json counts;

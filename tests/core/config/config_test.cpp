@@ -139,6 +139,13 @@ TEST(ConfigRejects, RelinearisationThresholds) {
                  {"hose.relinearisation.filter_time_s = -1 s"});
   ExpectRejected("hose: {relinearisation: {min_interval_s: .nan}}",
                  {"hose.relinearisation.min_interval_s = .nan s", "must be finite"});
+  ExpectRejected("hose: {relinearisation: {filter_mode_periods: -0.5}}",
+                 {"hose.relinearisation.filter_mode_periods = -0.5 (periods)"});
+  ExpectRejected("hose: {relinearisation: {release_fraction: 1}}",
+                 {"hose.relinearisation.release_fraction = 1 (fraction)"});
+  ExpectRejected("hose: {relinearisation: {hold_s: 1e9}}", {"hose.relinearisation.hold_s = "});
+  ExpectRejected("hose: {slack_tension_fraction: 1.5}",
+                 {"hose.slack_tension_fraction = 1.5 (fraction)"});
   ExpectRejected("hose: {relinearisation: {enabled: sometimes}}", {"hose.relinearisation.enabled"});
 }
 

@@ -1,6 +1,8 @@
 #include "core/sim/linearisation_point.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -101,6 +103,68 @@ TEST(NeedsRelinearisation, EachThresholdTriggersAndNothingBelowThem) {
   LinearisationPoint bad = model;
   bad.true_airspeed_mps = std::nan("");
   EXPECT_FALSE(NeedsRelinearisation(model, bad, params));
+}
+
+TEST(RelinearisationDeparture, IsTheLargestShareOfAThreshold) {
+  const Config c = LoadConfig(kDefaultConfig);
+  const RelinearisationParams params = RelinearisationParamsFromConfig(c);
+  const LinearisationPoint model = ConfiguredLinearisationPoint(HoseSimParamsFromConfig(c));
+  // shares of exact binary fractions of the thresholds: the ratio comes back to a few eps
+  constexpr double kTol = 16.0 * kEps;
+  EXPECT_EQ(RelinearisationDeparture(model, model, params), 0.0);
+  LinearisationPoint m = model;
+  m.true_airspeed_mps += 0.5 * params.airspeed_change_mps;
+  m.apparent_gravity_A *= 1.0 + 0.25 * params.load_factor_change;
+  EXPECT_NEAR(RelinearisationDeparture(model, m, params), 0.5, kTol);
+  m.true_airspeed_mps = std::nan("");  // a NaN share never wins: the load factor's remains
+  EXPECT_NEAR(RelinearisationDeparture(model, m, params), 0.25, kTol);
+  LinearisationPoint longer = model;
+  longer.hose_length_m += 0.5;
+  EXPECT_TRUE(std::isinf(RelinearisationDeparture(model, longer, params)));
+}
+
+TEST(FlightConditionFilter, TheTimeConstantFollowsTheLowestMode) {
+  RelinearisationParams params;
+  params.filter_time_s = 1.0;
+  params.filter_mode_periods = 2.0;
+  EXPECT_EQ(FilterTimeConstant(params, 0.2), 10.0);  // two periods of 5 s
+  EXPECT_EQ(FilterTimeConstant(params, 4.0), 1.0);   // never below filter_time_s
+  EXPECT_EQ(FilterTimeConstant(params, 0.0), 1.0);   // no oscillating mode
+  EXPECT_EQ(FilterTimeConstant(params, std::nan("")), 1.0);
+}
+
+TEST(FlightConditionFilter, PassesAnOscillationWithTheSecondOrderGain) {
+  // a 0.3 Hz input through tau = 5 s (one period of a 0.2 Hz lowest mode): the two stages of
+  // tau/2 pass 1 / (1 + (pi f tau)^2) = 0.0433 in continuous time; backward Euler's gain per stage
+  // is off by at most omega dt / 2 relative (its s ~ (1 - e^{-i omega dt}) / dt), two stages omega
+  // dt, plus the starting transient, e^{-t / (tau/2)} t / (tau/2) ~ 1e-7 after 100 s
+  constexpr double kFrequencyHz = 0.3;
+  constexpr double kTau = 5.0;         // [s]
+  constexpr double kDt = 0.01;         // [s]
+  constexpr double kAmplitude = 1.78;  // [m/s^2]: 0.5 m of heave at 0.3 Hz
+  const double omega = 2.0 * std::numbers::pi * kFrequencyHz;
+  const double expected = kAmplitude / (1.0 + std::pow(std::numbers::pi * kFrequencyHz * kTau, 2));
+  const double tolerance = omega * kDt * expected + 1e-6 * kAmplitude;
+  FlightConditionFilter f = FilterAtRest(FlightConditionValues{});
+  double peak = 0.0;
+  for (int k = 1; k <= 30000; ++k) {
+    FlightConditionValues u;
+    u.a_A.z() = kAmplitude * std::sin(omega * k * kDt);
+    AdvanceFilter(u, kDt, kTau, f);
+    if (k * kDt > 200.0) peak = std::max(peak, std::abs(f.mean.a_A.z()));
+  }
+  std::printf("[measured] 0.3 Hz through tau = 5 s: gain %.5f (continuous %.5f)\n",
+              peak / kAmplitude, expected / kAmplitude);
+  EXPECT_NEAR(peak, expected, tolerance);
+  // and a constant passes unchanged (gain 1 at rest): a held bank is measured in full
+  FlightConditionFilter held = FilterAtRest(FlightConditionValues{});
+  FlightConditionValues bank;
+  bank.a_A.y() = 2.6;  // [m/s^2], a 15 deg bank's lateral apparent gravity
+  for (int k = 0; k < 20000; ++k) AdvanceFilter(bank, kDt, kTau, held);
+  // after 200 s = 80 tau/2 the remainder is ~ 80 e^-80 of the step; rounding stops each stage
+  // where its update gain (u - x) falls below half an ulp of x, |u - x| < eps |u| / gain
+  const double gain = kDt / (0.5 * kTau + kDt);
+  EXPECT_NEAR(held.mean.a_A.y(), bank.a_A.y(), 2.0 * kEps * bank.a_A.y() / gain);
 }
 
 }  // namespace

@@ -484,12 +484,13 @@ TEST(ModalSimulatorRelinearisation, MeasuredPointFollowsTheTurnAndReplaysFromSna
   const LinearisationPoint start = sim.MeasuredLinearisationPoint();
   EXPECT_EQ(start.apparent_gravity_A, sim.point().apparent_gravity_A);
   EXPECT_EQ(start.true_airspeed_mps, sim.point().true_airspeed_mps);
-  FlyScenario(sim, scenario, config, 2000);  // 20 s: 12 s into the held bank
+  FlyScenario(sim, scenario, config, 4000);  // 40 s: 31.5 s into the held bank
   ModalSimState mid = sim.MakeState();
   sim.Snapshot(mid);
   const LinearisationPoint held = sim.MeasuredLinearisationPoint();
   const double bank = 15.0 * std::numbers::pi / 180.0;
-  // the filter's lag exp(-12 s / 1 s) ~ 6e-6 of the tilt, and the exit's own centripetal
+  // the two filter stages of tau/2 = 2.5 s leave (1 + t/2.5) e^(-t/2.5) = 5e-5 of the tilt after
+  // t = 31.5 s (1.2e-5 rad), and the exit's own centripetal
   // acceleration w^2 r (r = 12.4 m from the turn's reference point, w = 0.024 rad/s) tilts it by
   // 7e-3 m/s^2 / 9.8 m/s^2 = 7e-4 rad
   constexpr double kTiltTol = 1e-3;  // [rad]
@@ -570,18 +571,106 @@ TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheT
           jump,
           (shape_b[static_cast<std::size_t>(j)] - shape_a[static_cast<std::size_t>(j)]).norm());
     }
-    const double bound = kTruncationShare * (steady_difference + tilt * deviation);
+    // the strain fit then moves the hose along its tangent by the new linear model's strain of
+    // the old shape, t_0 . r' - 1 = cos(theta) - 1 for a tangent theta off the new steady one:
+    // at most the integral of 1 - cos(theta) along the hose (from the sampled shape)
+    double axial_shift = 0.0;
+    for (int j = 1; j + 1 < kSamples; ++j) {
+      const double s = config.hose.length_m * j / (kSamples - 1);
+      const Vec3 chord =
+          shape_a[static_cast<std::size_t>(j + 1)] - shape_a[static_cast<std::size_t>(j - 1)];
+      const double c = std::clamp(chord.normalized().dot(b.model().FrameVector(0, s)), -1.0, 1.0);
+      axial_shift += (1.0 - c) * config.hose.length_m / (kSamples - 1);
+    }
+    const double bound = kTruncationShare * (steady_difference + tilt * deviation) + axial_shift;
     const double basket = (b.outputs().p_AD - a.outputs().p_AD).norm();
     const double basket_speed = (b.outputs().v_WD - a.outputs().v_WD).norm();
     std::printf(
         "[measured] adoption across %.1f deg after %d frames: steady shapes differ by %.3f "
         "m, shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s, bound "
-        "%.2e m\n",
-        tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound);
+        "%.2e m (strain fit's share %.2e m)\n",
+        tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound,
+        axial_shift);
     EXPECT_GT(steady_difference, 0.1);  // the points differ for real
     EXPECT_LT(jump, bound);
     EXPECT_LT(basket, bound);
   }
+}
+
+TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointKeepsTheRootTension) {
+  // in the roll-in, a model 3 deg of apparent gravity away adopts the state; one step later
+  // both give the root tension of the same hose. The axial strain and its rate are carried
+  // (AdoptCoordinates), so what remains is the two linearisations' own difference: each leaves
+  // out the second-order strain of its distance from its steady shape, at most
+  // EA (Delta / L)^2 / 2 for steady shapes Delta apart (the slope of their difference)
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  const double tilt = config.hose.relinearisation.gravity_direction_change_rad;
+  constexpr int kFrames = 900;
+  ModalSimulator a(HoseSimParamsFromConfig(config));
+  FlyScenario(a, scenario, config, kFrames);
+  ModalSimulator b(HoseSimParamsFromConfig(config), BankedPoint(config, tilt));
+  b.AdoptState(a);
+  double steady_difference = 0.0;
+  for (int j = 0; j <= 60; ++j) {
+    const double s = config.hose.length_m * j / 60.0;
+    steady_difference =
+        std::max(steady_difference, (b.model().SteadyPoint(s) - a.model().SteadyPoint(s)).norm());
+  }
+  const SimInputs in =
+      ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), kFrames * a.dt());
+  ASSERT_EQ(a.Step(in), SimStatus::kOk);
+  ASSERT_EQ(b.Step(in), SimStatus::kOk);
+  const double jump = std::abs(b.outputs().tension_root_N - a.outputs().tension_root_N);
+  const double bound =
+      0.5 * config.hose.axial_stiffness_N * std::pow(steady_difference / config.hose.length_m, 2);
+  std::printf(
+      "[measured] adoption across %.1f deg in the roll-in: root tension %.1f N against %.1f N "
+      "(difference %.2f N, bound %.1f N; steady shapes %.3f m apart)\n",
+      tilt / kDegToRad, b.outputs().tension_root_N, a.outputs().tension_root_N, jump, bound,
+      steady_difference);
+  EXPECT_LT(jump, bound);
+}
+
+TEST(ModalSimulator, TheFlightConditionFilterFollowsTheLowestMode) {
+  const Config config = LoadConfig(kDefaultConfig);
+  const ModalSimulator sim(HoseSimParamsFromConfig(config));
+  // Modes() gives the natural frequency |lambda| / 2 pi, the filter the damped one, its
+  // imaginary part: |lambda| sqrt(1 - zeta^2) / 2 pi
+  const LinearMode lowest = sim.Modes().front();
+  const double damped_hz =
+      lowest.frequency_hz * std::sqrt(1.0 - lowest.damping_ratio * lowest.damping_ratio);
+  constexpr double kRelTol = 1e-9;  // eigenvalues of a 64 x 64 matrix, rounded: ~1e-13 relative
+  const double expected = FilterTimeConstant(RelinearisationParamsFromConfig(config), damped_hz);
+  EXPECT_NEAR(sim.sim_model().filter_time_s(), expected, kRelTol * expected);
+  // the shipped hose: its pendulum mode is slower than filter_time_s
+  EXPECT_GT(sim.sim_model().filter_time_s(), config.hose.relinearisation.filter_time_s);
+}
+
+TEST(ModalSimulator, SlackIsFlaggedBelowTheThresholdShareOfTheSteadyTension) {
+  // a 0.25 m heave at 1 Hz swings the root tension by about +-1.5 kN about its ~1.5 kN: with the
+  // threshold at 90 % of the steady tension some frames are flagged and some not, each exactly
+  // where the tension is below it
+  const Config config = LoadConfig(kDefaultConfig, {"hose.slack_tension_fraction=0.9"});
+  const Scenario scenario = LoadScenarioFromString(
+      "duration_s: 6\ntanker: {true_airspeed_mps: 110.0, alpha_deg: 3.0, segments: [{kind: "
+      "heave, duration_s: 5, amplitude_m: 0.25, frequency_hz: 1, cycles: 5}]}\n",
+      "heave.yaml");
+  ModalSimulator sim(HoseSimParamsFromConfig(config));
+  EXPECT_FALSE(sim.outputs().slack_predicted);  // at rest: the steady tension itself
+  const double threshold = 0.9 * sim.model().steady().tension_root;
+  int flagged = 0, taut = 0;
+  const std::int64_t frames = ScenarioFrames(scenario, sim.dt());
+  for (std::int64_t k = 0; k < frames; ++k) {
+    ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config),
+                                        static_cast<double>(k) * sim.dt())),
+              SimStatus::kOk);
+    const SimOutputs& o = sim.outputs();
+    EXPECT_EQ(o.slack_predicted, o.tension_root_N < threshold) << k;
+    (o.slack_predicted ? flagged : taut) += 1;
+  }
+  EXPECT_GT(flagged, 0);
+  EXPECT_GT(taut, 0);
 }
 
 TEST(ModalSimulatorRelinearisation, AdoptStateAllocatesNothing) {

@@ -1,8 +1,11 @@
 #include "core/sim/relinearising_simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -55,7 +58,14 @@ TEST(RelinearisingSimulator, StraightFlightNeverRelinearisesAndMatchesTheModalSi
 }
 
 TEST(RelinearisingSimulator, TheTurnRelinearisesNoMoreOftenThanTheInterval) {
-  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  // turn15 with 20 s more of straight flight at its end: the filter's mean delay is one period
+  // of the pendulum mode (5 s), so the measured condition is back to straight flight to 1e-4 of
+  // the bank 25 s after the roll-out ((1 + 10) e^-10 of the step through the two stages)
+  constexpr double kSettle = 20.0;  // [s]
+  Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  scenario.duration_s += kSettle;
+  scenario.segments.back().duration_s += kSettle;
+  PrepareScenario(scenario);
   const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
   RelinearisingSimulator sim(HoseSimParamsFromConfig(config));
   std::uint32_t revision = sim.outputs().model_revision;
@@ -195,6 +205,180 @@ TEST(RelinearisingSimulator, AModelLinearisedInTheHeldBankStaysAtItsSteadyState)
   }
   std::printf("[measured] linearised in the held bank: drift over 10 s %.3e m\n", drift);
   EXPECT_LT(drift, kDriftTol);
+}
+
+TEST(RelinearisationTrigger, ASwingAcrossTheThresholdNeverSwapsALastingDepartureDoesAfterTheHold) {
+  RelinearisationParams params;  // release 0.5, hold 1 s, interval 1 s
+  constexpr double kDt = 0.01;   // [s]
+  const auto hold = static_cast<std::uint64_t>(std::llround(params.hold_s / kDt));
+  const auto interval = RelinearisationIntervalFrames(params, kDt);
+  // a residue swinging between 1.2 and 0.3 thresholds at 1 Hz: armed on each crest, disarmed on
+  // each trough (below the release share) before the 1 s hold is over
+  RelinearisationTrigger swing;
+  int swaps = 0;
+  for (std::uint64_t k = 1; k <= 2000; ++k) {
+    const double departure =
+        0.75 + 0.45 * std::sin(2.0 * std::numbers::pi * static_cast<double>(k) * kDt);
+    if (AdvanceTrigger(swing, departure, k, params, kDt)) {
+      ++swaps;
+      RestartTrigger(swing, k);
+    }
+  }
+  EXPECT_EQ(swaps, 0);
+  // a step to 1.2 that then relaxes to 0.6 (above the release share) stays armed: one swap
+  // after the hold, none earlier
+  RelinearisationTrigger step;
+  std::uint64_t swapped_at = 0;
+  const std::uint64_t start = 2 * interval;  // well after the start's interval
+  for (std::uint64_t k = start; k < start + 3 * hold; ++k) {
+    const double departure = k == start ? 1.2 : 0.6;
+    if (AdvanceTrigger(step, departure, k, params, kDt) && swapped_at == 0) swapped_at = k;
+  }
+  EXPECT_EQ(swapped_at, start + hold);
+  // a new hose length (infinite departure) swaps at once, but not within the interval
+  RelinearisationTrigger reel;
+  RestartTrigger(reel, start);
+  EXPECT_FALSE(AdvanceTrigger(reel, std::numeric_limits<double>::infinity(), start + interval - 1,
+                              params, kDt));
+  EXPECT_TRUE(
+      AdvanceTrigger(reel, std::numeric_limits<double>::infinity(), start + interval, params, kDt));
+  // a NaN departure disarms
+  EXPECT_FALSE(AdvanceTrigger(step, std::nan(""), start + 10 * hold, params, kDt));
+  EXPECT_FALSE(step.armed);
+}
+
+/// A heave scenario at `airspeed_mps` and `altitude_m`: 3 s straight, then `cycles` of
+/// amplitude `amplitude_m` at `frequency_hz` (one ramp cycle each end), then 3 s straight.
+Scenario HeaveScenario(double amplitude_m, double frequency_hz, int cycles,
+                       double airspeed_mps = 110.0, double altitude_m = 3048.0) {
+  const double duration = cycles / frequency_hz;
+  return LoadScenarioFromString(
+      "duration_s: " + std::to_string(duration + 6.0) + "\ntanker: {start_position_m: [0.0, 0.0, " +
+          std::to_string(-altitude_m) + "], true_airspeed_mps: " + std::to_string(airspeed_mps) +
+          ", alpha_deg: 3.0, segments: [{kind: straight, duration_s: 3.0}, {kind: heave, "
+          "duration_s: " +
+          std::to_string(duration) + ", amplitude_m: " + std::to_string(amplitude_m) +
+          ", frequency_hz: " + std::to_string(frequency_hz) +
+          ", cycles: " + std::to_string(cycles) + "}]}\n",
+      "heave.yaml");
+}
+
+/// What a heave run shows.
+struct HeaveRun {
+  std::int64_t swaps = 0;
+  double departure_max = 0.0;  ///< largest RelinearisationDeparture after a step [-]
+  double tension_min = 0.0;    ///< [N]
+  double tension_max = 0.0;    ///< [N]
+  std::int64_t slack_frames = 0;
+  double tau = 0.0;  ///< filter time constant [s]
+};
+
+/// Flies `scenario` with `sim` (a RelinearisingSimulator gives the swaps and departures too).
+HeaveRun FlyHeave(HoseSimulator& sim, const Scenario& scenario, const Config& config) {
+  HeaveRun r;
+  r.tension_min = r.tension_max = sim.outputs().tension_root_N;
+  const auto* relin = dynamic_cast<const RelinearisingSimulator*>(&sim);
+  if (relin != nullptr) r.tau = relin->active().sim_model().filter_time_s();
+  const RelinearisationParams params = RelinearisationParamsFromConfig(config);
+  const ScenarioRunSummary run = RunScenario(
+      sim, scenario, ScenarioGeometryFromConfig(config),
+      [&](std::int64_t, const SimInputs&, const SimOutputs& o) {
+        r.tension_min = std::min(r.tension_min, o.tension_root_N);
+        r.tension_max = std::max(r.tension_max, o.tension_root_N);
+        r.slack_frames += o.slack_predicted ? 1 : 0;
+        if (relin == nullptr) return;
+        r.departure_max = std::max(
+            r.departure_max,
+            RelinearisationDeparture(relin->active().point(),
+                                     relin->active().MeasuredLinearisationPoint(), params));
+      });
+  EXPECT_EQ(run.rejected, 0);
+  r.swaps = relin != nullptr ? relin->relinearisations() : 0;
+  return r;
+}
+
+HeaveRun FlyHeave(const Scenario& scenario, const Config& config) {
+  RelinearisingSimulator sim(HoseSimParamsFromConfig(config));
+  return FlyHeave(sim, scenario, config);
+}
+
+TEST(RelinearisingSimulator, ATankerHeaveDoesNotRelineariseTheHose) {
+  // 0.5 m at 0.3 Hz and 0.25 m at 1 Hz (1 g of exit acceleration), the default rule. The
+  // filter passes the exit's acceleration A (2 pi f)^2 with 1 / (1 + (pi f tau)^2) (the steady
+  // sinusoid; the smooth start adds no mean), so the measured load factor swings by at most
+  // that over g: below release_fraction x load_factor_change the trigger never arms, and no
+  // other quantity of the point moves (TAS by v^2 / 2V < 0.02 m/s)
+  const Config config = LoadConfig(kDefaultConfig);
+  const RelinearisationParams params = RelinearisationParamsFromConfig(config);
+  struct Case {
+    double amplitude_m, frequency_hz;
+    int cycles;
+  };
+  for (const Case c : {Case{0.5, 0.3, 6}, Case{0.25, 1.0, 15}}) {
+    SCOPED_TRACE(c.frequency_hz);
+    const HeaveRun run = FlyHeave(HeaveScenario(c.amplitude_m, c.frequency_hz, c.cycles), config);
+    const double omega = 2.0 * std::numbers::pi * c.frequency_hz;
+    const double residue = c.amplitude_m * omega * omega /
+                           (1.0 + std::pow(std::numbers::pi * c.frequency_hz * run.tau, 2)) /
+                           kStandardGravity / params.load_factor_change;
+    std::printf(
+        "[measured] heave %.2f m at %.1f Hz: tau %.2f s, residue bound %.3f, largest "
+        "departure %.3f thresholds, %lld swaps, root tension %.0f..%.0f N, %lld slack frames\n",
+        c.amplitude_m, c.frequency_hz, run.tau, residue, run.departure_max,
+        static_cast<long long>(run.swaps), run.tension_min, run.tension_max,
+        static_cast<long long>(run.slack_frames));
+    ASSERT_LT(residue, params.release_fraction);  // the premise of the bound
+    // the discrete filter's gain is within omega dt of the continuous one's (FlightCondition-
+    // Filter test) and the start ramp's transient adds less than that: 10 % margin
+    EXPECT_LT(run.departure_max, 1.1 * residue);
+    EXPECT_EQ(run.swaps, 0);
+    EXPECT_GT(run.tension_min, 0.0);  // no sign change: the modal hose stays taut
+  }
+}
+
+}  // namespace
+}  // namespace aar
+
+namespace aar {
+namespace {
+
+TEST(RelinearisingSimulatorLong,
+     ALargeHeaveNeitherRelinearisesNorTurnsTheTensionWhereTheReferenceIsTaut) {
+  // the hose of a new user's first try (tests/core/hose/linear_plant_test.cpp: 22.86 m,
+  // 4.11 kg/m, EI 0, EA 1e7 N, a 29.5 kg basket without lift, 3000 m, 105 m/s, every flow
+  // field off) under 0.5 m of heave at 0.3 Hz (its first in-plane mode) and 0.25 m at 1 Hz,
+  // the default rule, against the nonlinear reference: no swap (the filter's residue,
+  // ATankerHeaveDoesNotRelineariseTheHose) and no sign change of the modal root tension while
+  // the reference stays taut. The extremes are printed for docs/validation.md §5, which
+  // compares them with the reference's range (the linear model's limits at 5 m of basket swing)
+  const Config config =
+      LoadConfig(kDefaultConfig,
+                 {"flight.altitude_m=3000", "flight.true_airspeed_mps=105", "hose.length_m=22.86",
+                  "hose.linear_density_kg_per_m=4.11", "hose.bending_stiffness_N_m2=0",
+                  "hose.axial_stiffness_N=1e7", "drogue.lift_curve_slope_per_rad=0",
+                  "flow.tanker_wake.enabled=false", "flow.slipstream.enabled=false"});
+  struct Case {
+    double amplitude_m, frequency_hz;
+    int cycles;
+  };
+  for (const Case c : {Case{0.5, 0.3, 12}, Case{0.25, 1.0, 25}}) {
+    SCOPED_TRACE(c.frequency_hz);
+    const Scenario scenario = HeaveScenario(c.amplitude_m, c.frequency_hz, c.cycles, 105.0, 3000.0);
+    const HeaveRun modal = FlyHeave(scenario, config);
+    const auto reference =
+        MakeHoseSimulator(HoseSimParamsFromConfig(config), HoseModelKind::kReference);
+    const HeaveRun ref = FlyHeave(*reference, scenario, config);
+    std::printf(
+        "[measured] illustrative hose, heave %.2f m at %.1f Hz: root tension modal %.0f..%.0f N "
+        "(%lld swaps, %lld slack frames), reference %.0f..%.0f N\n",
+        c.amplitude_m, c.frequency_hz, modal.tension_min, modal.tension_max,
+        static_cast<long long>(modal.swaps), static_cast<long long>(modal.slack_frames),
+        ref.tension_min, ref.tension_max);
+    if (ref.tension_min > 0.0) {
+      EXPECT_GT(modal.tension_min, 0.0);
+    }
+    EXPECT_EQ(modal.swaps, 0);
+  }
 }
 
 }  // namespace
