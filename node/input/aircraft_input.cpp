@@ -1,5 +1,6 @@
 #include "node/input/aircraft_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,15 @@ AircraftSample Extrapolate(const AircraftSample& s, double dt) noexcept {
     out.q_WB = (s.q_WB * Quat(Eigen::AngleAxisd(angle, rotation / angle))).normalized();
   }
   out.sim_time_s = s.sim_time_s + dt;
+  return out;
+}
+
+AircraftSample Extrapolate(const AircraftSample& s, const Vec3& a_WB, const Vec3& j_WB,
+                           double dt) noexcept {
+  AircraftSample out = Extrapolate(s, dt);
+  out.p_WB = s.p_WB + s.v_WB * dt + (0.5 * a_WB + j_WB * (dt / 6.0)) * dt * dt;
+  out.v_WB = s.v_WB + (a_WB + 0.5 * j_WB * dt) * dt;
+  out.a_WB = a_WB + j_WB * dt;
   return out;
 }
 
@@ -120,7 +130,10 @@ bool InputConditioner::Offer(const AircraftSample& s) noexcept {
   }
   if (d.verdict == Verdict::kRestart) ++restarts_;
   Slot& slot = slots_[static_cast<std::size_t>(Find(s.id))];
+  const AircraftSample previous = slot.latest;
+  const bool continued = slot.has_sample && d.verdict == Verdict::kAccept;
   slot.latest = s;
+  UpdateRates(slot, previous, continued);
   // a quaternion already unit to rounding is kept as sent, so that a sample carrying exactly the
   // offline inputs reproduces them bit for bit
   constexpr double kUnitTol = 8.0 * std::numeric_limits<double>::epsilon();
@@ -128,6 +141,58 @@ bool InputConditioner::Offer(const AircraftSample& s) noexcept {
   slot.has_sample = true;
   ++accepted_;
   return true;
+}
+
+void InputConditioner::UpdateRates(Slot& slot, const AircraftSample& previous,
+                                   bool continued) noexcept {
+  const AircraftSample& s = slot.latest;
+  if (continued) {
+    slot.t_before[1] = slot.t_before[0];
+    slot.v_before[1] = slot.v_before[0];
+    slot.t_before[0] = previous.sim_time_s;
+    slot.v_before[0] = previous.v_WB;
+    slot.before = std::min(slot.before + 1, 2);
+  } else {
+    slot.before = 0;
+    slot.host_acceleration = false;
+  }
+  if (s.a_WB != Vec3::Zero()) slot.host_acceleration = true;
+  const auto usable = [](double h) { return h >= kMinBaseline_s && h <= kMaxBaseline_s; };
+  SampleRates r;
+  r.a_WB = s.a_WB;
+  const double h1 = slot.before >= 1 ? s.sim_time_s - slot.t_before[0] : 0.0;
+  if (slot.before >= 1 && usable(h1)) {
+    if (slot.host_acceleration) {
+      // the host's accelerations, differenced over their own stamps
+      r.j_WB = (s.a_WB - previous.a_WB) / h1;
+    } else {
+      // the quadratic through the last three velocities (Newton's divided differences), its
+      // slope and curvature at the newest: exact for a constant jerk
+      const Vec3 f12 = (s.v_WB - slot.v_before[0]) / h1;
+      r.a_WB = f12;
+      const double h0 = slot.before >= 2 ? slot.t_before[0] - slot.t_before[1] : 0.0;
+      const double span = h0 + h1;
+      if (slot.before >= 2 && usable(h0) && span <= kMaxBaseline_s) {
+        const Vec3 f01 = (slot.v_before[0] - slot.v_before[1]) / h0;
+        const Vec3 f012 = (f12 - f01) / span;
+        r.a_WB = f12 + f012 * h1;
+        r.j_WB = 2.0 * f012;
+      }
+    }
+  }
+  slot.rates = r;
+}
+
+AircraftSample InputConditioner::Reckoned(std::uint32_t id, double dt) const noexcept {
+  const Slot& slot = slots_[static_cast<std::size_t>(Find(id))];
+  // a sample taken exactly at the frame time is used as is (lock-step runs stay bit-identical)
+  if (dt == 0.0) return slot.latest;
+  return Extrapolate(slot.latest, slot.rates.a_WB, slot.rates.j_WB, dt);
+}
+
+SampleRates InputConditioner::Rates(std::uint32_t id) const noexcept {
+  const int i = Find(id);
+  return i < 0 ? SampleRates{} : slots_[static_cast<std::size_t>(i)].rates;
 }
 
 const AircraftSample* InputConditioner::Latest(std::uint32_t id) const noexcept {

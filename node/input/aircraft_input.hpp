@@ -9,7 +9,13 @@
 /// sequence or time starting over, after the followed writer has been silent for
 /// InputLimits::restart_silence_s). Accepted states are dead-reckoned to the frame time
 /// (IEEE 1278.1 DIS dead-reckoning algorithm RVW: second-order position, attitude rotated at the
-/// body rate). Nothing a remote participant sends can make the returned state non-finite.
+/// body rate), with the acceleration carried on at a rate of change estimated from the samples'
+/// own time stamps (sim_time_s), never from frame or reception times: the jerk from two
+/// successive accelerations, or, for a host that has never sent a non-zero a_WB, acceleration and
+/// jerk from the quadratic through the last three velocities (Kinematics). A baseline shorter
+/// than kMinBaseline_s or longer than kMaxBaseline_s gives no rate (RVW as it is), so a burst of
+/// samples bunched by jitter cannot amplify rounding. Nothing a remote participant sends can make
+/// the returned state non-finite.
 /// Offer() and Extrapolate() are real-time safe (no allocation, noexcept).
 
 #include <array>
@@ -95,6 +101,23 @@ inline constexpr int kMaxTrackedAircraft = 9;
 /// rotated by the body rate, q exp(w dt / 2). Real-time safe.
 AircraftSample Extrapolate(const AircraftSample& s, double dt) noexcept;
 
+/// Dead-reckons `s` by `dt` [s] with the acceleration `a_WB` [m/s^2] changing at `j_WB`
+/// [m/s^3]: p + v dt + a dt^2/2 + j dt^3/6, v + a dt + j dt^2/2, a + j dt, the attitude as
+/// Extrapolate. Real-time safe.
+AircraftSample Extrapolate(const AircraftSample& s, const Vec3& a_WB, const Vec3& j_WB,
+                           double dt) noexcept;
+
+/// Shortest sample-time baseline a rate is estimated over [s] (a 1 kHz host's period).
+inline constexpr double kMinBaseline_s = 1e-3;
+/// Longest [s]: beyond it (samples lost) the motion is not carried on at an old rate.
+inline constexpr double kMaxBaseline_s = 0.2;
+
+/// Acceleration and its rate at an accepted sample, estimated from the stamped samples.
+struct SampleRates {
+  Vec3 a_WB = Vec3::Zero();  ///< acceleration at the sample's time [m/s^2]
+  Vec3 j_WB = Vec3::Zero();  ///< its rate of change [m/s^3]
+};
+
 /// An aircraft's kinematics at `sim_time_s` [s] as a sample of aircraft `id`. Real-time safe.
 AircraftSample SampleFromKinematics(const AircraftKinematics& k, std::uint32_t id,
                                     AircraftRole role, double sim_time_s,
@@ -116,6 +139,12 @@ class InputConditioner {
 
   /// The latest accepted sample of `id`, or nullptr if none yet. Real-time safe.
   [[nodiscard]] const AircraftSample* Latest(std::uint32_t id) const noexcept;
+  /// The latest accepted sample of `id` dead-reckoned by `dt` [s] with its estimated rates (see
+  /// the file comment); exactly the sample when dt == 0 (lock-step stays bit-identical). `id`
+  /// must have a sample (Latest() != nullptr). Real-time safe.
+  [[nodiscard]] AircraftSample Reckoned(std::uint32_t id, double dt) const noexcept;
+  /// The rates estimated at the latest sample of `id` (zero before a sample). Real-time safe.
+  [[nodiscard]] SampleRates Rates(std::uint32_t id) const noexcept;
 
   /// Rejected samples per reason, indexed by RejectReason [-].
   [[nodiscard]] const std::array<std::uint64_t, kRejectReasonCount>& rejected() const noexcept {
@@ -141,7 +170,15 @@ class InputConditioner {
     TrackedAircraft who;
     bool has_sample = false;
     AircraftSample latest;
+    // the two samples before it of the same writer (times and velocities), how many there are,
+    // whether that host sends accelerations, and the rates at the latest
+    std::array<double, 2> t_before{};
+    std::array<Vec3, 2> v_before{};
+    int before = 0;
+    bool host_acceleration = false;
+    SampleRates rates;
   };
+  static void UpdateRates(Slot& slot, const AircraftSample& previous, bool continued) noexcept;
   enum class Verdict { kAccept, kRestart, kReject, kSecondWriter };
   struct Decision {
     Verdict verdict = Verdict::kReject;

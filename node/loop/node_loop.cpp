@@ -39,11 +39,6 @@ timespec ClockIn(clockid_t clock, std::int64_t ns) noexcept {
 
 timespec RealtimeIn(std::int64_t ns) noexcept { return ClockIn(CLOCK_REALTIME, ns); }
 
-AircraftSample Reckon(const AircraftSample& s, double dt) noexcept {
-  // a sample taken exactly at the frame time is used as is (lock-step runs stay bit-identical)
-  return dt == 0.0 ? s : Extrapolate(s, dt);
-}
-
 std::array<TrackedAircraft, kMaxTrackedAircraft> Tracked(const NodeConfig& n, int& count) {
   std::array<TrackedAircraft, kMaxTrackedAircraft> t{};
   count = 0;
@@ -300,7 +295,7 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
   SimInputs in;
   if (tanker_age <= input_timeout_s_ || !have_held_) {
     status_ = NodeStatus::kRunning;
-    in.tanker = KinematicsOf(Reckon(*tanker, tanker_age));
+    in.tanker = KinematicsOf(conditioner_.Reckoned(tanker_id_, tanker_age));
     InputStamp receiver_stamp;
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n_receivers_; ++i) {
@@ -314,7 +309,7 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
       best = d2;
       in.receiver_present = true;
       in.receiver_id = id;
-      in.receiver = KinematicsOf(Reckon(*r, age));
+      in.receiver = KinematicsOf(conditioner_.Reckoned(id, age));
       receiver_stamp = StampOf(*r);
     }
     held_inputs_ = in;

@@ -1,5 +1,6 @@
 #include "node/input/aircraft_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -123,6 +124,99 @@ TEST(InputConditioner, OfferAllocatesNothing) {
   for (std::uint64_t k = 1; k <= 10000; ++k)
     c.Offer(Good(kTanker, k, 0.01 * static_cast<double>(k)));
   EXPECT_EQ(counter.count(), 0u);
+}
+
+/// A tanker heaving 0.25 m at 1 Hz (1 g of vertical acceleration) while flying north at 110 m/s.
+struct HeaveMotion {
+  static constexpr double kAmplitude = 0.25;    // [m]
+  static constexpr double kOmega = 2.0 * M_PI;  // [rad/s]
+  [[nodiscard]] AircraftSample At(double t, std::uint64_t sequence, bool with_acceleration) const {
+    AircraftSample s = Good(kTanker, sequence, t);
+    s.p_WB = Vec3(110.0 * t, 0.0, -3048.0 + kAmplitude * std::sin(kOmega * t));
+    s.v_WB = Vec3(110.0, 0.0, kAmplitude * kOmega * std::cos(kOmega * t));
+    if (with_acceleration) s.a_WB = Acceleration(t);
+    return s;
+  }
+  [[nodiscard]] static Vec3 Acceleration(double t) {
+    return Vec3(0.0, 0.0, -kAmplitude * kOmega * kOmega * std::sin(kOmega * t));
+  }
+};
+
+TEST(InputConditioner, DeadReckoningBetween50And60HzJitteredSamplesGivesTheMotionsAcceleration) {
+  // host samples at 50 and 60 Hz, each taken up to 2 ms off its slot (stamped with its own time),
+  // the node's frames at 100 Hz dead-reckoning the newest sample to the frame time
+  constexpr double kJitter = 2e-3;   // [s]
+  constexpr double kFrameDt = 0.01;  // [s]
+  constexpr double kDuration = 5.0;  // [s]: five cycles
+  const double snap = HeaveMotion::kAmplitude * std::pow(HeaveMotion::kOmega, 4);  // [m/s^4]
+  const double jerk = HeaveMotion::kAmplitude * std::pow(HeaveMotion::kOmega, 3);  // [m/s^3]
+  const HeaveMotion motion;
+  for (const double rate : {50.0, 60.0}) {
+    for (const bool host_sends_acceleration : {true, false}) {
+      SCOPED_TRACE(std::to_string(rate) + (host_sends_acceleration ? " Hz, a sent" : " Hz, no a"));
+      // every baseline h and age is at most one period plus twice the jitter
+      const double h = 1.0 / rate + 2.0 * kJitter;
+      // a sent: the jerk from two stamped accelerations is a'(t_k) - a''(xi) h / 2 and the age
+      // adds a''(xi') age^2 / 2 (Lagrange remainders, |a''| <= snap): error <= snap h^2. No a
+      // sent: the quadratic through three stamped velocities has the slope error
+      // v'''(xi) h1 (h0 + h1) / 6 <= snap h^2 / 3 at its newest node, its curvature 2 f[t0,t1,t2]
+      // = v''(eta) for an eta in [t0, t2], off by <= snap (h0 + h1) <= 2 snap h, carried over
+      // the age, plus snap age^2 / 2: error <= snap h^2 (1/3 + 2 + 1/2)
+      const double tolerance =
+          host_sends_acceleration ? snap * h * h : snap * h * h * (1.0 / 3.0 + 2.0 + 0.5);
+      InputConditioner c(kTracked, {});
+      std::uint32_t lcg = 12345u;  // a fixed pseudo-random jitter (Numerical Recipes LCG)
+      const auto jitter = [&lcg]() {
+        lcg = 1664525u * lcg + 1013904223u;
+        return kJitter * (2.0 * static_cast<double>(lcg) / 4294967296.0 - 1.0);
+      };
+      std::uint64_t sequence = 0;
+      double next_sample = 1.0 / rate + jitter();
+      double worst = 0.0, worst_held = 0.0;
+      for (int f = 1; f * kFrameDt <= kDuration; ++f) {
+        const double t_frame = f * kFrameDt;
+        while (next_sample <= t_frame) {
+          ASSERT_TRUE(c.Offer(motion.At(next_sample, ++sequence, host_sends_acceleration)));
+          next_sample = static_cast<double>(sequence + 1) / rate + jitter();
+        }
+        if (sequence < 3) continue;  // the quadratic needs three samples
+        const AircraftSample* latest = c.Latest(kTanker);
+        const double age = t_frame - latest->sim_time_s;
+        const Vec3 exact = HeaveMotion::Acceleration(t_frame);
+        worst = std::max(worst, (c.Reckoned(kTanker, age).a_WB - exact).norm());
+        if (host_sends_acceleration) {
+          worst_held = std::max(worst_held, (Extrapolate(*latest, age).a_WB - exact).norm());
+        }
+      }
+      std::printf(
+          "[measured] %.0f Hz samples, %s: dead-reckoned acceleration off by %.3f m/s^2 at most "
+          "(tolerance %.3f; amplitude %.2f; the sample's a held: %.3f, bound jerk h = %.3f)\n",
+          rate, host_sends_acceleration ? "a sent" : "no a sent", worst, tolerance,
+          HeaveMotion::kAmplitude * HeaveMotion::kOmega * HeaveMotion::kOmega, worst_held,
+          jerk * h);
+      EXPECT_LT(worst, tolerance);
+    }
+  }
+}
+
+TEST(InputConditioner, RatesNeedUsableBaselines) {
+  // two samples 0.5 ms apart (a burst) and two 0.5 s apart (samples lost): no rate is made of
+  // them, the sample's own acceleration is carried as RVW does
+  const HeaveMotion motion;
+  for (const double gap : {0.5 * kMinBaseline_s, 2.5 * kMaxBaseline_s}) {
+    InputConditioner c(kTracked, {});
+    ASSERT_TRUE(c.Offer(motion.At(1.0, 1, true)));
+    ASSERT_TRUE(c.Offer(motion.At(1.0 + gap, 2, true)));
+    EXPECT_EQ(c.Rates(kTanker).j_WB, Vec3::Zero()) << gap;
+    EXPECT_EQ(c.Rates(kTanker).a_WB, HeaveMotion::Acceleration(1.0 + gap)) << gap;
+  }
+  // a sample at the frame time is used exactly as sent
+  InputConditioner c(kTracked, {});
+  for (std::uint64_t k = 1; k <= 3; ++k)
+    ASSERT_TRUE(c.Offer(motion.At(0.02 * static_cast<double>(k), k, false)));
+  const AircraftSample same = c.Reckoned(kTanker, 0.0);
+  EXPECT_EQ(same.a_WB, Vec3::Zero());
+  EXPECT_EQ(same.p_WB, c.Latest(kTanker)->p_WB);
 }
 
 TEST(Extrapolate, IsExactForConstantAcceleration) {
