@@ -12,10 +12,10 @@
 #
 # Permissions (default DENY for everything not listed):
 #   host      publishes aar/AircraftState, aar/FrameTick (and aar_bench/Ping); reads the outputs
-#   node      publishes aar/HoseState, aar/HoseModel, aar/CouplingEvent, aar/NodeHealth (and
+#   node      publishes aar/HoseState, aar/HoseModel, aar/CouplingEvent, aar/NodeHealth(2) (and
 #             aar_bench/Pong); reads aar/AircraftState, aar/FrameTick, aar/SimControl
 #   ig        reads every aar topic, publishes nothing (also the recorder's identity)
-#   operator  publishes aar/SimControl; reads aar/NodeHealth and aar/HoseState
+#   operator  publishes aar/SimControl; reads aar/NodeHealth(2) and aar/HoseState
 #
 # The keys are elliptic-curve P-256 (ECDSA with SHA-256, which the PKI-DH plugin of Fast DDS
 # 2.9 takes); certificates and permissions are valid for DAYS days (default 3650) from now.
@@ -115,12 +115,12 @@ XML
   rm -f "$1_permissions.xml"
 }
 
-outputs="aar/HoseState aar/HoseModel aar/CouplingEvent aar/NodeHealth"
+outputs="aar/HoseState aar/HoseModel aar/CouplingEvent aar/NodeHealth aar/NodeHealth2"
 for who in host node ig operator; do identity "$who"; done
 permissions host "aar/AircraftState aar/FrameTick aar_bench/Ping" "$outputs aar_bench/Pong"
 permissions node "$outputs aar_bench/Pong" "aar/AircraftState aar/FrameTick aar/SimControl aar_bench/Ping"
 permissions ig "" "$outputs aar/AircraftState aar/FrameTick aar/SimControl"
-permissions operator "aar/SimControl" "aar/NodeHealth aar/HoseState"
+permissions operator "aar/SimControl" "aar/NodeHealth aar/NodeHealth2 aar/HoseState"
 
 # the governance: every topic of every domain protected
 cat > governance.xml << XML

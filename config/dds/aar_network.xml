@@ -182,6 +182,28 @@
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_reader>
 
+    <!-- aar/HoseState for loggers (aar_recorder, aar_bench soak): best effort like every
+         reader of the topic, but a history of 64 frames, so that a logger whose thread is held
+         off the CPU for up to 64 frames (128 ms at 500 Hz) loses none; an image generator wants
+         only the latest and keeps hose_state_reader -->
+    <data_reader profile_name="hose_state_log_reader">
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>4</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+
     <!-- aar/CouplingEvent: reliable, keep all (bounded) -->
     <data_writer profile_name="coupling_event_writer">
       <qos>

@@ -57,7 +57,7 @@ hose:
     load_factor_change: 0.05    # ASSUMPTION: 5 % more weight sags the hose ~0.5 m deeper; above the 4 % a gust pulse (config/scenarios/gust.yaml) leaves after the filter
     density_change: 0.02        # ASSUMPTION: 2 % of density = ~200 m of altitude, a 2 % change of every aerodynamic load
     filter_time_s: 1.0          # ASSUMPTION: the least time constant tau of the two-stage filter of the measured condition; above the gust pulses (~2 s) it should ignore
-    filter_mode_periods: 1.0    # tau >= 1 period of the lowest mode (5 s at 0.20 Hz): an oscillation at or above that mode passes at most 1/(1 + pi^2) = 9 % (docs/validation.md §5)
+    filter_mode_periods: 0.4    # tau >= 0.4 periods of the lowest mode (2 s at 0.20 Hz): a 0.3 Hz oscillation passes 1/(1 + (0.6 pi)^2) = 22 %, 1 Hz 2.5 %, under the hysteresis; a turn entry is followed within ~2 s (docs/validation.md §5)
     release_fraction: 0.5       # ASSUMPTION: hysteresis: the trigger disarms below half a threshold, so a residue swinging across a threshold and back never swaps
     hold_s: 1.0                 # ASSUMPTION: the trigger stays armed 1 s before a swap: longer than the half period (0.5 s at 1 Hz) of a residue that crosses a threshold
     min_interval_s: 1.0         # ASSUMPTION: a rebuild costs ~30 ms off the real-time thread; at most one per second

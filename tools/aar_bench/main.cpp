@@ -572,9 +572,11 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   });
   aar::node::Participant p("", domain);
   FrameCounter counter;
+  // a logger's history (64 frames), so that what is counted lost is lost on the way, not
+  // overwritten in this reader while its thread waited for a core
   auto* hose_reader = p.CreateReader(
       p.GetTopic(aar::node::kTopicHoseState, fdds::TypeSupport(new aar::HoseStatePubSubType)),
-      "hose_state_reader");
+      "hose_state_log_reader");
   hose_reader->set_listener(&counter);
   auto* health_reader = p.CreateReader(
       p.GetTopic(aar::node::kTopicNodeHealth, fdds::TypeSupport(new aar::NodeHealthPubSubType)),

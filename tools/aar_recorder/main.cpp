@@ -311,7 +311,7 @@ int main(int argc, char** argv) {
                "hose_model_reader");
     fdds::DataReader* state =
         reader(aar::node::kTopicHoseState, fdds::TypeSupport(new aar::HoseStatePubSubType),
-               "hose_state_reader");
+               "hose_state_log_reader");  // a logger: every frame, not only the latest
     fdds::DataReader* event =
         reader(aar::node::kTopicCouplingEvent, fdds::TypeSupport(new aar::CouplingEventPubSubType),
                "coupling_event_reader");

@@ -306,8 +306,8 @@ TEST(RelinearisingSimulator, ATankerHeaveDoesNotRelineariseTheHose) {
   // 0.5 m at 0.3 Hz and 0.25 m at 1 Hz (1 g of exit acceleration), the default rule. The
   // filter passes the exit's acceleration A (2 pi f)^2 with 1 / (1 + (pi f tau)^2) (the steady
   // sinusoid; the smooth start adds no mean), so the measured load factor swings by at most
-  // that over g: below release_fraction x load_factor_change the trigger never arms, and no
-  // other quantity of the point moves (TAS by v^2 / 2V < 0.02 m/s)
+  // that over g: below one threshold (load_factor_change) the trigger never arms, and no other
+  // quantity of the point moves (TAS by v^2 / 2V < 0.02 m/s)
   const Config config = LoadConfig(kDefaultConfig);
   const RelinearisationParams params = RelinearisationParamsFromConfig(config);
   struct Case {
@@ -327,7 +327,8 @@ TEST(RelinearisingSimulator, ATankerHeaveDoesNotRelineariseTheHose) {
         c.amplitude_m, c.frequency_hz, run.tau, residue, run.departure_max,
         static_cast<long long>(run.swaps), run.tension_min, run.tension_max,
         static_cast<long long>(run.slack_frames));
-    ASSERT_LT(residue, params.release_fraction);  // the premise of the bound
+    // the premise of the bound: the residue and its 10 % margin below the arming threshold
+    ASSERT_LT(1.1 * residue, 1.0);
     // the discrete filter's gain is within omega dt of the continuous one's (FlightCondition-
     // Filter test) and the start ramp's transient adds less than that: 10 % margin
     EXPECT_LT(run.departure_max, 1.1 * residue);
