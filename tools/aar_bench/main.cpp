@@ -257,6 +257,7 @@ class Child {
     // the argument vector is built before the fork: a child of a process with DDS threads may
     // only exec (another thread may hold the allocator's lock)
     std::vector<char*> args;
+    args.reserve(argv.size() + 1);
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     pid_ = fork();
@@ -692,7 +693,9 @@ std::string NodeExecutable() { return Beside("aar_node", AAR_NODE_EXE); }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   const std::atomic<bool>& stop = aar::node::InstallStopSignals();
   CLI::App app{"aar_bench: latency and jitter of aar's real-time path", "aar_bench"};
   app.require_subcommand(1);
@@ -776,4 +779,17 @@ int main(int argc, char** argv) {
     }
     return Echo(domain, profile, security_dir, stop);
   });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Main turns every failure of the work into an exit code (RunGuarded); what could still
+  // leave it is a failure of the command line's own set-up, such as memory running out
+  try {
+    return Main(argc, argv);
+  } catch (...) {
+    std::fputs("aar_bench: error: could not set up the command line\n", stderr);
+    return aar::kExitFailure;
+  }
 }

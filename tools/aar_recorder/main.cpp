@@ -13,6 +13,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -250,7 +251,9 @@ class Recorder : public fdds::DataReaderListener {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   const std::atomic<bool>& stop = aar::node::InstallStopSignals();
   CLI::App app{"aar_recorder: records aar_node's output topics as CSV", "aar_recorder"};
   std::string out;
@@ -304,7 +307,7 @@ int main(int argc, char** argv) {
                             aar::node::SecurityFilesFor(security, aar::node::kIdentityIg));
     Recorder recorder(out, points);
     auto reader = [&](const char* topic, fdds::TypeSupport type, const char* profile) {
-      return participant.CreateReader(participant.GetTopic(topic, type), profile);
+      return participant.CreateReader(participant.GetTopic(topic, std::move(type)), profile);
     };
     fdds::DataReader* model =
         reader(aar::node::kTopicHoseModel, fdds::TypeSupport(new aar::HoseModelPubSubType),
@@ -330,4 +333,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aar_recorder: %s in %s\n", recorder.Summary().c_str(), out.c_str());
     return static_cast<int>(aar::kExitOk);
   });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Main turns every failure of the work into an exit code (RunGuarded); what could still
+  // leave it is a failure of the command line's own set-up, such as memory running out
+  try {
+    return Main(argc, argv);
+  } catch (...) {
+    std::fputs("aar_recorder: error: could not set up the command line\n", stderr);
+    return aar::kExitFailure;
+  }
 }
