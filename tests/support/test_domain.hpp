@@ -10,7 +10,7 @@
 
 namespace aar::test {
 
-/// Largest offset accepted: the highest base domain (51) plus this stays below the 232 of the
+/// Largest offset accepted: the highest base domain (70) plus this stays below the 232 of the
 /// RTPS port mapping (7400 + 250 d must fit in 16 bits).
 inline constexpr int kMaxTestDomainOffset = 150;
 
