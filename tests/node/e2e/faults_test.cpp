@@ -31,6 +31,16 @@ constexpr unsigned long long kRunning = 0;  // ModelStatus of the IDL
 constexpr unsigned long long kHold = 1;
 constexpr unsigned long long kFrozen = 2;
 
+// The value of the NodeHealth counter `column` in the last report the recorder received before
+// `time_ns` (wall clock), 0 if none came before it.
+unsigned long long CounterBefore(const Csv& health, const char* column, std::int64_t time_ns) {
+  unsigned long long value = 0;
+  for (std::size_t r = 0; r < health.rows.size(); ++r) {
+    if (health.D(r, "receive_time_ns") < static_cast<double>(time_ns)) value = health.U(r, column);
+  }
+  return value;
+}
+
 // Publishes straight and level tanker states for `seconds` of wall time from scenario time t0,
 // sequence numbers t * rate + 1 (a host that starts over at t0 = 0 starts over at 1).
 void Fly(Host& host, double t0, double seconds) {
@@ -199,14 +209,8 @@ TEST(Faults, AHundredImageGeneratorsJoinAndLeaveEachGetsTheModelAndTheLoopNeverB
   ExpectEveryNumberFinite(states);
   const Csv health = ReadCsv(dir / "health.csv");
   ASSERT_GT(health.rows.size(), 2u);
-  unsigned long long blocked_before = 0;
-  unsigned long long overruns_before = 0;
-  for (std::size_t r = 0; r < health.rows.size(); ++r) {
-    if (health.D(r, "receive_time_ns") < static_cast<double>(first_join_ns)) {
-      blocked_before = health.U(r, "blocked_frames");
-      overruns_before = health.U(r, "overruns");
-    }
-  }
+  const unsigned long long blocked_before = CounterBefore(health, "blocked_frames", first_join_ns);
+  const unsigned long long overruns_before = CounterBefore(health, "overruns", first_join_ns);
   const std::size_t last = health.rows.size() - 1;
   ASSERT_GT(health.D(last, "receive_time_ns"), static_cast<double>(last_leave_ns));
   // the loop thread never blocked in its work through the hundred joins (the DDS work of a
@@ -512,14 +516,8 @@ TEST(Faults, ACpuHogAtTheLoopsPriorityOnItsCpuIsCountedAndTheNodeRecovers) {
   ExpectEveryNumberFinite(states);
   const Csv health = ReadCsv(dir / "health.csv");
   ASSERT_GT(health.rows.size(), 2u);
-  unsigned long long overruns_before = 0;
-  unsigned long long skipped_before = 0;
-  for (std::size_t r = 0; r < health.rows.size(); ++r) {
-    if (health.D(r, "receive_time_ns") < static_cast<double>(hog_start_ns)) {
-      overruns_before = health.U(r, "overruns");
-      skipped_before = health.U(r, "skipped_slots");
-    }
-  }
+  const unsigned long long overruns_before = CounterBefore(health, "overruns", hog_start_ns);
+  const unsigned long long skipped_before = CounterBefore(health, "skipped_slots", hog_start_ns);
   const std::size_t last = health.rows.size() - 1;
   ASSERT_GT(health.D(last, "receive_time_ns"), static_cast<double>(hog_end_ns) + 1e9);
   // the loop woke late at least once, and skipped the slots it lost rather than bursting: at
