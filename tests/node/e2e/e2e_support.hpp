@@ -31,8 +31,8 @@ inline std::string DefaultConfigPath() { return test::TestConfigPath(); }
 
 /// A fresh scratch folder for one test.
 inline std::filesystem::path ScratchDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("aar_e2e_" + name + "_" + std::to_string(::getpid()));
+  auto dir = std::filesystem::temp_directory_path() /
+             ("aar_e2e_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -284,7 +284,7 @@ TEST(Faults, OneOfTwoReceiversVanishesMidApproachAndTheNodeFollowsTheOther) {
     const auto n = static_cast<int>(5.0 * kHostRate_hz);
     for (int k = 0; k < n; ++k) {
       const double t = k / kHostRate_hz;
-      const auto seq = static_cast<std::uint64_t>(k + 1);
+      const auto seq = static_cast<std::uint64_t>(k) + 1;
       host.Write(LevelTanker(t, seq));
       host.Write(receiver(2, t, seq, kFar_m));
       if (k < n / 2) near.Write(receiver(3, t, seq, kNear_m));  // gone halfway
