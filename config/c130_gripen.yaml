@@ -147,7 +147,7 @@ flow:
   slipstream:
     enabled: true
   receiver_bow_wave:
-    enabled: false              # needs receiver.flow_table; off: gripen_c_flow.txt carries a singular node at the radome tip (x 6, y 0, z 0 m in R, up to 2e21 m/s)
+    enabled: false              # needs receiver.flow_table; off: the docking scenarios' waypoints are set for the basket without it (approach.yaml turns it on); the table is bounded (largest increment the stagnation value V at the radome tip)
   turbulence:
     enabled: false              # off by default (DESIGN §4.5)
     severity: light

@@ -152,7 +152,7 @@ flow:
   slipstream:
     enabled: true
   receiver_bow_wave:
-    enabled: false              # needs receiver.flow_table; off: gripen_c_flow.txt carries a singular node at the radome tip (x 6, y 0, z 0 m in R, up to 2e21 m/s)
+    enabled: false              # needs receiver.flow_table; off as in the shipped configuration (docs/flow_fields.md)
   turbulence:
     enabled: false              # off by default (DESIGN §4.5)
     severity: light
