@@ -19,6 +19,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev rt-tests
+  # the sanitizer and fuzzing build (preset asan-ubsan: Clang, its ASan/UBSan/libFuzzer runtimes)
+  clang libclang-rt-14-dev
   # DDS-Security files of the tests and tools/make_security.sh
   openssl
   # plots
