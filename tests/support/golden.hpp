@@ -10,6 +10,17 @@
 
 namespace aar::test {
 
+/// True when this build is of the toolchain the golden values were stored with (GCC on x86-64,
+/// the `ci` preset's compiler). Another compiler may order or fold some floating-point sums
+/// differently (Clang at -O1 in the `asan-ubsan` preset gives other final bits for the same run),
+/// so there a test checks run-to-run identity and replay, and not the stored bits.
+inline constexpr bool kGoldenToolchain =
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+    true;
+#else
+    false;
+#endif
+
 /// Path of the golden-value file.
 inline std::string GoldenPath() { return std::string(AAR_SOURCE_DIR) + "/tests/data/golden.txt"; }
 

@@ -282,13 +282,16 @@ TEST(ModalSimulator, IdenticalInputsGiveBitIdenticalStates) {
   a.Snapshot(sa);
   b.Snapshot(sb);
   EXPECT_EQ(Hash(sa.y), Hash(sb.y));
-  // and the same bits as the stored run: a change of the numerics shows here first
+  // and the same bits as the stored run: a change of the numerics shows here first (in the
+  // toolchain the value was stored with)
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(Hash(sa.y)));
-  EXPECT_EQ(hash, test::StoredGolden("modal.approach.turbulence.final_state"))
-      << "the final state of approach.yaml with turbulence changed: if the numerics changed on "
-         "purpose, store the new hash in "
-      << test::GoldenPath() << " and give the reason in the commit";
+  if constexpr (test::kGoldenToolchain) {
+    EXPECT_EQ(hash, test::StoredGolden("modal.approach.turbulence.final_state"))
+        << "the final state of approach.yaml with turbulence changed: if the numerics changed on "
+           "purpose, store the new hash in "
+        << test::GoldenPath() << " and give the reason in the commit";
+  }
   // replay from a snapshot is bit-identical too
   ModalSimulator c(HoseSimParamsFromConfig(config));
   ModalSimState mid = c.MakeState();
