@@ -173,8 +173,9 @@ TEST(Idl, CouplingEventRoundTrip) {
   EXPECT_TRUE((RoundTrip<CouplingEvent, CouplingEventPubSubType>(e) == e));
 }
 
-TEST(Idl, NodeHealthRoundTrip) {
-  NodeHealth h;
+/// The loop's timing and input fields that NodeHealth and NodeHealth2 share, each its own value.
+template <class Health>
+void SetLoopFields(Health& h) {
   h.node_id(1);
   h.sim_time_s(60.0);
   h.frames(6000);
@@ -189,8 +190,13 @@ TEST(Idl, NodeHealthRoundTrip) {
   h.overruns(1);
   h.skipped_slots(2);
   h.samples_accepted(12000);
-  for (uint32_t r = 0; r < REJECT_REASON_COUNT; ++r) h.rejected_by_reason()[r] = r * 10;
+  for (uint32_t r = 0; r < REJECT_REASON_COUNT; ++r) h.rejected_by_reason()[r] = r * 10 + 1;
   h.tanker_input_age_s(0.004);
+}
+
+TEST(Idl, NodeHealthRoundTrip) {
+  NodeHealth h;
+  SetLoopFields(h);
   h.n_receivers(2);
   h.receiver_ids()[0] = 2;
   h.receiver_ids()[1] = 3;
@@ -199,6 +205,41 @@ TEST(Idl, NodeHealthRoundTrip) {
   h.status(MODEL_RUNNING);
   h.hose_states_dropped(0);
   EXPECT_TRUE((RoundTrip<NodeHealth, NodeHealthPubSubType>(h) == h));
+}
+
+TEST(Idl, NodeHealth2RoundTrip) {
+  // every member set to a value of its own, so that a member the type support drops or swaps
+  // with a neighbour of the same type fails the comparison
+  NodeHealth2 h;
+  SetLoopFields(h);
+  h.n_receivers(MAX_RECEIVERS);
+  for (uint32_t r = 0; r < MAX_RECEIVERS; ++r) {
+    h.receiver_ids()[r] = r + 2;
+    h.receiver_input_age_s()[r] = 0.01 * (r + 1);
+  }
+  h.status(MODEL_RUNNING);
+  h.hose_states_dropped(3);
+  h.work_overruns(4);
+  h.blocked_frames(5);
+  h.commands_accepted(6);
+  h.commands_rejected(7);
+  h.last_command_sequence(8);
+  h.last_command_result(COMMAND_REJECTED);
+  h.second_writer_samples(9);
+  h.host_restarts(10);
+  h.fault_recoveries(11);
+  h.contacts(12);
+  h.captures(13);
+  h.disconnects(14);
+  h.breakaways(15);
+  h.whip_warnings(16);
+  h.missed_approaches(17);
+  h.dropped_events(18);
+  h.coupled_peak_tension_N(5123.5);
+  const NodeHealth2 back = RoundTrip<NodeHealth2, NodeHealth2PubSubType>(h);
+  EXPECT_TRUE(back == h);
+  EXPECT_EQ(back.missed_approaches(), 17u);
+  EXPECT_EQ(back.coupled_peak_tension_N(), 5123.5);
 }
 
 // the literal array bounds of the IDL agree with the named constants

@@ -1,7 +1,8 @@
 /// \file
 /// aar_recorder: subscribes to every output topic of aar_node and writes CSV files into a folder:
 /// hose_state.csv (one row per HoseState, coefficients at full precision), events.csv
-/// (CouplingEvent), health.csv (NodeHealth), and with --points N hose_points.csv: the hose
+/// (CouplingEvent), health.csv (NodeHealth), health2.csv (NodeHealth2: NodeHealth's columns, the
+/// tracked receivers and the docking history), and with --points N hose_points.csv: the hose
 /// rebuilt at N points per HoseState by tools/ig/aar_hose_ig.h from the HoseModel, as an image
 /// generator would. Runs until --duration has passed or SIGINT/SIGTERM. Exit codes: 0 ok, 2 bad
 /// input.
@@ -78,6 +79,49 @@ std::string HealthHeader() {
   return h;
 }
 
+std::string Health2Header() {
+  std::string h = HealthHeader();
+  h += ",n_receivers";
+  for (unsigned r = 0; r < aar::MAX_RECEIVERS; ++r) h += ",receiver_id_" + std::to_string(r);
+  for (unsigned r = 0; r < aar::MAX_RECEIVERS; ++r) {
+    h += ",receiver_input_age_s_" + std::to_string(r);
+  }
+  h += ",contacts,captures,disconnects,breakaways,whip_warnings,missed_approaches,dropped_events,"
+       "coupled_peak_tension_N";
+  return h;
+}
+
+/// The columns NodeHealth and NodeHealth2 share (HealthHeader), without the line's end.
+template <class Health>
+void WriteHealthColumns(std::FILE* f, const Health& h) {
+  std::fprintf(f, "%lld,%u,%.17g,%llu", static_cast<long long>(aar::node::WallClockNowNs()),
+               h.node_id(), h.sim_time_s(), static_cast<unsigned long long>(h.frames()));
+  for (double v : {h.period_mean_s(), h.period_max_s(), h.compute_p50_us(), h.compute_p99_us(),
+                   h.compute_max_us(), h.wakeup_latency_p50_us(), h.wakeup_latency_p99_us(),
+                   h.wakeup_latency_max_us()}) {
+    std::fprintf(f, ",%.9g", v);
+  }
+  std::fprintf(f, ",%llu,%llu,%llu", static_cast<unsigned long long>(h.overruns()),
+               static_cast<unsigned long long>(h.skipped_slots()),
+               static_cast<unsigned long long>(h.samples_accepted()));
+  for (auto r : h.rejected_by_reason()) {
+    std::fprintf(f, ",%llu", static_cast<unsigned long long>(r));
+  }
+  std::fprintf(f, ",%.9g,%d,%llu,%llu,%llu,%llu,%llu", h.tanker_input_age_s(),
+               static_cast<int>(h.status()),
+               static_cast<unsigned long long>(h.hose_states_dropped()),
+               static_cast<unsigned long long>(h.work_overruns()),
+               static_cast<unsigned long long>(h.blocked_frames()),
+               static_cast<unsigned long long>(h.commands_accepted()),
+               static_cast<unsigned long long>(h.commands_rejected()));
+  std::fprintf(f, ",%llu,%d,%llu,%llu,%llu",
+               static_cast<unsigned long long>(h.last_command_sequence()),
+               static_cast<int>(h.last_command_result()),
+               static_cast<unsigned long long>(h.second_writer_samples()),
+               static_cast<unsigned long long>(h.host_restarts()),
+               static_cast<unsigned long long>(h.fault_recoveries()));
+}
+
 /// Everything the listeners write, behind one mutex (listeners run on Fast DDS threads).
 class Recorder : public fdds::DataReaderListener {
  public:
@@ -88,6 +132,7 @@ class Recorder : public fdds::DataReaderListener {
                 "sim_time_s,hose_id,event_sequence,kind,receiver_id,closure_speed_mps,p_WD_x_m,"
                 "p_WD_y_m,p_WD_z_m,force_N"),
         health_(out / "health.csv", HealthHeader()),
+        health2_(out / "health2.csv", Health2Header()),
         model_(std::make_unique<aar_ig::HoseDescription>()),
         model_sample_(std::make_unique<aar::HoseModel>()),
         buffer_(std::make_unique<double[][3]>(static_cast<std::size_t>(points > 0 ? points : 1))) {
@@ -98,11 +143,12 @@ class Recorder : public fdds::DataReaderListener {
   }
 
   void Attach(fdds::DataReader* state, fdds::DataReader* model, fdds::DataReader* event,
-              fdds::DataReader* health) {
+              fdds::DataReader* health, fdds::DataReader* health2) {
     state_reader_ = state;
     model_reader_ = model;
     event_reader_ = event;
     health_reader_ = health;
+    health2_reader_ = health2;
   }
 
   void on_data_available(fdds::DataReader* reader) override {
@@ -133,6 +179,10 @@ class Recorder : public fdds::DataReaderListener {
       while (reader->take_next_sample(&health_sample_, &info_) == ReturnCode_t::RETCODE_OK) {
         if (info_.valid_data) WriteHealth();
       }
+    } else if (reader == health2_reader_) {
+      while (reader->take_next_sample(&health2_sample_, &info_) == ReturnCode_t::RETCODE_OK) {
+        if (info_.valid_data) WriteHealth2();
+      }
     }
   }
 
@@ -141,6 +191,7 @@ class Recorder : public fdds::DataReaderListener {
     std::fflush(states_.get());
     std::fflush(events_.get());
     std::fflush(health_.get());
+    std::fflush(health2_.get());
     if (points_file_) std::fflush(points_file_->get());
   }
 
@@ -148,8 +199,8 @@ class Recorder : public fdds::DataReaderListener {
     const std::lock_guard<std::mutex> lock(mutex_);
     return std::to_string(n_states_) + " HoseState, " + std::to_string(n_events_) +
            " CouplingEvent, " + std::to_string(n_health_) + " NodeHealth, " +
-           std::to_string(models_) + " HoseModel, " + std::to_string(n_points_) +
-           " reconstructed hoses";
+           std::to_string(n_health2_) + " NodeHealth2, " + std::to_string(models_) +
+           " HoseModel, " + std::to_string(n_points_) + " reconstructed hoses";
   }
 
  private:
@@ -193,35 +244,24 @@ class Recorder : public fdds::DataReaderListener {
   }
 
   void WriteHealth() {
-    const aar::NodeHealth& h = health_sample_;
-    std::FILE* f = health_.get();
-    std::fprintf(f, "%lld,%u,%.17g,%llu", static_cast<long long>(aar::node::WallClockNowNs()),
-                 h.node_id(), h.sim_time_s(), static_cast<unsigned long long>(h.frames()));
-    for (double v : {h.period_mean_s(), h.period_max_s(), h.compute_p50_us(), h.compute_p99_us(),
-                     h.compute_max_us(), h.wakeup_latency_p50_us(), h.wakeup_latency_p99_us(),
-                     h.wakeup_latency_max_us()}) {
-      std::fprintf(f, ",%.9g", v);
-    }
-    std::fprintf(f, ",%llu,%llu,%llu", static_cast<unsigned long long>(h.overruns()),
-                 static_cast<unsigned long long>(h.skipped_slots()),
-                 static_cast<unsigned long long>(h.samples_accepted()));
-    for (auto r : h.rejected_by_reason()) {
-      std::fprintf(f, ",%llu", static_cast<unsigned long long>(r));
-    }
-    std::fprintf(f, ",%.9g,%d,%llu,%llu,%llu,%llu,%llu", h.tanker_input_age_s(),
-                 static_cast<int>(h.status()),
-                 static_cast<unsigned long long>(h.hose_states_dropped()),
-                 static_cast<unsigned long long>(h.work_overruns()),
-                 static_cast<unsigned long long>(h.blocked_frames()),
-                 static_cast<unsigned long long>(h.commands_accepted()),
-                 static_cast<unsigned long long>(h.commands_rejected()));
-    std::fprintf(f, ",%llu,%d,%llu,%llu,%llu\n",
-                 static_cast<unsigned long long>(h.last_command_sequence()),
-                 static_cast<int>(h.last_command_result()),
-                 static_cast<unsigned long long>(h.second_writer_samples()),
-                 static_cast<unsigned long long>(h.host_restarts()),
-                 static_cast<unsigned long long>(h.fault_recoveries()));
+    WriteHealthColumns(health_.get(), health_sample_);
+    std::fprintf(health_.get(), "\n");
     ++n_health_;
+  }
+
+  void WriteHealth2() {
+    const aar::NodeHealth2& h = health2_sample_;
+    std::FILE* f = health2_.get();
+    WriteHealthColumns(f, h);
+    std::fprintf(f, ",%u", static_cast<unsigned>(h.n_receivers()));
+    for (auto id : h.receiver_ids()) std::fprintf(f, ",%u", id);
+    for (double age : h.receiver_input_age_s()) std::fprintf(f, ",%.9g", age);
+    for (auto count : {h.contacts(), h.captures(), h.disconnects(), h.breakaways(),
+                       h.whip_warnings(), h.missed_approaches(), h.dropped_events()}) {
+      std::fprintf(f, ",%llu", static_cast<unsigned long long>(count));
+    }
+    std::fprintf(f, ",%.17g\n", h.coupled_peak_tension_N());
+    ++n_health2_;
   }
 
   std::mutex mutex_;
@@ -229,6 +269,7 @@ class Recorder : public fdds::DataReaderListener {
   CsvFile states_;
   CsvFile events_;
   CsvFile health_;
+  CsvFile health2_;
   std::unique_ptr<CsvFile> points_file_;
   std::unique_ptr<aar_ig::HoseDescription> model_;
   std::unique_ptr<aar::HoseModel> model_sample_;
@@ -238,13 +279,16 @@ class Recorder : public fdds::DataReaderListener {
   fdds::DataReader* model_reader_ = nullptr;
   fdds::DataReader* event_reader_ = nullptr;
   fdds::DataReader* health_reader_ = nullptr;
+  fdds::DataReader* health2_reader_ = nullptr;
   aar::HoseState state_;
   aar::CouplingEvent event_;
   aar::NodeHealth health_sample_;
+  aar::NodeHealth2 health2_sample_;
   fdds::SampleInfo info_;
   std::uint64_t n_states_ = 0;
   std::uint64_t n_events_ = 0;
   std::uint64_t n_health_ = 0;
+  std::uint64_t n_health2_ = 0;
   std::uint64_t models_ = 0;
   std::uint64_t n_points_ = 0;
 };
@@ -321,14 +365,17 @@ int Main(int argc, char** argv) {
     fdds::DataReader* health =
         reader(aar::node::kTopicNodeHealth, fdds::TypeSupport(new aar::NodeHealthPubSubType),
                "node_health_reader");
-    recorder.Attach(state, model, event, health);
-    for (fdds::DataReader* r : {model, state, event, health}) r->set_listener(&recorder);
+    fdds::DataReader* health2 =
+        reader(aar::node::kTopicNodeHealth2, fdds::TypeSupport(new aar::NodeHealth2PubSubType),
+               "node_health_reader");
+    recorder.Attach(state, model, event, health, health2);
+    for (fdds::DataReader* r : {model, state, event, health, health2}) r->set_listener(&recorder);
     const auto start = std::chrono::steady_clock::now();
     while (!stop.load() && (duration_s <= 0.0 || std::chrono::steady_clock::now() - start <
                                                      std::chrono::duration<double>(duration_s))) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    for (fdds::DataReader* r : {model, state, event, health}) r->set_listener(nullptr);
+    for (fdds::DataReader* r : {model, state, event, health, health2}) r->set_listener(nullptr);
     recorder.Flush();
     std::fprintf(stderr, "aar_recorder: %s in %s\n", recorder.Summary().c_str(), out.c_str());
     return static_cast<int>(aar::kExitOk);
