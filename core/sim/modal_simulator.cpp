@@ -171,12 +171,19 @@ double EndRootTension(const ModalSimModel& model, const ModalSimState& state,
 
 /// Whether the frame may need the docking step: a receiver is there or the basket is not free.
 bool DockingInPlay(const ModalSimState& state, const SimInputs& in) noexcept {
-  return in.receiver_present || state.docking.report.phase != DockingPhase::kFree;
+  return AnyReceiver(in) || state.docking.report.phase != DockingPhase::kFree;
 }
 
-/// Runs the frame's docking step for the receiver of `in` against the basket of ws.shape (the
-/// frame start). The basket's free accelerations (v_0 dot, omega dot without contact) are
-/// `free_acceleration` when given (the held method's mean over its free step), else evaluated
+/// The latched probe of the frame's docking step (nullptr: none latched after it).
+const ProbeMotion* LatchedProbe(const ModalSimWorkspace& ws) noexcept {
+  const int slot = ws.docking_out.coupled_probe;
+  if (slot < 0 || slot >= kMaxDockingProbes) return nullptr;
+  return &ws.docking_in.probes[static_cast<std::size_t>(slot)];
+}
+
+/// Runs the frame's docking step for every receiver of `in` (ProbesInSlots) against the basket of
+/// ws.shape (the frame start). The basket's free accelerations (v_0 dot, omega dot without contact)
+/// are `free_acceleration` when given (the held method's mean over its free step), else evaluated
 /// at the frame start from the model's remainder in ws.loads (ws.shape is scratch then). The
 /// docking state after the frame is left in ws.docking_next, the contact loads (constant over
 /// the frame; the coupling spring follows the step, CouplingSpringStage) in `wrench` and the
@@ -195,6 +202,7 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
   if (!DockingInPlay(state, in)) {
     ws.docking_out.phase = DockingPhase::kFree;
     ws.docking_out.coupled_receiver_id = 0;
+    ws.docking_out.coupled_probe = -1;
     ws.docking_out.captured = false;
     ws.docking_out.release = LatchRelease::kNone;
     return false;
@@ -210,15 +218,14 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
   b.w_AD_A = shape.omega_D;
   b.mobility = coupled ? model.held_mobility() : model.mobility();
   di.time_s = state.time_s;
-  di.probe_count = 1;
-  di.probes[0] = in.receiver_present
-                     ? ProbeMotionInA(in.receiver, frame, docking.contact.probe_types[0], 0)
-                     : ProbeMotion{};
-  di.receiver_ids[0] = in.receiver_present ? in.receiver_id : 0;
+  ProbesInSlots(in, frame, docking, SlotIds(ds.docking), ds.docking.latch, di);
   di.coupling_force_on_probe_A = ds.coupling_force_on_probe_A;
-  const ProbeMotion& probe = di.probes[0];
-  const bool near = coupled || (probe.active && ProbeNearBasket(docking, probe, b.p_AD,
-                                                                (probe.v_AP - b.v_AD).norm(), dt));
+  bool near = coupled;
+  for (int i = 0; !near && i < di.probe_count; ++i) {
+    const ProbeMotion& probe = di.probes[static_cast<std::size_t>(i)];
+    near =
+        probe.active && ProbeNearBasket(docking, probe, b.p_AD, (probe.v_AP - b.v_AD).norm(), dt);
+  }
   if (near && free_acceleration != nullptr) {
     b.a_free_AD = free_acceleration->head<3>();
     b.dw_free_A = free_acceleration->tail<3>();
@@ -271,8 +278,12 @@ void ImpulseTiming(const ModalSimModel& model, ModalSimWorkspace& ws,
 void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
                          ModalSimWorkspace& ws, Wrench& wrench) noexcept {
   const DockingOutputs& out = ws.docking_out;
-  const ProbeMotion& probe = ws.docking_in.probes[0];
-  if (out.phase != DockingPhase::kCoupled || out.captured || !probe.active) return;
+  const ProbeMotion* latched = LatchedProbe(ws);
+  if (out.phase != DockingPhase::kCoupled || out.captured || latched == nullptr ||
+      !latched->active) {
+    return;
+  }
+  const ProbeMotion& probe = *latched;
   const ModalDockingState& ds = state.docking;
   const int n = model.size();
   const double dt = model.dt();
@@ -285,9 +296,9 @@ void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
   const Vec3 x_free = model.hose().PointAt(ws.y_next.data(), model.hose().length());
   const Vec3 v_free = phi_t * ws.y_next.tail(n);
   const Mat3 g_tt = model.mobility().topLeftCorner<3, 3>();
-  const Vec3 force =
-      ImplicitCouplingForce(CouplingSpringFor(model.docking(), g_tt), model.force_response_x(),
-                            model.force_response_v(), x_free, v_free, hold_end, hold_velocity_end);
+  const Vec3 force = ImplicitCouplingForce(
+      CouplingSpringFor(model.docking(), g_tt), model.force_response_x(), model.force_response_v(),
+      x_free, v_free, hold_end, hold_velocity_end, ds.coupling_preload_A);
   ws.y_next.noalias() += model.wrench_response().leftCols<3>() * force;
   wrench.head<3>() += force;
 }
@@ -307,19 +318,26 @@ void CommitDocking(const ModalSimModel& model, ModalSimState& state, const Modal
   r.contact_force_A = wrench.head<3>();
   r.events = out.events;
   r.counters = ds.docking.counters;
-  const ProbeMotion& probe = ws.docking_in.probes[0];
-  const Vec3 probe_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt;
-  if (out.captured) {
+  const ProbeMotion* latched = LatchedProbe(ws);
+  if (out.captured && latched != nullptr) {
+    const ProbeMotion& probe = *latched;
+    const Vec3 probe_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt;
     ds.coupling_offset_A = shape.x0 - probe_end;
     ds.capture_time_s = state.time_s + dt;
     ds.coupling_force_on_probe_A.setZero();
+    ds.coupling_preload_A.setZero();
   } else if (out.phase == DockingPhase::kCoupled && was_coupled) {
     // the coupling's force on the probe: the spring's on the basket, reversed (contact of the
-    // latched probe does not act: it is held)
+    // other probes acts on the basket, not on the latched one)
     const ContactLoads& cl = out.loads;
-    ds.coupling_force_on_probe_A = -(wrench.head<3>() - cl.force_A);
+    const Vec3 spring = wrench.head<3>() - cl.force_A;
+    ds.coupling_force_on_probe_A = -spring;
+    if (latched != nullptr && latched->active) {
+      ds.coupling_preload_A = CouplingPreloadAfter(ds.coupling_preload_A, spring, dt);
+    }
   } else {
     ds.coupling_force_on_probe_A.setZero();
+    ds.coupling_preload_A.setZero();
   }
 }
 
@@ -331,12 +349,14 @@ void SlackStage(const ModalSimModel& model, ModalSimState& state, ModalSimWorksp
   if (ds.report.phase != DockingPhase::kCoupled && !ds.reel.coupled) return;
   const ModalModel& hose = model.hose();
   const double dt = model.dt();
-  const ProbeMotion& probe = ws.docking_in.probes[0];
+  const ProbeMotion* latched = LatchedProbe(ws);
   SlackMonitorInputs si;
   si.time_s = state.time_s + dt;
   si.tension_root_N = EndRootTension(model, state, ws);
-  si.push_in_rate_mps =
-      PushInRate(probe.v_AP + probe.a_AP * dt, hose.FrameVector(0, hose.length()));
+  // released this frame: the monitor closes the episode, no probe pushes in
+  si.push_in_rate_mps = latched != nullptr ? PushInRate(latched->v_AP + latched->a_AP * dt,
+                                                        hose.FrameVector(0, hose.length()))
+                                           : 0.0;
   si.p_coupling_A = ws.shape.x0;
   MonitorCoupledSlack(model.params().reel, ds.reel, si, ds.report, ds.docking.counters);
   ds.report.counters = ds.docking.counters;
@@ -730,7 +750,7 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
     state.status = SimStatus::kBadInput;
     return state.status;
   }
-  if (!KinematicsFinite(in.tanker) || (in.receiver_present && !KinematicsFinite(in.receiver))) {
+  if (!KinematicsFinite(in.tanker) || !ReceiversFinite(in)) {
     state.status = SimStatus::kBadInput;
     return state.status;
   }

@@ -81,7 +81,9 @@ struct ModalDockingState {
   Vec3 coupling_offset_A = Vec3::Zero();          ///< coupling point less tip centre at capture [m]
   double capture_time_s = 0.0;                    ///< when that offset was taken [s]
   Vec3 coupling_force_on_probe_A = Vec3::Zero();  ///< the spring's pull on the probe, last step [N]
-  HoseReelState reel;                             ///< slack monitor (MonitorCoupledSlack)
+  Vec3 coupling_preload_A =
+      Vec3::Zero();    ///< the coupling spring's preload (CouplingPreloadAfter) [N]
+  HoseReelState reel;  ///< slack monitor (MonitorCoupledSlack)
 };
 
 /// The whole integrated state: a copyable value. Its sizes are fixed by the model that made it

@@ -35,6 +35,15 @@ constexpr long kMaxStepsPerFrame = 100000;
 
 void SilentErrors(int, const char*, const char*, char*, void*) {}
 
+/// One probe slot's bookkeeping between frames in the reference model's docking.
+struct ProbeSlot {
+  bool tracked = false;            ///< its probe was active last frame
+  bool in_contact = false;         ///< touching at the last frame's end
+  bool rearm_blocked = false;      ///< released: may not latch until it has left the throat
+  double previous_tip_x_D = -1.0;  ///< its tip centre along the basket axis, last frame's end [m]
+  double closure_start_mps = 0.0;  ///< its closure along the basket axis at the frame start [m/s]
+};
+
 }  // namespace
 
 struct ReferenceSimulatorImpl {
@@ -107,13 +116,24 @@ struct ReferenceSimulatorImpl {
     return b;
   }
 
-  /// The probe of the frame at time `t` (its motion from the frame start, constant acceleration).
-  ProbeMotion ProbeAt(double t) const noexcept {
-    ProbeMotion p = probe;
+  /// The probes of the frame at time `t` into `probes` (their motion from the frame start,
+  /// constant acceleration).
+  void ProbesAt(double t) noexcept {
     const double tau = t - frame_start_s;
-    p.p_AP = probe.p_AP + probe.v_AP * tau + 0.5 * probe.a_AP * tau * tau;
-    p.v_AP = probe.v_AP + probe.a_AP * tau;
-    return p;
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      const ProbeMotion& p0 = docking_in.probes[i];
+      ProbeMotion& p = probes[i];
+      p = p0;
+      if (!p0.active) continue;
+      p.p_AP = p0.p_AP + p0.v_AP * tau + 0.5 * p0.a_AP * tau * tau;
+      p.v_AP = p0.v_AP + p0.a_AP * tau;
+    }
+  }
+
+  /// The latched probe's slot while it is tracked (-1: none latched, or its receiver missing).
+  [[nodiscard]] int HeldSlot() const noexcept {
+    if (!latch.coupled || latch.probe < 0 || latch.probe >= kMaxDockingProbes) return -1;
+    return docking_in.probes[static_cast<std::size_t>(latch.probe)].active ? latch.probe : -1;
   }
 
   /// The hold point of the coupling and its velocity at time `t`.
@@ -124,119 +144,186 @@ struct ReferenceSimulatorImpl {
     hold_velocity = p.v_AP + rate;
   }
 
-  /// The contact (free) or coupling spring (coupled) loads at time `t` and state `yy`, into
-  /// `loads`: evaluated at every stage, so that ARKODE's adaptive step resolves the contact.
+  /// The loads at time `t` and state `yy` into `loads`: the coupling spring of the latched probe
+  /// and the contact of every other one; evaluated at every stage, so that ARKODE's adaptive step
+  /// resolves the contact.
   void DockingLoads(double t, const double* yy) noexcept {
     const BasketMotion b = BasketOf(yy);
-    probes[0] = ProbeAt(t);
-    if (latch.coupled) {
+    ProbesAt(t);
+    loads.contact_force_A.setZero();
+    loads.contact_moment_A.setZero();
+    const int held = HeldSlot();
+    if (held >= 0) {
+      ProbeMotion& p = probes[static_cast<std::size_t>(held)];
       Vec3 hold, hold_velocity;
-      HoldAt(t, probes[0], hold, hold_velocity);
-      loads.contact_force_A = CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity);
-      loads.contact_moment_A.setZero();
-    } else {
-      const ContactForces f = ContactForcesAt(params.docking.contact, contact_state, b, 1, probes);
-      loads.contact_force_A = f.force_A;
-      loads.contact_moment_A = f.moment_A;
+      HoldAt(t, p, hold, hold_velocity);
+      loads.contact_force_A =
+          CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity, coupling_preload_A);
+      p.active = false;  // held: it does not touch
+    }
+    if (others_active) {
+      const ContactForces f =
+          ContactForcesAt(params.docking.contact, contact_state, b, kMaxDockingProbes, probes);
+      loads.contact_force_A += f.force_A;
+      loads.contact_moment_A += f.moment_A;
     }
   }
 
-  /// Before a frame: the probe of `in` at the frame start; docking_active when it can reach the
-  /// basket within the frame or is latched.
+  /// Before a frame: the probes of `in` at the frame start in their slots (ProbesInSlots; a slot
+  /// taken by another receiver starts afresh); docking_active when one can reach the basket
+  /// within the frame or one is latched.
   void BeginDocking(const SimInputs& in, const HoseFrame& frame, double dt) noexcept {
     loads.contact_force_A.setZero();
     loads.contact_moment_A.setZero();
     report.events.Clear();
     frame_start_s = time_s;
-    if (!in.receiver_present) {
-      docking_active = false;
-      probe = ProbeMotion{};
-      return;
+    ProbesInSlots(in, frame, params.docking, slot_ids, latch, docking_in);
+    for (std::size_t i = 0; i < slot_ids.size(); ++i) {
+      if (docking_in.receiver_ids[i] == slot_ids[i]) continue;
+      slot_ids[i] = docking_in.receiver_ids[i];
+      slots[i] = ProbeSlot{};
+      contact_state.canopy_side[i] = 0;
     }
-    probe = ProbeMotionInA(in.receiver, frame, params.docking.contact.probe_types[0], 0);
-    receiver_id = in.receiver_id;
     const BasketMotion b = BasketOf(y.data());
+    const Vec3 axis = b.R_AD.col(0);
     const bool was_active = docking_active;
-    docking_active = latch.coupled || ProbeNearBasket(params.docking, probe, b.p_AD,
-                                                      (probe.v_AP - b.v_AD).norm(), dt);
-    if (docking_active && !was_active) {
-      previous_tip_x_D = (b.R_AD.transpose() * (probe.p_AP - b.p_AD)).x();
+    docking_active = latch.coupled;
+    others_active = false;
+    for (int i = 0; i < kMaxDockingProbes; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      const ProbeMotion& p = docking_in.probes[ii];
+      ProbeSlot& slot = slots[ii];
+      if (!p.active) {
+        slot.tracked = false;
+        continue;
+      }
+      docking_active = docking_active ||
+                       ProbeNearBasket(params.docking, p, b.p_AD, (p.v_AP - b.v_AD).norm(), dt);
+      if (!(latch.coupled && latch.probe == i)) others_active = true;
+      if (!was_active || !slot.tracked) {
+        slot.previous_tip_x_D = (b.R_AD.transpose() * (p.p_AP - b.p_AD)).x();
+      }
+      slot.tracked = true;
+      // the closure before the frame's contact acts: the seat stops the tip and pushes the basket
+      // within a few milliseconds of the crossing, so the closure at the frame's end is no longer
+      // the one the tip crossed the latch plane with
+      slot.closure_start_mps = (p.v_AP - b.v_AD).dot(axis);
     }
-    probes[0] = probe;
-    // the closure before the frame's contact acts: the seat stops the tip and pushes the basket
-    // within a few milliseconds of the crossing, so the closure at the frame's end is no longer
-    // the one the tip crossed the latch plane with
-    closure_start_mps = (probe.v_AP - b.v_AD).dot(b.R_AD.col(0));
-    UpdateCanopySides(params.docking.contact, contact_state, b, 1, probes);
+    others_active = others_active && docking_active;
+    probes = docking_in.probes;
+    UpdateCanopySides(params.docking.contact, contact_state, b, kMaxDockingProbes, probes);
   }
 
   /// After an accepted frame ending at `t_end`: contact phase, capture at the latch-plane
-  /// crossing (DecideCapture on the crossing's offset and closure), release by the coupling's
-  /// force (CheckLatchRelease), the events and counters.
+  /// crossing (DecideCapture on the crossing's offset and closure; of two crossings in one frame
+  /// the earlier, by the linear interpolation of the tips' paths, wins), release by the
+  /// coupling's force (CheckLatchRelease), the events and counters.
   void EndDocking(double t_end, double dt) noexcept {
     if (!docking_active) {
       report.phase = latch.coupled ? DockingPhase::kCoupled : DockingPhase::kFree;
       report.contact_force_A.setZero();
+      for (ProbeSlot& slot : slots) slot.in_contact = false;
       return;
     }
     const CouplingLatchParams& lp = params.docking.latch;
     const BasketGeometry& geometry = params.docking.contact.basket;
     const BasketMotion b = BasketOf(y.data());
-    const ProbeMotion p = ProbeAt(t_end);
-    probes[0] = p;
+    ProbesAt(t_end);
     const Vec3 axis = b.R_AD.col(0);
-    const Vec3 tip_D = b.R_AD.transpose() * (p.p_AP - b.p_AD);
-    const double closure = (p.v_AP - b.v_AD).dot(axis);
-    if (latch.coupled) {
+    report.contact_force_A.setZero();
+    const int held = HeldSlot();
+    if (held >= 0) {
+      const ProbeMotion& p = probes[static_cast<std::size_t>(held)];
       Vec3 hold, hold_velocity;
       HoldAt(t_end, p, hold, hold_velocity);
-      const Vec3 force = CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity);
+      const Vec3 force =
+          CouplingForceAt(spring, b.p_AD, b.v_AD, hold, hold_velocity, coupling_preload_A);
       report.contact_force_A = force;
       ReleaseInputs r;
       r.time_s = t_end;
       r.dt = dt;
       r.force_on_probe_A = -force;
       r.axis_A = axis;
-      r.closure_mps = closure;
+      r.closure_mps = (p.v_AP - b.v_AD).dot(axis);
       r.p_coupling_A = b.p_AD;
       const LatchRelease release = CheckLatchRelease(lp, latch, r, report.events);
       if (release == LatchRelease::kDisconnect) ++report.counters.disconnects;
       if (release == LatchRelease::kBreakaway) ++report.counters.breakaways;
-      if (release != LatchRelease::kNone) rearm_blocked = true;
-    } else {
-      const ContactForces f = ContactForcesAt(params.docking.contact, contact_state, b, 1, probes);
-      report.contact_force_A = f.force_A;
-      const bool touching = f.contacts > 0;
-      if (touching && !in_contact) ++report.counters.contacts;
-      in_contact = touching;
-      const bool crossed = previous_tip_x_D < 0.0 && tip_D.x() >= 0.0;
+      if (release != LatchRelease::kNone) {
+        slots[static_cast<std::size_t>(held)].rearm_blocked = true;
+        coupling_preload_A.setZero();
+      } else {
+        coupling_preload_A = CouplingPreloadAfter(coupling_preload_A, force, dt);
+      }
+      probes[static_cast<std::size_t>(held)].active = false;  // held over the frame: no contact
+    }
+    const ContactForces f =
+        ContactForcesAt(params.docking.contact, contact_state, b, kMaxDockingProbes, probes);
+    report.contact_force_A += f.force_A;
+    // the earliest latch-plane crossing that latches, if nothing was latched over the frame
+    int first = -1;
+    double first_share = 2.0;
+    bool first_whip = false;
+    for (int i = 0; i < kMaxDockingProbes; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      ProbeSlot& slot = slots[ii];
+      const ProbeMotion& p = probes[ii];
+      if (!p.active) {
+        slot.in_contact = false;
+        continue;
+      }
+      const bool touching = f.on_probe_A[ii].squaredNorm() > 0.0;
+      if (touching && !slot.in_contact) ++report.counters.contacts;
+      slot.in_contact = touching;
+      const Vec3 tip_D = b.R_AD.transpose() * (p.p_AP - b.p_AD);
+      const bool crossed = slot.previous_tip_x_D < 0.0 && tip_D.x() >= 0.0;
       const double offset = std::hypot(tip_D.y(), tip_D.z());
-      if (crossed && !rearm_blocked && offset < geometry.throat_radius) {
+      if (!latch.coupled && held < 0 && crossed && !slot.rearm_blocked &&
+          offset < geometry.throat_radius) {
         // the closure at the crossing: the tip's approach at the frame start
         const CaptureDecision decision =
-            DecideCapture(lp, geometry.capture_radius, offset, closure_start_mps);
-        if (decision.latched) {
-          CaptureInputs ci;
-          ci.probe = 0;
-          ci.receiver_id = receiver_id;
-          ci.time_s = t_end;
-          ci.offset_m = offset;
-          ci.closure_mps = closure_start_mps;
-          ci.p_A = p.p_AP;
-          ci.p_coupling_A = b.p_AD;
-          LatchCapture(lp, latch, ci, decision.whip_risk, report.events);
-          ++report.counters.captures;
-          if (decision.whip_risk) ++report.counters.whip_warnings;
-          coupling_offset_A = b.p_AD - p.p_AP;
-          capture_time_s = t_end;
-          in_contact = false;
+            DecideCapture(lp, geometry.capture_radius, offset, slot.closure_start_mps);
+        const double share = slot.previous_tip_x_D / (slot.previous_tip_x_D - tip_D.x());
+        if (decision.latched && share < first_share) {
+          first = i;
+          first_share = share;
+          first_whip = decision.whip_risk;
         }
       }
     }
-    if (rearm_blocked && tip_D.x() < -geometry.throat_depth) rearm_blocked = false;
-    previous_tip_x_D = tip_D.x();
+    if (first >= 0) {
+      const auto ii = static_cast<std::size_t>(first);
+      const ProbeMotion& p = probes[ii];
+      const Vec3 tip_D = b.R_AD.transpose() * (p.p_AP - b.p_AD);
+      CaptureInputs ci;
+      ci.probe = first;
+      ci.receiver_id = docking_in.receiver_ids[ii];
+      ci.time_s = t_end;
+      ci.offset_m = std::hypot(tip_D.y(), tip_D.z());
+      ci.closure_mps = slots[ii].closure_start_mps;
+      ci.p_A = p.p_AP;
+      ci.p_coupling_A = b.p_AD;
+      LatchCapture(lp, latch, ci, first_whip, report.events);
+      ++report.counters.captures;
+      if (first_whip) ++report.counters.whip_warnings;
+      coupling_offset_A = b.p_AD - p.p_AP;
+      capture_time_s = t_end;
+      coupling_preload_A.setZero();
+      slots[ii].in_contact = false;
+    }
+    bool any_contact = false;
+    for (int i = 0; i < kMaxDockingProbes; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      ProbeSlot& slot = slots[ii];
+      const ProbeMotion& p = probes[ii];
+      if (!docking_in.probes[ii].active) continue;
+      const double x_D = (b.R_AD.transpose() * (p.p_AP - b.p_AD)).x();
+      if (slot.rearm_blocked && x_D < -geometry.throat_depth) slot.rearm_blocked = false;
+      slot.previous_tip_x_D = x_D;
+      any_contact = any_contact || slot.in_contact;
+    }
     report.phase = latch.coupled ? DockingPhase::kCoupled
-                                 : (in_contact ? DockingPhase::kContact : DockingPhase::kFree);
+                                 : (any_contact ? DockingPhase::kContact : DockingPhase::kFree);
     report.coupled_receiver_id = latch.coupled ? latch.receiver_id : 0;
   }
 
@@ -251,7 +338,10 @@ struct ReferenceSimulatorImpl {
     SlackMonitorInputs si;
     si.time_s = t_end;
     si.tension_root_N = model.RootTension(y.data());
-    si.push_in_rate_mps = PushInRate(ProbeAt(t_end).v_AP, tangent);
+    const int held = HeldSlot();
+    ProbesAt(t_end);
+    si.push_in_rate_mps =
+        held >= 0 ? PushInRate(probes[static_cast<std::size_t>(held)].v_AP, tangent) : 0.0;
     si.p_coupling_A = x0;
     MonitorCoupledSlack(params.reel, slack, si, report, report.counters);
   }
@@ -342,7 +432,7 @@ struct ReferenceSimulatorImpl {
   }
 
   SimStatus Step(const SimInputs& in) noexcept {
-    if (!KinematicsFinite(in.tanker) || (in.receiver_present && !KinematicsFinite(in.receiver))) {
+    if (!KinematicsFinite(in.tanker) || !ReceiversFinite(in)) {
       outputs.status = SimStatus::kBadInput;
       return outputs.status;
     }
@@ -414,18 +504,14 @@ struct ReferenceSimulatorImpl {
   /// What a rejected frame restores of the docking (the contact state is only read by it).
   struct DockingSnapshot {
     CouplingLatchState latch;
-    bool in_contact = false;
-    bool rearm_blocked = false;
-    double previous_tip_x_D = 0.0;
+    std::array<ProbeSlot, kMaxDockingProbes> slots{};
+    Vec3 coupling_preload_A = Vec3::Zero();
   };
-  DockingSnapshot SaveDocking() const noexcept {
-    return {latch, in_contact, rearm_blocked, previous_tip_x_D};
-  }
+  DockingSnapshot SaveDocking() const noexcept { return {latch, slots, coupling_preload_A}; }
   void RestoreDocking(const DockingSnapshot& s) noexcept {
     latch = s.latch;
-    in_contact = s.in_contact;
-    rearm_blocked = s.rearm_blocked;
-    previous_tip_x_D = s.previous_tip_x_D;
+    slots = s.slots;
+    coupling_preload_A = s.coupling_preload_A;
     docking_active = false;
   }
 
@@ -434,10 +520,12 @@ struct ReferenceSimulatorImpl {
     contact_state = DockingContactState{};
     report = SimDockingReport{};
     slack = HoseReelState{};
-    in_contact = false;
-    rearm_blocked = false;
-    previous_tip_x_D = -1.0;
+    slots.fill(ProbeSlot{});
+    coupling_preload_A.setZero();
+    slot_ids.fill(0);
+    docking_in = DockingInputs{};
     docking_active = false;
+    others_active = false;
     y = y_rest;
     time_s = 0.0;
     frame_count = 0;
@@ -478,21 +566,21 @@ struct ReferenceSimulatorImpl {
   std::array<Eigen::VectorXd, 3> components, rates, coefficients, coefficient_rates;
   SimOutputs outputs;
   ReferenceIntegratorStats stats_base;
-  // docking (core/sim/sim_docking.hpp): the frame's probe, the contact's canopy sides, the latch
+  // docking (core/sim/sim_docking.hpp): the frame's probes in their slots, the contact's canopy
+  // sides, the latch
   bool docking_active = false;
+  bool others_active = false;  // a probe but the latched one is tracked while docking is active
   double frame_start_s = 0.0;
-  ProbeMotion probe;
-  std::array<ProbeMotion, kMaxDockingProbes> probes{};
-  std::uint32_t receiver_id = 0;
+  DockingInputs docking_in;                                 // the probes at the frame start
+  std::array<ProbeMotion, kMaxDockingProbes> probes{};      // the probes at a stage's time
+  std::array<std::uint32_t, kMaxDockingProbes> slot_ids{};  // each slot's receiver (0: none)
+  std::array<ProbeSlot, kMaxDockingProbes> slots{};
   DockingContactState contact_state;
   CouplingLatchState latch;
   CouplingSpring spring;
   Vec3 coupling_offset_A = Vec3::Zero();
+  Vec3 coupling_preload_A = Vec3::Zero();  // the spring's preload (CouplingPreloadAfter) [N]
   double capture_time_s = 0.0;
-  bool in_contact = false;
-  bool rearm_blocked = false;
-  double previous_tip_x_D = -1.0;
-  double closure_start_mps = 0.0;  // the probe's closure along the basket axis at the frame start
   SimDockingReport report;
   HoseReelState slack;  // the slack monitor's episode and peak tension
   // owners in creation order: members die in reverse order, so ARKStep goes first and the

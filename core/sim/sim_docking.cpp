@@ -1,7 +1,10 @@
 #include "core/sim/sim_docking.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include <Eigen/LU>
 
@@ -23,6 +26,104 @@ ProbeMotion ProbeMotionInA(const AircraftKinematics& receiver, const HoseFrame& 
   m.w_AP_A = R_AW * R_WR * receiver.w_WB_B - frame.w_A;
   m.inverse_mass = 0.0;
   return m;
+}
+
+bool AnyReceiver(const SimInputs& in) noexcept {
+  return in.receiver_present || in.other_receiver_count > 0;
+}
+
+bool ReceiversFinite(const SimInputs& in) noexcept {
+  if (in.receiver_present && !KinematicsFinite(in.receiver)) return false;
+  const int others = std::clamp(in.other_receiver_count, 0, kMaxSimReceivers - 1);
+  for (int j = 0; j < others; ++j) {
+    if (!KinematicsFinite(in.other_receivers[static_cast<std::size_t>(j)].kinematics)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::array<std::uint32_t, kMaxDockingProbes> SlotIds(const DockingState& state) noexcept {
+  std::array<std::uint32_t, kMaxDockingProbes> ids{};
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = state.episodes[i].receiver_id;
+  return ids;
+}
+
+int ProbesInSlots(const SimInputs& in, const HoseFrame& frame, const DockingParams& params,
+                  const std::array<std::uint32_t, kMaxDockingProbes>& last_ids,
+                  const CouplingLatchState& latch, DockingInputs& di) noexcept {
+  constexpr int kSlots = kMaxDockingProbes;
+  // the receivers of this frame, the nearest first
+  std::array<std::uint32_t, kSlots> ids{};
+  std::array<const AircraftKinematics*, kSlots> kinematics{};
+  int count = 0;
+  const auto seen = [&](std::uint32_t id) {
+    for (int j = 0; j < count; ++j) {
+      if (ids[static_cast<std::size_t>(j)] == id) return true;
+    }
+    return false;
+  };
+  if (in.receiver_present) {
+    ids[0] = in.receiver_id;
+    kinematics[0] = &in.receiver;
+    count = 1;
+  }
+  const int others = std::clamp(in.other_receiver_count, 0, kMaxSimReceivers - 1);
+  for (int j = 0; j < others && count < kSlots; ++j) {
+    const TrackedReceiver& r = in.other_receivers[static_cast<std::size_t>(j)];
+    if (r.id == 0 || seen(r.id)) continue;
+    ids[static_cast<std::size_t>(count)] = r.id;
+    kinematics[static_cast<std::size_t>(count)] = &r.kinematics;
+    ++count;
+  }
+  // a receiver keeps its slot of the last frame
+  std::array<int, kSlots> slot_of{};
+  slot_of.fill(-1);
+  std::array<bool, kSlots> taken{};
+  for (int j = 0; j < count; ++j) {
+    for (int i = 0; i < kSlots; ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      if (!taken[ii] && last_ids[ii] == ids[static_cast<std::size_t>(j)]) {
+        slot_of[static_cast<std::size_t>(j)] = i;
+        taken[ii] = true;
+        break;
+      }
+    }
+  }
+  // the latched slot is not handed on while its receiver is missing
+  const int latched = latch.coupled ? latch.probe : -1;
+  const bool latched_slot = latched >= 0 && latched < kSlots;
+  if (latched_slot) taken[static_cast<std::size_t>(latched)] = true;
+  // new receivers: the lowest free slots
+  for (int j = 0; j < count; ++j) {
+    if (slot_of[static_cast<std::size_t>(j)] >= 0) continue;
+    for (int i = 0; i < kSlots; ++i) {
+      if (!taken[static_cast<std::size_t>(i)]) {
+        slot_of[static_cast<std::size_t>(j)] = i;
+        taken[static_cast<std::size_t>(i)] = true;
+        break;
+      }
+    }
+  }
+  di.probe_count = kSlots;
+  for (int i = 0; i < kSlots; ++i) {
+    di.probes[static_cast<std::size_t>(i)] = ProbeMotion{};
+    di.receiver_ids[static_cast<std::size_t>(i)] = 0;
+  }
+  if (latched_slot) {
+    di.receiver_ids[static_cast<std::size_t>(latched)] = latch.receiver_id;
+  }
+  const ProbeGeometry& geometry = params.contact.probe_types[0];
+  int active = 0;
+  for (int j = 0; j < count; ++j) {
+    const int slot = slot_of[static_cast<std::size_t>(j)];
+    if (slot < 0) continue;
+    const auto ss = static_cast<std::size_t>(slot);
+    di.probes[ss] = ProbeMotionInA(*kinematics[static_cast<std::size_t>(j)], frame, geometry, 0);
+    di.receiver_ids[ss] = ids[static_cast<std::size_t>(j)];
+    ++active;
+  }
+  return active;
 }
 
 void CouplingOffsetAt(const Vec3& offset0_A, double since_s, Vec3& offset_A,
@@ -73,18 +174,23 @@ CouplingSpring CouplingSpringFor(const DockingParams& params, const Mat3& g_tt) 
 
 Vec3 ImplicitCouplingForce(const CouplingSpring& spring, const Mat3& d_x, const Mat3& d_v,
                            const Vec3& x_free_end, const Vec3& v_free_end, const Vec3& hold_end,
-                           const Vec3& hold_velocity_end) noexcept {
+                           const Vec3& hold_velocity_end, const Vec3& preload_A) noexcept {
   const double k = spring.stiffness;
   const double c = spring.damping;
-  // F = k (h - x_end) + c (w - v_end) with x_end, v_end linear in F
+  // F = preload + k (h - x_end) + c (w - v_end) with x_end, v_end linear in F
   const Mat3 lhs = Mat3::Identity() + k * d_x + c * d_v;
-  const Vec3 rhs = k * (hold_end - x_free_end) + c * (hold_velocity_end - v_free_end);
+  const Vec3 rhs = preload_A + k * (hold_end - x_free_end) + c * (hold_velocity_end - v_free_end);
   return lhs.partialPivLu().solve(rhs);
 }
 
 Vec3 CouplingForceAt(const CouplingSpring& spring, const Vec3& p_AD, const Vec3& v_AD,
-                     const Vec3& hold, const Vec3& hold_velocity) noexcept {
-  return spring.stiffness * (hold - p_AD) + spring.damping * (hold_velocity - v_AD);
+                     const Vec3& hold, const Vec3& hold_velocity, const Vec3& preload_A) noexcept {
+  return preload_A + spring.stiffness * (hold - p_AD) + spring.damping * (hold_velocity - v_AD);
+}
+
+Vec3 CouplingPreloadAfter(const Vec3& preload_A, const Vec3& force_A, double dt) noexcept {
+  const double share = -std::expm1(-std::max(0.0, dt) / kCouplingPreloadTime_s);
+  return preload_A + share * (force_A - preload_A);
 }
 
 double PushInRate(const Vec3& v_probe_A, const Vec3& end_tangent_A) noexcept {

@@ -18,6 +18,9 @@
 /// of the coupling point (the release thresholds, 1800 N and 4500 N at 3e5 N/m, stretch it by 6 and
 /// 15 mm). Real-time safe.
 
+#include <array>
+#include <cstdint>
+
 #include "core/common/frames.hpp"
 #include "core/drogue/docking.hpp"
 #include "core/hose/hose_reel.hpp"
@@ -43,6 +46,27 @@ void CouplingOffsetAt(const Vec3& offset0_A, double since_s, Vec3& offset_A, Vec
 ProbeMotion ProbeMotionInA(const AircraftKinematics& receiver, const HoseFrame& frame,
                            const ProbeGeometry& probe, int type) noexcept;
 
+/// Whether `in` carries any receiver (the nearest or another) [-]. Real-time safe.
+bool AnyReceiver(const SimInputs& in) noexcept;
+
+/// Whether every receiver of `in` has finite kinematics (KinematicsFinite) [-]. Real-time safe.
+bool ReceiversFinite(const SimInputs& in) noexcept;
+
+/// The probes of every receiver of `in` (the nearest, then the others; geometry of probe type 0)
+/// at the frame start in A, each in its docking slot of `di` (ProbeMotionInA): a receiver keeps
+/// the slot that carried its id last frame (`last_ids`, 0: unused), so that its contact episode,
+/// approach and latch go on whatever the order of the inputs; the slot of `latch` stays its
+/// receiver's while that receiver is missing (inactive, the latch is not handed to another); a
+/// new receiver takes the lowest slot nobody keeps; a repeated id or id 0 among the others is
+/// left out. Sets di.probe_count to kMaxDockingProbes (unused slots inactive, id 0). Returns the
+/// active probes [-]. Real-time safe.
+int ProbesInSlots(const SimInputs& in, const HoseFrame& frame, const DockingParams& params,
+                  const std::array<std::uint32_t, kMaxDockingProbes>& last_ids,
+                  const CouplingLatchState& latch, DockingInputs& di) noexcept;
+
+/// The receiver ids of the slots of `state` (its episodes), for ProbesInSlots. Real-time safe.
+std::array<std::uint32_t, kMaxDockingProbes> SlotIds(const DockingState& state) noexcept;
+
 /// The coupling state reported for a docking phase (one to one). Real-time safe.
 CouplingState CouplingStateOf(DockingPhase phase) noexcept;
 
@@ -67,16 +91,35 @@ CouplingSpring CouplingSpringFor(const DockingParams& params, const Mat3& g_tt) 
 /// The constant force [N] on the basket over a frame that satisfies the spring law at the frame's
 /// end, where x_0 = x_free + D_x F and v_0 = v_free + D_v F (the coupling point's position and
 /// velocity at the end without the spring, and their response to a constant unit force [m/N,
-/// m/(s N)]); `hold_end`, `hold_velocity_end` the hold point and its velocity there (all in A).
-/// For a rigid body of mobility G over dt: D_x = G dt^2 / 2, D_v = G dt. Real-time safe.
+/// m/(s N)]); `hold_end`, `hold_velocity_end` the hold point and its velocity there (all in A);
+/// `preload_A` the spring's preload over the frame (CouplingPreloadAfter) [N]. For a rigid body
+/// of mobility G over dt: D_x = G dt^2 / 2, D_v = G dt. Real-time safe.
 Vec3 ImplicitCouplingForce(const CouplingSpring& spring, const Mat3& d_x, const Mat3& d_v,
                            const Vec3& x_free_end, const Vec3& v_free_end, const Vec3& hold_end,
-                           const Vec3& hold_velocity_end) noexcept;
+                           const Vec3& hold_velocity_end,
+                           const Vec3& preload_A = Vec3::Zero()) noexcept;
 
 /// The spring's force [N] on the basket at coupling point `p_AD` moving at `v_AD`, held at `hold`
-/// moving at `hold_velocity` (in A). Real-time safe.
+/// moving at `hold_velocity` (in A), with the preload `preload_A` [N]: F = preload + k (hold -
+/// p) + c (hold_velocity - v). Real-time safe.
 Vec3 CouplingForceAt(const CouplingSpring& spring, const Vec3& p_AD, const Vec3& v_AD,
-                     const Vec3& hold, const Vec3& hold_velocity) noexcept;
+                     const Vec3& hold, const Vec3& hold_velocity,
+                     const Vec3& preload_A = Vec3::Zero()) noexcept;
+
+/// Time constant with which the coupling spring's preload follows its force [s] (numerical, not
+/// a property of the latch: ten periods of the spring on the basket, 2 pi / sqrt(k m_e) = 0.06 s
+/// at 3e5 N/m and 30 kg, so the preload never feeds the spring's own oscillation).
+inline constexpr double kCouplingPreloadTime_s = 0.1;
+
+/// The coupling spring's preload [N] after a coupled frame of `dt` [s] whose end force was
+/// `force_A` [N], from `preload_A` [N]: it follows the force, preload += (1 - e^{-dt/tau})
+/// (force - preload), tau = kCouplingPreloadTime_s. At rest the preload carries the whole force,
+/// so the spring's stretch and the coupling point's offset from the hold point vanish: the
+/// latch, rigid in fact, holds the coupling point on the probe in the steady state, not F/k
+/// short of it (the multiplier update of an augmented-Lagrangian penalty constraint; with the
+/// damper, a PID hold, stable for tau well above the spring's period). Zero at capture and
+/// release. Real-time safe.
+Vec3 CouplingPreloadAfter(const Vec3& preload_A, const Vec3& force_A, double dt) noexcept;
 
 /// The docking results a simulator publishes, carried in its state between steps (a value).
 struct SimDockingReport {

@@ -26,13 +26,27 @@ struct AircraftKinematics {
   double pressure_altitude_m = 0.0;  ///< [m]
 };
 
-/// Inputs of one simulator step.
+/// Largest number of receivers one step takes, the nearest and the others (node.receiver_ids).
+inline constexpr int kMaxSimReceivers = kMaxDockingProbes;
+
+/// A tracked receiver besides the nearest one.
+struct TrackedReceiver {
+  std::uint32_t id = 0;           ///< its id (not 0)
+  AircraftKinematics kinematics;  ///< its state at the frame time
+};
+
+/// Inputs of one simulator step. Fixed capacity: copying it allocates nothing.
 struct SimInputs {
   AircraftKinematics tanker;      ///< the tanker
   bool receiver_present = false;  ///< a receiver is tracked this frame
-  AircraftKinematics receiver;    ///< the receiver (when present)
+  /// The nearest receiver (when present): its bow wave acts on the hose and its probe docks.
+  AircraftKinematics receiver;
   std::uint32_t receiver_id = 0;  ///< its id (0 = none)
-  bool freeze = false;            ///< hold the hose where it is (stale input, operator)
+  /// The other tracked receivers in use [-]: their probes dock too (contact, capture), their
+  /// bow waves are left out.
+  int other_receiver_count = 0;
+  std::array<TrackedReceiver, kMaxSimReceivers - 1> other_receivers{};  ///< those receivers
+  bool freeze = false;  ///< hold the hose where it is (stale input, operator)
 };
 
 /// How a step went. Anything but kOk leaves the state as it was before the step.

@@ -297,20 +297,34 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
     status_ = NodeStatus::kRunning;
     in.tanker = KinematicsOf(conditioner_.Reckoned(tanker_id_, tanker_age));
     InputStamp receiver_stamp;
+    // the nearest fresh receiver flies in the hose's air (its bow wave); every fresh one docks
+    int nearest = -1;
     double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n_receivers_; ++i) {
+      const AircraftSample* r = conditioner_.Latest(receiver_ids_[static_cast<std::size_t>(i)]);
+      if (r == nullptr || AgeOf(*r, t_frame_s, frame_mono_ns) > input_timeout_s_) continue;
+      const double d2 = (r->p_WB - tanker->p_WB).squaredNorm();
+      if (!(d2 < best)) continue;
+      best = d2;
+      nearest = i;
+    }
     for (int i = 0; i < n_receivers_; ++i) {
       const std::uint32_t id = receiver_ids_[static_cast<std::size_t>(i)];
       const AircraftSample* r = conditioner_.Latest(id);
       if (r == nullptr) continue;
       const double age = AgeOf(*r, t_frame_s, frame_mono_ns);
       if (age > input_timeout_s_) continue;
-      const double d2 = (r->p_WB - tanker->p_WB).squaredNorm();  // nearest receiver flies
-      if (!(d2 < best)) continue;
-      best = d2;
-      in.receiver_present = true;
-      in.receiver_id = id;
-      in.receiver = KinematicsOf(conditioner_.Reckoned(id, age));
-      receiver_stamp = StampOf(*r);
+      if (i == nearest) {
+        in.receiver_present = true;
+        in.receiver_id = id;
+        in.receiver = KinematicsOf(conditioner_.Reckoned(id, age));
+        receiver_stamp = StampOf(*r);
+      } else if (in.other_receiver_count < kMaxSimReceivers - 1) {
+        TrackedReceiver& other =
+            in.other_receivers[static_cast<std::size_t>(in.other_receiver_count++)];
+        other.id = id;
+        other.kinematics = KinematicsOf(conditioner_.Reckoned(id, age));
+      }
     }
     held_inputs_ = in;
     have_held_ = true;

@@ -3,15 +3,20 @@
 /// Test support for docking: a receiver's probe flown in the hose frame A against the basket of a
 /// modal or reference simulator in steady straight flight, and a log of the docking events.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/config/model_params.hpp"
+#include "core/hose/steady_state.hpp"
 #include "core/sim/hose_environment.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/reference_simulator.hpp"
@@ -43,15 +48,19 @@ class DockingRun {
 
   /// One frame with the tip at `p_AP` moving at `v_AP` (in A); returns the status.
   SimStatus Step(const Vec3& p_AP, const Vec3& v_AP) {
-    const double t = static_cast<double>(frame_) * sim_->dt();
-    SimInputs in = base_;
-    in.tanker.p_WB = base_.tanker.p_WB + base_.tanker.v_WB * t;
-    in.receiver_present = true;
-    in.receiver_id = kReceiverId;
-    in.receiver = base_.tanker;
-    const Vec3 p_WH = frame0_.p_WH + frame0_.v_WH * t;
-    in.receiver.p_WB = p_WH + frame0_.R_WA * p_AP - base_.tanker.q_WB * tip_R_;
-    in.receiver.v_WB = frame0_.v_WH + frame0_.R_WA * v_AP;
+    SimInputs in = Inputs(p_AP, v_AP);
+    ++frame_;
+    tip_A_ = p_AP;
+    return sim_->Step(in);
+  }
+
+  /// One frame with a second receiver (kSecondReceiverId, the first receiver the nearest)
+  /// whose tip is at `p2_AP` moving at `v2_AP`; returns the status.
+  SimStatus Step(const Vec3& p_AP, const Vec3& v_AP, const Vec3& p2_AP, const Vec3& v2_AP) {
+    SimInputs in = Inputs(p_AP, v_AP);
+    in.other_receiver_count = 1;
+    in.other_receivers[0].id = kSecondReceiverId;
+    in.other_receivers[0].kinematics = Receiver(p2_AP, v2_AP);
     ++frame_;
     tip_A_ = p_AP;
     return sim_->Step(in);
@@ -70,8 +79,31 @@ class DockingRun {
   [[nodiscard]] const Vec3& tip_A() const { return tip_A_; }
 
   static constexpr std::uint32_t kReceiverId = 3;
+  static constexpr std::uint32_t kSecondReceiverId = 5;
 
  private:
+  /// The receiver, flying with the tanker, whose tip is at `p_AP` moving at `v_AP` (in A) at the
+  /// current frame's start.
+  [[nodiscard]] AircraftKinematics Receiver(const Vec3& p_AP, const Vec3& v_AP) const {
+    const double t = static_cast<double>(frame_) * sim_->dt();
+    AircraftKinematics r = base_.tanker;
+    const Vec3 p_WH = frame0_.p_WH + frame0_.v_WH * t;
+    r.p_WB = p_WH + frame0_.R_WA * p_AP - base_.tanker.q_WB * tip_R_;
+    r.v_WB = frame0_.v_WH + frame0_.R_WA * v_AP;
+    return r;
+  }
+
+  /// The inputs of the current frame with the first receiver's tip at `p_AP`, `v_AP`.
+  [[nodiscard]] SimInputs Inputs(const Vec3& p_AP, const Vec3& v_AP) const {
+    const double t = static_cast<double>(frame_) * sim_->dt();
+    SimInputs in = base_;
+    in.tanker.p_WB = base_.tanker.p_WB + base_.tanker.v_WB * t;
+    in.receiver_present = true;
+    in.receiver_id = kReceiverId;
+    in.receiver = Receiver(p_AP, v_AP);
+    return in;
+  }
+
   Config config_;
   HoseSimParams params_;
   std::unique_ptr<HoseSimulator> sim_;
@@ -124,6 +156,157 @@ inline std::int64_t Approach(DockingRun& run, EventLog& log, double closure_mps,
     behind -= closure_mps * run.dt();
   }
   return -1;
+}
+
+/// What two receivers at the basket at once did.
+struct TwoReceiverRun {
+  EventLog log;                     ///< every event of the run
+  std::uint32_t coupled_id = 0;     ///< the latched receiver at the end
+  std::uint64_t captures = 0;       ///< captures counted at the end
+  std::int64_t first_capture = -1;  ///< frame of the first capture (-1: none)
+};
+
+/// Two receivers fly the same centred approach along the axis at `closure_mps` [m/s], the second
+/// `lag_m` [m] behind the first and `offset_D` off the axis (in D's y and z), both corrected onto
+/// the basket until the first is `lock_m` behind it; the first stops at its capture (holding
+/// there), the second flies on until its tip centre is `past_m` [m] past the coupling point
+/// along the basket axis at a frame's end (so it crosses the latch plane at the full closure;
+/// a kinematic tip's overshoot of up to one frame's travel presses the seat, so the rate should
+/// be high) and then backs out at the same speed (so that its contact episode ends and is
+/// reported), for `back_s` [s]. The probes do not touch each other
+/// (the contact model has no probe-probe contact), so the second reaches the throat and seat of
+/// a basket the first holds: the hardest case for "the first capture wins".
+inline TwoReceiverRun TwoAtTheBasket(DockingRun& run, double closure_mps, double lag_m,
+                                     const Vec3& offset_D, double past_m, double back_s = 1.5,
+                                     double start_m = 1.5, double lock_m = 1.0) {
+  TwoReceiverRun out;
+  double behind = start_m;
+  Vec3 tip = run.OnAxis(behind);
+  Vec3 tip2 = run.OnAxis(behind + lag_m, offset_D);
+  const Vec3 v = closure_mps * run.axis_A();
+  const std::int64_t max_frames = std::lround((start_m + lag_m) / closure_mps / run.dt()) * 2;
+  const std::int64_t back_frames = std::lround(back_s / run.dt());
+  std::int64_t backing = -1;  // frames backed out so far (-1: still closing)
+  for (std::int64_t k = 0; k < max_frames + back_frames && backing < back_frames; ++k) {
+    const bool first_moves = out.first_capture < 0;
+    if (behind > lock_m) {
+      tip = run.OnAxis(behind);
+      tip2 = run.OnAxis(behind + lag_m, offset_D);
+    }
+    const Vec3 v2 = backing >= 0 ? Vec3(-v) : v;
+    EXPECT_EQ(run.Step(tip, first_moves ? v : Vec3::Zero(), tip2, v2), SimStatus::kOk) << k;
+    const SimOutputs& o = run.sim().outputs();
+    out.log.Take(o, k);
+    if (first_moves && o.coupling == CouplingState::kCoupled) out.first_capture = k;
+    if (first_moves) tip += v * run.dt();
+    tip2 += v2 * run.dt();
+    behind -= closure_mps * run.dt();
+    if (backing >= 0) {
+      ++backing;
+    } else if ((tip2 - o.p_AD).dot(run.axis_A()) >= past_m) {
+      backing = 0;
+    }
+  }
+  EXPECT_GE(backing, back_frames) << "the second receiver never reached the seat";
+  out.coupled_id = run.sim().outputs().coupled_receiver_id;
+  out.captures = run.sim().outputs().docking.captures;
+  return out;
+}
+
+/// The overrides under which a simulator's steady state is the one `aar_sim steady` solves: the
+/// tanker's wake and slipstream off (the steady command solves in the free stream alone).
+inline std::vector<std::string> FreeStreamOverrides(std::vector<std::string> overrides = {}) {
+  overrides.emplace_back("flow.tanker_wake.enabled=false");
+  overrides.emplace_back("flow.slipstream.enabled=false");
+  return overrides;
+}
+
+/// A coupled simulator held still at one probe position, against the held-end steady state
+/// there (what `aar_sim steady --hold` solves).
+struct CoupledEquilibrium {
+  Vec3 hold_A = Vec3::Zero();    ///< the hold point (tip centre, centred) [m]
+  Vec3 p_AD = Vec3::Zero();      ///< the simulator's settled coupling point [m]
+  double tension_root_N = 0.0;   ///< its settled root tension [N]
+  double drift_m = 0.0;          ///< the coupling point's travel over the last second [m]
+  double tension_swing_N = 0.0;  ///< the root tension's range over the last second [N]
+  SteadyStateResult held;        ///< the held-end steady state at hold_A
+  [[nodiscard]] double position_error_m() const { return (p_AD - held.p_drogue_A).norm(); }
+  [[nodiscard]] double tension_error() const {
+    return std::abs(tension_root_N - held.tension_root) / held.tension_root;
+  }
+};
+
+/// Moves the latched probe from where it is to `target_A` along a cosine ramp over `move_s`, holds
+/// it there for `hold_s` and solves the held-end steady state at the hold point (the tip centre:
+/// the latch has centred the capture offset by then).
+inline CoupledEquilibrium SettleCoupled(DockingRun& run, const Vec3& target_A, double move_s,
+                                        double hold_s) {
+  const Vec3 start = run.tip_A();
+  const std::int64_t moving = std::lround(move_s / run.dt());
+  const std::int64_t holding = std::lround(hold_s / run.dt());
+  const std::int64_t last_second = std::lround(1.0 / run.dt());
+  CoupledEquilibrium e;
+  Vec3 x0_window = Vec3::Zero();
+  double t_min = 0.0, t_max = 0.0;
+  for (std::int64_t k = 0; k < moving + holding; ++k) {
+    Vec3 tip = target_A;
+    Vec3 v = Vec3::Zero();
+    if (k < moving) {
+      const double phase =
+          std::numbers::pi * static_cast<double>(k + 1) / static_cast<double>(moving);
+      tip = start + (target_A - start) * 0.5 * (1.0 - std::cos(phase));
+      v = (target_A - start) * 0.5 * std::numbers::pi / move_s * std::sin(phase);
+    }
+    EXPECT_EQ(run.Step(tip, v), SimStatus::kOk) << k;
+    const SimOutputs& o = run.sim().outputs();
+    EXPECT_EQ(o.coupling, CouplingState::kCoupled) << k;
+    if (k == moving + holding - last_second) {
+      x0_window = o.p_AD;
+      t_min = t_max = o.tension_root_N;
+    } else if (k > moving + holding - last_second) {
+      e.drift_m = std::max(e.drift_m, (o.p_AD - x0_window).norm());
+      t_min = std::min(t_min, o.tension_root_N);
+      t_max = std::max(t_max, o.tension_root_N);
+    }
+  }
+  const SimOutputs& o = run.sim().outputs();
+  e.hold_A = target_A;
+  e.p_AD = o.p_AD;
+  e.tension_root_N = o.tension_root_N;
+  e.tension_swing_N = t_max - t_min;
+  e.held = SolveHeldSteadyState(SteadyStateParamsFromConfig(run.config()), target_A);
+  return e;
+}
+
+/// One probe position of the coupled-equilibrium checks.
+struct EquilibriumProbe {
+  const char* name = "";            ///< for the trace and the printout
+  Vec3 at_A = Vec3::Zero();         ///< the probe position [m]
+  bool held_to_acceptance = false;  ///< false: measured only (docs/validation.md: not met there)
+};
+
+/// The probe positions of the coupled-equilibrium checks around `capture_A`, the tip where a
+/// capture left it on `run`: there, 0.1 m to the right of the basket axis, and 0.1 m up (which
+/// moves the hose's end 3 cm along its tangent towards the root, 0.1 m sin 18 deg: a push-in,
+/// measured only).
+inline std::array<EquilibriumProbe, 3> EquilibriumProbes(const DockingRun& run,
+                                                         const Vec3& capture_A) {
+  const Vec3 across = run.axis_A().cross(Vec3::UnitZ()).normalized();
+  const Vec3 up = run.axis_A().cross(across).normalized();
+  return {EquilibriumProbe{"capture", capture_A, true},
+          EquilibriumProbe{"0.1 m right", capture_A + 0.1 * across, true},
+          EquilibriumProbe{"0.1 m up", capture_A + 0.1 * up, false}};
+}
+
+/// Prints one coupled equilibrium of `model` (its name) at `probe`.
+inline void PrintEquilibrium(const char* model, const EquilibriumProbe& probe,
+                             const CoupledEquilibrium& e) {
+  std::printf(
+      "%s coupled at %s: coupling point %.3f mm from the held end (probe force %.0f N), root "
+      "tension %.1f N against %.1f N held (%.2f %%); last second drift %.3f mm, tension swing "
+      "%.2f N\n",
+      model, probe.name, e.position_error_m() * 1e3, e.held.probe_force_A.norm(), e.tension_root_N,
+      e.held.tension_root, e.tension_error() * 1e2, e.drift_m * 1e3, e.tension_swing_N);
 }
 
 }  // namespace aar::test

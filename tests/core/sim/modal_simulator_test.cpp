@@ -992,6 +992,78 @@ TEST_P(ModalDocking, ACaptureInTheReelsRateThatHoldsRaisesNoWhipWarning) {
   EXPECT_GE(run.sim().outputs().coupled_peak_tension_N, run.sim().outputs().tension_root_N);
 }
 
+TEST_P(ModalDocking, TheCoupledSteadyStateIsTheHeldEndSteadyState) {
+  // issue acceptance: the coupled steady state at a probe position equals `aar_sim steady --hold`
+  // there to 1 mm and 1 % root tension. In the free stream alone (the steady command's air); the
+  // probe captures centred at 1.5 m/s, then moves to the probe position over 2 s and holds it
+  // 20 s (the held hose's slowest mode damps within a few seconds; the coupling's preload,
+  // CouplingPreloadAfter, takes the spring's stretch out within a second)
+  constexpr double kPosition = 1e-3;  // [m]
+  constexpr double kTension = 0.01;   // [-]
+  DockingRun run(With(test::FreeStreamOverrides()));
+  EventLog log;
+  ASSERT_GE(Approach(run, log, 1.5, Vec3::Zero()), 0);
+  for (const test::EquilibriumProbe& probe : test::EquilibriumProbes(run, run.tip_A())) {
+    SCOPED_TRACE(probe.name);
+    const test::CoupledEquilibrium e = test::SettleCoupled(run, probe.at_A, 2.0, 20.0);
+    ASSERT_TRUE(e.held.ok()) << e.held.message;
+    test::PrintEquilibrium(GetParam(), probe, e);
+    EXPECT_LE(e.position_error_m(), kPosition);
+    // 0.1 m up, a push-in: the held hose's root tension halves, which the linearisation about
+    // the free trail does not follow
+    if (probe.held_to_acceptance) {
+      EXPECT_LE(e.tension_error(), kTension);
+    }
+  }
+}
+
+TEST_P(ModalDocking, OfTwoReceiversAtTheBasketTheFirstCaptureWinsTheOtherOnlyTouches) {
+  // issue: any tracked receiver can make contact; two at the basket at once: the first capture
+  // wins, the other only contacts. The second flies the first's centred approach 0.15 m behind
+  // it, 5 mm off the axis (inside the 15 mm capture radius: alone, it latches, as the control
+  // below shows), to 3 mm past the latch plane, then backs out
+  constexpr double kClosure = 1.5;  // mid window [m/s]
+  constexpr double kLag = 0.15;     // [m]
+  const Vec3 offset(0.0, 5e-3, 0.0);
+  {
+    SCOPED_TRACE("control: the second receiver's path alone latches");
+    DockingRun alone(With({"node.rate_hz=1000"}));
+    EventLog log;
+    EXPECT_GE(Approach(alone, log, kClosure, offset), 0);
+  }
+  // at 1000 Hz the second's tip ends its frames into the seat at most 1.5 mm past the latch
+  // plane (TwoAtTheBasket)
+  DockingRun run(With({"node.rate_hz=1000"}));
+  const test::TwoReceiverRun r = test::TwoAtTheBasket(run, kClosure, kLag, offset, 0.0);
+  ASSERT_GE(r.first_capture, 0);
+  EXPECT_EQ(r.captures, 1U);
+  EXPECT_EQ(r.coupled_id, DockingRun::kReceiverId);
+  EXPECT_EQ(run.sim().outputs().coupling, CouplingState::kCoupled);
+  ASSERT_EQ(r.log.Count(DockingEventKind::kCapture), 1);
+  EXPECT_EQ(r.log.First(DockingEventKind::kCapture)->receiver_id, DockingRun::kReceiverId);
+  EXPECT_EQ(r.log.Count(DockingEventKind::kDisconnect), 0);
+  EXPECT_EQ(r.log.Count(DockingEventKind::kBreakaway), 0);
+  int second_contacts = 0;
+  double second_peak_N = 0.0;
+  for (const DockingEvent& e : r.log.events) {
+    if (e.kind != DockingEventKind::kContact || e.receiver_id != DockingRun::kSecondReceiverId) {
+      continue;
+    }
+    ++second_contacts;
+    second_peak_N = std::max(second_peak_N, e.force_N);
+  }
+  EXPECT_GE(second_contacts, 1);
+  EXPECT_GT(second_peak_N, 0.0);
+  // the second left the approach radius without a capture
+  EXPECT_EQ(run.sim().outputs().docking.missed_approaches, 1U);
+  std::printf(
+      "%s two receivers: capture by %u in frame %lld, the second touched %d times (peak %.0f N), "
+      "%llu contacts, %llu missed approaches\n",
+      GetParam(), r.coupled_id, static_cast<long long>(r.first_capture), second_contacts,
+      second_peak_N, static_cast<unsigned long long>(run.sim().outputs().docking.contacts),
+      static_cast<unsigned long long>(run.sim().outputs().docking.missed_approaches));
+}
+
 TEST_P(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
   // the tip aimed at the rim tube (rim radius across the axis) at 1.5 m/s
   DockingRun run(With());

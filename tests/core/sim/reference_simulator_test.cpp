@@ -390,6 +390,65 @@ TEST(ReferenceDocking, AFastClosureWarnsAndShowsTheSlackWaveAndItsTensionSpike) 
   EXPECT_GT(t_high, t_low);
 }
 
+TEST(ReferenceDocking, TheCoupledSteadyStateIsTheHeldEndSteadyState) {
+  // the modal model's case (modal_simulator_test.cpp): in the free stream alone, captured centred
+  // at 1.5 m/s, moved to the probe position over 2 s and held 20 s; issue acceptance 1 mm and 1 %
+  // root tension against `aar_sim steady --hold` there
+  constexpr double kPosition = 1e-3;  // [m]
+  constexpr double kTension = 0.01;   // [-]
+  test::DockingRun run(
+      test::FreeStreamOverrides({"reference.segments=" + std::to_string(kTestSegments)}),
+      HoseModelKind::kReference);
+  test::EventLog log;
+  ASSERT_GE(test::Approach(run, log, 1.5, Vec3::Zero()), 0);
+  for (const test::EquilibriumProbe& probe : test::EquilibriumProbes(run, run.tip_A())) {
+    SCOPED_TRACE(probe.name);
+    const test::CoupledEquilibrium e = test::SettleCoupled(run, probe.at_A, 2.0, 20.0);
+    ASSERT_TRUE(e.held.ok()) << e.held.message;
+    test::PrintEquilibrium("reference", probe, e);
+    // 0.1 m up, a push-in: the hose, at half the tension, does not settle within the 20 s
+    // (docs/validation.md)
+    if (!probe.held_to_acceptance) continue;
+    EXPECT_LE(e.position_error_m(), kPosition);
+    EXPECT_LE(e.tension_error(), kTension);
+  }
+}
+
+TEST(ReferenceDocking, OfTwoReceiversAtTheBasketTheFirstCaptureWinsTheOtherOnlyTouches) {
+  // the modal model's two-receiver case (modal_simulator_test.cpp): the second receiver flies
+  // the first's approach 0.15 m behind it, 5 mm off the axis, to 3 mm past the latch plane
+  constexpr double kClosure = 1.5;  // [m/s]
+  constexpr double kLag = 0.15;     // [m]
+  // 1000 Hz: the second's tip ends its frames into the seat at most 1.5 mm past the latch plane
+  test::DockingRun run({"reference.segments=" + std::to_string(kTestSegments), "node.rate_hz=1000"},
+                       HoseModelKind::kReference);
+  const test::TwoReceiverRun r =
+      test::TwoAtTheBasket(run, kClosure, kLag, Vec3(0.0, 5e-3, 0.0), 0.0);
+  ASSERT_GE(r.first_capture, 0);
+  EXPECT_EQ(r.captures, 1U);
+  EXPECT_EQ(r.coupled_id, test::DockingRun::kReceiverId);
+  EXPECT_EQ(run.sim().outputs().coupling, CouplingState::kCoupled);
+  ASSERT_EQ(r.log.Count(DockingEventKind::kCapture), 1);
+  EXPECT_EQ(r.log.First(DockingEventKind::kCapture)->receiver_id, test::DockingRun::kReceiverId);
+  EXPECT_EQ(r.log.Count(DockingEventKind::kDisconnect), 0);
+  EXPECT_EQ(r.log.Count(DockingEventKind::kBreakaway), 0);
+  // the reference counts contacts (no contact events): the first receiver's alone, on the same
+  // approach, and one more of the second
+  test::DockingRun alone(
+      {"reference.segments=" + std::to_string(kTestSegments), "node.rate_hz=1000"},
+      HoseModelKind::kReference);
+  test::EventLog log;
+  ASSERT_GE(test::Approach(alone, log, kClosure, Vec3::Zero()), 0);
+  const std::uint64_t first_contacts = alone.sim().outputs().docking.contacts;
+  EXPECT_GT(run.sim().outputs().docking.contacts, first_contacts);
+  std::printf(
+      "reference two receivers: capture by %u in frame %lld, %llu contacts (%llu of the first "
+      "alone)\n",
+      r.coupled_id, static_cast<long long>(r.first_capture),
+      static_cast<unsigned long long>(run.sim().outputs().docking.contacts),
+      static_cast<unsigned long long>(first_contacts));
+}
+
 TEST(ReferenceDocking, ARimStrikeMovesTheBasketWithoutCapture) {
   test::DockingRun run = ReferenceDockingRun();
   test::EventLog log;

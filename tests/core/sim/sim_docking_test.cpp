@@ -1,6 +1,9 @@
 #include "core/sim/sim_docking.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -48,6 +51,103 @@ TEST(ProbeMotionInA, ATurningFrameAndAYawingReceiver) {
   const Vec3 expected_v = Vec3(0.0, 1.0, 0.0) - frame.w_A.cross(Vec3(-40.0, 0.0, 0.0));
   EXPECT_LT((m.v_AP - expected_v).norm(), kRoundOff);
   EXPECT_LT((m.w_AP_A - Vec3(0.0, 0.0, 0.1)).norm(), kRoundOff);
+}
+
+/// Inputs with the receivers `ids` (the first the nearest), receiver j 10 (j + 1) m behind the
+/// hose exit.
+SimInputs ReceiversAt(const HoseFrame& frame, const std::vector<std::uint32_t>& ids) {
+  SimInputs in;
+  for (std::size_t j = 0; j < ids.size(); ++j) {
+    AircraftKinematics k;
+    k.p_WB = frame.p_WH - Vec3(10.0 * static_cast<double>(j + 1), 0.0, 0.0);
+    if (j == 0) {
+      in.receiver_present = true;
+      in.receiver_id = ids[j];
+      in.receiver = k;
+    } else {
+      TrackedReceiver& o = in.other_receivers[j - 1];
+      o.id = ids[j];
+      o.kinematics = k;
+      ++in.other_receiver_count;
+    }
+  }
+  return in;
+}
+
+/// The x of the tip in A of the receiver that is `behind_m` behind the exit (ReceiversAt).
+double TipX(const DockingParams& params, double behind_m) {
+  return -behind_m + params.contact.probe_types[0].tip_R.x();
+}
+
+TEST(ProbesInSlots, AReceiverKeepsItsSlotWhateverTheOrderAndNewOnesTakeTheFreeSlots) {
+  const HoseFrame frame = LevelFrame();
+  const DockingParams params;
+  CouplingLatchState latch;
+  std::array<std::uint32_t, kMaxDockingProbes> last{};
+  DockingInputs di;
+  EXPECT_EQ(ProbesInSlots(ReceiversAt(frame, {7, 4, 9}), frame, params, last, latch, di), 3);
+  EXPECT_EQ(di.probe_count, kMaxDockingProbes);
+  EXPECT_EQ(di.receiver_ids[0], 7U);
+  EXPECT_EQ(di.receiver_ids[1], 4U);
+  EXPECT_EQ(di.receiver_ids[2], 9U);
+  for (int i = 3; i < kMaxDockingProbes; ++i) {
+    EXPECT_FALSE(di.probes[static_cast<std::size_t>(i)].active) << i;
+    EXPECT_EQ(di.receiver_ids[static_cast<std::size_t>(i)], 0U) << i;
+  }
+  // 9 is now the nearest, 7 is gone, 5 is new: 9 and 4 keep their slots, 5 takes slot 0
+  last = di.receiver_ids;
+  EXPECT_EQ(ProbesInSlots(ReceiversAt(frame, {9, 4, 5}), frame, params, last, latch, di), 3);
+  EXPECT_EQ(di.receiver_ids[0], 5U);
+  EXPECT_EQ(di.receiver_ids[1], 4U);
+  EXPECT_EQ(di.receiver_ids[2], 9U);
+  // each slot's probe is its own receiver's (receiver j of the inputs is 10 (j + 1) m behind)
+  EXPECT_NEAR(di.probes[2].p_AP.x(), TipX(params, 10.0), kRoundOff);
+  EXPECT_NEAR(di.probes[1].p_AP.x(), TipX(params, 20.0), kRoundOff);
+  EXPECT_NEAR(di.probes[0].p_AP.x(), TipX(params, 30.0), kRoundOff);
+}
+
+TEST(ProbesInSlots, TheLatchedSlotIsKeptForItsMissingReceiverAndRepeatsAreLeftOut) {
+  const HoseFrame frame = LevelFrame();
+  const DockingParams params;
+  std::array<std::uint32_t, kMaxDockingProbes> last{};
+  last[0] = 7;
+  last[1] = 4;
+  CouplingLatchState latch;
+  latch.coupled = true;
+  latch.probe = 1;
+  latch.receiver_id = 4;
+  DockingInputs di;
+  // 4 (latched) is missing this frame; 6 is new and must not get its slot; the repeated 7 and
+  // the id 0 are left out
+  EXPECT_EQ(ProbesInSlots(ReceiversAt(frame, {7, 6, 7, 0}), frame, params, last, latch, di), 2);
+  EXPECT_EQ(di.receiver_ids[0], 7U);
+  EXPECT_EQ(di.receiver_ids[1], 4U);
+  EXPECT_FALSE(di.probes[1].active);
+  EXPECT_EQ(di.receiver_ids[2], 6U);
+  EXPECT_TRUE(di.probes[2].active);
+  for (int i = 3; i < kMaxDockingProbes; ++i) {
+    EXPECT_EQ(di.receiver_ids[static_cast<std::size_t>(i)], 0U) << i;
+  }
+}
+
+TEST(ProbesInSlots, EightReceiversFillEverySlot) {
+  const HoseFrame frame = LevelFrame();
+  const DockingParams params;
+  const std::array<std::uint32_t, kMaxDockingProbes> last{};
+  const CouplingLatchState latch;
+  DockingInputs di;
+  const SimInputs in = ReceiversAt(frame, {1, 2, 3, 4, 5, 6, 7, 8});
+  ASSERT_EQ(in.other_receiver_count, kMaxSimReceivers - 1);
+  EXPECT_TRUE(ReceiversFinite(in));
+  EXPECT_TRUE(AnyReceiver(in));
+  EXPECT_EQ(ProbesInSlots(in, frame, params, last, latch, di), kMaxDockingProbes);
+  for (int i = 0; i < kMaxDockingProbes; ++i) {
+    EXPECT_EQ(di.receiver_ids[static_cast<std::size_t>(i)], static_cast<std::uint32_t>(i + 1));
+  }
+  SimInputs bad = in;
+  bad.other_receivers[6].kinematics.v_WB.x() = std::nan("");
+  EXPECT_FALSE(ReceiversFinite(bad));
+  EXPECT_FALSE(AnyReceiver(SimInputs{}));
 }
 
 TEST(CouplingStateOf, MapsEveryPhase) {
@@ -114,6 +214,39 @@ TEST(ImplicitCouplingForce, HoldsARigidBasketAtEveryRateWithoutGrowth) {
     EXPECT_LE(largest, kStart) << dt;
     EXPECT_LT(x.norm(), kSettled) << dt;
   }
+}
+
+TEST(CouplingPreloadAfter, TakesTheSpringsStretchOutUnderASteadyPull) {
+  // the 30 kg point of the test above pulled by a steady 500 N (the hose on a held probe): the
+  // spring alone holds it F/k = 1.7 mm off the hold point; with the preload it settles on the
+  // hold point, at 50 to 1000 Hz, without growth
+  DockingParams params;
+  const Mat3 g_tt = Mat3::Identity() / 30.0;
+  const CouplingSpring spring = CouplingSpringFor(params, g_tt);
+  const Vec3 pull(-500.0, 0.0, 100.0);  // [N]
+  const double stretch = pull.norm() / spring.stiffness;
+  constexpr double kSettled = 1e-6;  // after 3 s: e^{-3 / 0.1} of the 1.7 mm [m]
+  for (const double dt : {0.02, 0.01, 0.001}) {
+    Vec3 x = Vec3::Zero(), v = Vec3::Zero(), preload = Vec3::Zero();
+    double largest = 0.0;
+    for (int k = 0; k < static_cast<int>(std::lround(3.0 / dt)); ++k) {
+      // x_free and v_free carry the pull's own motion over the frame
+      const Vec3 f = ImplicitCouplingForce(
+          spring, 0.5 * dt * dt * g_tt, dt * g_tt, x + v * dt + 0.5 * g_tt * pull * dt * dt,
+          v + g_tt * pull * dt, Vec3::Zero(), Vec3::Zero(), preload);
+      const Vec3 total = f + pull;
+      x += v * dt + 0.5 * g_tt * total * dt * dt;
+      v += g_tt * total * dt;
+      preload = CouplingPreloadAfter(preload, f, dt);
+      largest = std::max(largest, x.norm());
+    }
+    EXPECT_LT(x.norm(), kSettled) << dt;
+    EXPECT_LT((preload + pull).norm(), spring.stiffness * kSettled) << dt;
+    EXPECT_LE(largest, 1.5 * stretch) << dt;
+  }
+  // the update itself: the exact first-order lag
+  const Vec3 p = CouplingPreloadAfter(Vec3::Zero(), Vec3(100.0, 0.0, 0.0), kCouplingPreloadTime_s);
+  EXPECT_NEAR(p.x(), 100.0 * (1.0 - std::exp(-1.0)), kRoundOff);
 }
 
 TEST(CouplingOffsetAt, ClosesAtTheCentringSpeedThenStays) {

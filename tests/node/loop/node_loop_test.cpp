@@ -94,8 +94,8 @@ struct LockstepRun {
 // tick of their index.
 LockstepRun RunLockstepOn(SimulatorHost& host, const std::vector<double>& ticks,
                           const std::vector<std::pair<std::size_t, AircraftSample>>& samples,
-                          const std::vector<std::pair<std::size_t, ControlRecord>>& controls = {}) {
-  const Config config = LockstepConfig();
+                          const std::vector<std::pair<std::size_t, ControlRecord>>& controls = {},
+                          const Config& config = LockstepConfig()) {
   auto queues = std::make_unique<LoopQueues>();
   NodeLoop loop(config, host, *queues);
   std::atomic<bool> stop{false};
@@ -134,10 +134,10 @@ LockstepRun RunLockstepOn(SimulatorHost& host, const std::vector<double>& ticks,
 
 LockstepRun RunLockstep(const std::vector<double>& ticks,
                         const std::vector<std::pair<std::size_t, AircraftSample>>& samples,
-                        int block_every = 0) {
+                        int block_every = 0, const Config& config = LockstepConfig()) {
   InputRecordingSimulator sim(kDt, block_every);
   FixedSimulatorHost host(sim);
-  LockstepRun run = RunLockstepOn(host, ticks, samples);
+  LockstepRun run = RunLockstepOn(host, ticks, samples, {}, config);
   run.inputs = sim.inputs();
   return run;
 }
@@ -165,6 +165,42 @@ TEST(NodeLoop, LockstepHandsTheSimulatorExactlyTheSamplesTakenAtTheFrameTimes) {
     EXPECT_EQ(run.records[k].frame, k + 1);
     EXPECT_EQ(run.records[k].status, NodeStatus::kRunning);
     EXPECT_EQ(run.records[k].tanker.sequence, s.sequence);
+  }
+}
+
+TEST(NodeLoop, EveryFreshReceiverReachesTheSimulatorTheNearestFirst) {
+  // three tracked receivers 40, 25 and 60 m behind the tanker: the nearest (3) is the one whose
+  // bow wave acts, the other two dock as well, in the order of node.receiver_ids
+  Config config = LockstepConfig();
+  config.node.receiver_ids = {2, 3, 4};
+  const auto receiver = [](std::uint32_t id, double t, double behind_m) {
+    AircraftSample s = Tanker(t);
+    s.id = id;
+    s.role = AircraftRole::kReceiver;
+    s.p_WB.x() -= behind_m;
+    return s;
+  };
+  std::vector<double> ticks;
+  std::vector<std::pair<std::size_t, AircraftSample>> samples;
+  for (std::size_t k = 0; k < 20; ++k) {
+    ticks.push_back(static_cast<double>(k) * kDt);
+    samples.emplace_back(k, Tanker(ticks.back()));
+    samples.emplace_back(k, receiver(2, ticks.back(), 40.0));
+    samples.emplace_back(k, receiver(3, ticks.back(), 25.0));
+    samples.emplace_back(k, receiver(4, ticks.back(), 60.0));
+  }
+  const LockstepRun run = RunLockstep(ticks, samples, 0, config);
+  ASSERT_EQ(run.inputs.size(), ticks.size());
+  for (std::size_t k = 0; k < ticks.size(); ++k) {
+    const SimInputs& in = run.inputs[k];
+    ASSERT_TRUE(in.receiver_present) << k;
+    EXPECT_EQ(in.receiver_id, 3u) << k;
+    EXPECT_EQ(in.receiver.p_WB, receiver(3, ticks[k], 25.0).p_WB) << k;
+    ASSERT_EQ(in.other_receiver_count, 2) << k;
+    EXPECT_EQ(in.other_receivers[0].id, 2u) << k;
+    EXPECT_EQ(in.other_receivers[0].kinematics.p_WB, receiver(2, ticks[k], 40.0).p_WB) << k;
+    EXPECT_EQ(in.other_receivers[1].id, 4u) << k;
+    EXPECT_EQ(in.other_receivers[1].kinematics.p_WB, receiver(4, ticks[k], 60.0).p_WB) << k;
   }
 }
 
