@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -600,29 +601,97 @@ void ModalModel::FrameAndContactForces(const ModalShape& shape, const ModalLoads
   q_out[n_ - 1] = e_rot_[1].dot(basket_moment);
 }
 
-double ModalModel::AccelerationsAndRootTension(const double* q, const double* q_dot,
-                                               const ModalLoadsInput& in, ModalShape& scratch,
-                                               double* q_ddot) const noexcept {
-  Shape(q, q_dot, scratch, false);
-  std::array<Vec3, kMaxQuadraturePoints> f{};
-  DrogueAeroLoads basket;
-  PointAeroLoads(scratch, in, f, basket);
+void ModalModel::Accelerations(const double* q, const double* q_dot, const ModalLoadsInput& in,
+                               ModalShape& shape, std::array<Vec3, kMaxQuadraturePoints>& f,
+                               DrogueAeroLoads& basket, double* q_ddot) const noexcept {
+  Shape(q, q_dot, shape, false);
+  PointAeroLoads(shape, in, f, basket);
   CoordinateVector aero(n_), frame(n_);
   ProjectLoads(f.data(), basket.force, aero.data());
   aero(n_ - 2) = e_rot_[0].dot(basket.moment_x0);
   aero(n_ - 1) = e_rot_[1].dot(basket.moment_x0);
-  FrameAndContactForces(scratch, in, frame.data());
+  FrameAndContactForces(shape, in, frame.data());
   const Eigen::Map<const Eigen::VectorXd> qv(q, n_);
   CoordinateVector rhs = aero - q_aero0_ + frame;
   rhs.noalias() -= k_elastic_ * qv;
   Eigen::Map<Eigen::VectorXd> acc(q_ddot, n_);
   acc.noalias() = mass_inverse_ * rhs;
+}
+
+double ModalModel::AccelerationsAndRootTension(const double* q, const double* q_dot,
+                                               const ModalLoadsInput& in, ModalShape& scratch,
+                                               double* q_ddot) const noexcept {
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  Accelerations(q, q_dot, in, scratch, f, basket, q_ddot);
   std::array<Vec3, kMaxQuadraturePoints> point{};
   Vec3 end = Vec3::Zero();
   BalanceLoads(scratch, f, basket, q_ddot, in, point, end);
   Vec3 sum = end;
   for (int i = 0; i < n_quad_; ++i) sum += w_ds_(i) * point[static_cast<std::size_t>(i)];
   return tension_root0_ + tangent_root0_.dot(sum);
+}
+
+LeastTensionEstimate ModalModel::LeastTension(const double* q, const double* q_dot,
+                                              const ModalLoadsInput& in,
+                                              ModalShape& scratch) const noexcept {
+  const SteadyStateParams& sp = params_.steady;
+  const double mu = sp.linear_density;
+  const double m = sp.drogue.mass;
+  CoordinateVector q_ddot(n_);
+  std::array<Vec3, kMaxQuadraturePoints> f{};
+  DrogueAeroLoads basket;
+  Accelerations(q, q_dot, in, scratch, f, basket, q_ddot.data());
+  std::array<Vec3, kMaxQuadraturePoints> point{};
+  Vec3 end = Vec3::Zero();
+  BalanceLoads(scratch, f, basket, q_ddot.data(), in, point, end);
+  // the slopes of the velocity and acceleration fields: the shapes of q dot and q'' as positions
+  ModalShape rate, accel;
+  const CoordinateVector zero = CoordinateVector::Zero(n_);
+  Shape(q_dot, zero.data(), rate, false);
+  Shape(q_ddot.data(), zero.data(), accel, false);
+  // the shortening's acceleration at the points, by the midpoint sum along the ordered points
+  std::array<double, kMaxQuadraturePoints> inward{};
+  double sum = 0.0;
+  for (int i = 0; i < n_quad_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3& t0 = e_t_[k];
+    const Vec3 slope0 = stretch0_(i) * t0;
+    const auto across = [&t0](const Vec3& v) -> Vec3 { return v - t0.dot(v) * t0; };
+    const Vec3 slope = across(scratch.dr_ds[k] - slope0);
+    const Vec3 slope_rate = across(rate.dr_ds[k] - slope0);
+    const Vec3 slope_acceleration = across(accel.dr_ds[k] - slope0);
+    const double density = slope_rate.squaredNorm() + slope.dot(slope_acceleration);
+    inward[k] = sum + 0.5 * w_ds_(i) * density;
+    sum += w_ds_(i) * density;
+  }
+  // T' = t . (mu a - f) along the displaced tangent t, from the basket's pull t(L) . F(L)
+  // inwards, each load on its own point's tangent; taken as T_0 plus the departure from rest (so
+  // that the rest state gives T_0 at every point, not its midpoint sum)
+  const auto tangent = [&scratch](std::size_t k) -> Vec3 {
+    const double norm = scratch.dr_ds[k].norm();
+    return norm > 0.0 ? Vec3(scratch.dr_ds[k] / norm) : Vec3::Zero();
+  };
+  const std::size_t last = static_cast<std::size_t>(n_quad_ - 1);
+  const Vec3 t_end = tangent(last);
+  double beyond = t_end.dot(end + m * sum * e_end_[0]) + (t_end - e_t_[last]).dot(rest_end_load_);
+  LeastTensionEstimate least;
+  least.share = std::numeric_limits<double>::infinity();
+  for (int i = n_quad_ - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 t = tangent(k);
+    const double load =
+        t.dot(point[k] + mu * inward[k] * e_t_[k]) + (t - e_t_[k]).dot(rest_point_loads_[k]);
+    const double tension = tension0_(i) + beyond + 0.5 * w_ds_(i) * load;
+    beyond += w_ds_(i) * load;
+    const double share = tension / tension0_(i);
+    if (i == n_quad_ - 1 || tension < least.tension_N) least.tension_N = tension;
+    if (share < least.share) {
+      least.share = share;
+      least.s_m = s_(i);
+    }
+  }
+  return least;
 }
 
 void ModalModel::BalanceLoads(const ModalShape& shape,

@@ -160,6 +160,14 @@ struct ModalLoadsInput {
   CoordinateVector frame_forces = CoordinateVector::Zero(kMaxModalCoordinates);
 };
 
+/// The least tension along the hose to second order in the displacement
+/// (ModalModel::LeastTension).
+struct LeastTensionEstimate {
+  double tension_N = 0.0;  ///< the least tension over the quadrature points [N]
+  double share = 1.0;      ///< the least of tension over steady tension there [-]
+  double s_m = 0.0;        ///< the arc length of the point of least share [m]
+};
+
 /// The linearised model: matrices, steady data at the quadrature points, and the forces.
 class ModalModel {
  public:
@@ -223,6 +231,33 @@ class ModalModel {
   void TensionAlong(const double* q, const double* q_dot, const double* q_ddot,
                     const ModalLoadsInput& in, const double* s, int count, double* tension,
                     ModalShape& scratch) const noexcept;
+  /// The tension along the hose to second order in the displacement (an analysis of where the
+  /// linear model leaves its validity; not a validity flag: measured in docs/validation.md
+  /// section 5, the cross term of a large slow swing's slope with the small slope accelerations
+  /// of the higher functions drives it below zero where the nonlinear reference stays taut). The
+  /// hose is taken as inextensible at second order (its strain T / EA ~ 1e-4 against the squared
+  /// slopes of its transverse motion): a transverse slope \delta r'_\perp (the part of r' - r_0'
+  /// across t_0) draws every point towards the root by \Delta(s) = \int_0^s |\delta r'_\perp|^2 / 2
+  /// d\sigma, the shortening that the linear kinematics leaves out, and that motion's acceleration
+  ///   \ddot\Delta(s) = \int_0^s (|\delta \dot r'_\perp|^2
+  ///                                + \delta r'_\perp . \delta \ddot r'_\perp) d\sigma
+  /// (the linear model's accelerations q'', AccelerationsAndRootTension) must be given by the
+  /// tension: the hose's inertia gains \mu \ddot\Delta t_0 and the basket's m \ddot\Delta(L)
+  /// t_0(L). The tension follows from the string's tangential balance T' = t . (\mu a - f) on the
+  /// displaced tangent t = r'/|r'| (not on t_0, which TensionAlong keeps to first order), each
+  /// load on its own point's tangent, from the basket's pull t(L) . F(L) inwards. Both added terms
+  /// are second order, so at small motion T is the linear model's tension; they grow with the
+  /// square of the transverse slope and of the frequency (a wave of slope w' at angular
+  /// frequency \omega shortens the hose at 2 \omega), as the slack and snatch of a stiff hose in
+  /// the nonlinear reference do. The least of T over the
+  /// quadrature points and of its share of the steady tension there is returned (the integrals
+  /// by the midpoint sums of the quadrature weights along the ordered points). For a soft hose
+  /// (EA not large against T / |\delta r'_\perp|^2) part of the shortening is taken up by strain,
+  /// so the estimate errs towards slack. `scratch` receives the shape of (q, q dot). Real-time
+  /// safe.
+  [[nodiscard]] LeastTensionEstimate LeastTension(const double* q, const double* q_dot,
+                                                  const ModalLoadsInput& in,
+                                                  ModalShape& scratch) const noexcept;
   /// The coefficients as an image generator reads them (n - 2 translational ones, t, n, b): the
   /// description of a HoseModel has only the functions B_{d,k} e_d, so the companions' tangential
   /// motion is carried into the tangent coefficients, c_t + G_n c_n + G_b c_b, G_d the mass-
@@ -377,6 +412,11 @@ class ModalModel {
   // frame-rotation terms, end[d] the d-component at the coupling point (weights included)
   void Project(const std::array<PointVector, 3>& value, const std::array<PointVector, 3>* slope,
                const std::array<double, 3>& end, double* q_out) const noexcept;
+  // the accelerations q'' (n) of AccelerationsAndRootTension, with the shape of (q, q dot) in
+  // `shape` and its aerodynamic loads in `f` and `basket`
+  void Accelerations(const double* q, const double* q_dot, const ModalLoadsInput& in,
+                     ModalShape& shape, std::array<Vec3, kMaxQuadraturePoints>& f,
+                     DrogueAeroLoads& basket, double* q_ddot) const noexcept;
   // the loads of the force balance F(s) of the file comment minus those of the steady state:
   // per unit length at the quadrature points [N/m] (weights not applied) and at the end [N]
   void BalanceLoads(const ModalShape& shape, const std::array<Vec3, kMaxQuadraturePoints>& f,

@@ -59,16 +59,22 @@ void ReferenceModel::AirPoints(const double* y, Vec3* points_A) const noexcept {
   points_A[n_] = Node(y, n_);
 }
 
+double ReferenceModel::SegmentTension(const double* y, int j) const noexcept {
+  const Vec3 d = Node(y, j) - Node(y, j - 1);
+  const double len = d.norm();
+  const double rate = d.dot(NodeVelocity(y, j) - NodeVelocity(y, j - 1)) / len;
+  return params_.steady.axial_stiffness * (len / l0_ - 1.0 + params_.internal_damping * rate / l0_);
+}
+
 double ReferenceModel::RootTension(const double* y) const noexcept {
-  const double ea = params_.steady.axial_stiffness;
-  auto tension = [&](int j) {
-    const Vec3 d = Node(y, j) - Node(y, j - 1);
-    const double len = d.norm();
-    const double rate = d.dot(NodeVelocity(y, j) - NodeVelocity(y, j - 1)) / len;
-    return ea * (len / l0_ - 1.0 + params_.internal_damping * rate / l0_);
-  };
   // tensions at the midpoints s = l0/2 and 3 l0/2, extrapolated linearly to s = 0
-  return 1.5 * tension(1) - 0.5 * tension(2);
+  return 1.5 * SegmentTension(y, 1) - 0.5 * SegmentTension(y, 2);
+}
+
+double ReferenceModel::LeastTension(const double* y) const noexcept {
+  double least = SegmentTension(y, 1);
+  for (int j = 2; j <= n_; ++j) least = std::min(least, SegmentTension(y, j));
+  return least;
 }
 
 Vec3 ReferenceModel::PointAt(const double* y, double s) const noexcept {

@@ -128,6 +128,9 @@ class ReferenceModel {
   void AirPoints(const double* y, Vec3* points_A) const noexcept;
   /// Tension at the root [N], extrapolated from the first two segments. Real-time safe.
   [[nodiscard]] double RootTension(const double* y) const noexcept;
+  /// The least segment tension [N] (EA times strain and its Kelvin-Voigt rate). Real-time
+  /// safe.
+  [[nodiscard]] double LeastTension(const double* y) const noexcept;
   /// Position at unstretched arc length s [m] (linear between nodes) [m].
   [[nodiscard]] Vec3 PointAt(const double* y, double s) const noexcept;
 
@@ -141,6 +144,9 @@ class ReferenceModel {
                      int max_iterations = 30) const;
 
  private:
+  // tension of segment j in 1..N [N]
+  [[nodiscard]] double SegmentTension(const double* y, int j) const noexcept;
+
   ReferenceModelParams params_;
   int n_ = 0;
   double l0_ = 0.0;

@@ -719,6 +719,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.hose_length_m = hose.params().steady.length;
   // the axial force balance at the end of the step, in the air and frame motion of the step
   o.tension_root_N = CoupledRootTension(tension_model, shape, q, loads, state);
+  o.least_tension_N = o.tension_root_N;  // no tension along the hose is computed per frame
   o.slack_predicted = SlackPredicted(model, o.tension_root_N);
   PublishDocking(state.docking.report, o);
 }

@@ -338,6 +338,7 @@ struct ReferenceSimulatorImpl {
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + omega));
     o.hose_length_m = params.modal.steady.length;
     o.tension_root_N = model.RootTension(yy);
+    o.least_tension_N = model.LeastTension(yy);
     PublishDocking(report, o);
   }
 

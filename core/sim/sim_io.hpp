@@ -82,10 +82,12 @@ struct SimOutputs {
   Vec3 p_AD = Vec3::Zero();      ///< coupling point in A, from the exit [m]
   double hose_length_m = 0.0;    ///< deployed length [m]
   double tension_root_N = 0.0;   ///< tension at the root [N]
+  /// The least tension along the hose [N]: the reference's least segment tension (where it
+  /// goes slack: docs/validation.md section 5); the modal model reports its root tension here.
+  double least_tension_N = 0.0;
   /// The modal model leaves its validity: its root tension is below slack_tension_fraction of
-  /// the steady root tension of its linearisation (HoseSimParams), so a hose that the linear
-  /// model keeps taut is predicted to go slack (the reference, which models slack, never sets
-  /// it) [-].
+  /// the steady root tension of its linearisation, so a hose that the linear model keeps taut is
+  /// predicted to go slack (the reference, which models slack, never sets it) [-].
   bool slack_predicted = false;
   CouplingState coupling = CouplingState::kFree;  ///< docking state [-]
   std::uint32_t coupled_receiver_id = 0;          ///< the latched receiver (0: none)

@@ -183,7 +183,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
              "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
              "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
-             "probe_drop_m,coupling,slack_predicted\n";
+             "probe_drop_m,coupling,slack_predicted,least_tension_N\n";
   events.precision(10);
   events << "time_s,kind,receiver,closure_speed_mps,force_N,location,impulse_Ns,offset_m,"
             "whip_risk,p_trail_m,p_lateral_m,p_drop_m\n";
@@ -195,8 +195,9 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   std::int64_t first_rejected = -1;   // frame of the first rejected step
   bool any_receiver = false;          // a receiver flew in some frame
   SimStatus first_status = SimStatus::kOk;
-  std::int64_t slack_frames = 0;  // rows with slack_predicted
-  double first_slack_s = -1.0;    // the first of them [s]
+  std::int64_t slack_frames = 0;                 // rows with slack_predicted
+  double first_slack_s = -1.0;                   // the first of them [s]
+  double least_tension = first.least_tension_N;  // over the run [N]
   const auto summary = RunScenario(
       sim, scenario, geometry, [&](std::int64_t k, const SimInputs& in, const SimOutputs& o) {
         any_receiver = any_receiver || in.receiver_present;
@@ -212,8 +213,9 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
                      << o.tension_root_N << ',' << SimStatusName(o.status) << ','
                      << (in.receiver_present ? 1 : 0) << ',' << probe_tld.x() << ','
                      << probe_tld.y() << ',' << probe_tld.z() << ',' << static_cast<int>(o.coupling)
-                     << ',' << (o.slack_predicted ? 1 : 0) << '\n';
+                     << ',' << (o.slack_predicted ? 1 : 0) << ',' << o.least_tension_N << '\n';
         history_line.WriteTo(history);
+        least_tension = std::min(least_tension, o.least_tension_N);
         if (o.slack_predicted) {
           if (slack_frames == 0) first_slack_s = o.sim_time_s;
           ++slack_frames;
@@ -268,6 +270,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   j["coupled_peak_tension_N"] = coupled_peak_tension;
   j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
   j["slack_predicted_frames"] = slack_frames;
+  j["least_tension_N"] = least_tension;
   if (slack_frames > 0) j["first_slack_predicted_s"] = first_slack_s;
   j["model_revision"] = sim.outputs().model_revision;
   j["final_state_hash"] = FinalStateHash(sim);

@@ -289,6 +289,58 @@ TEST(ModalModel, TheForceBalanceTensionAtRestIsTheSteadyTension) {
   EXPECT_EQ(t[2], model.steady().samples.back().tension);
 }
 
+TEST(ModalModel, TheSecondOrderTensionAtRestIsTheSteadyTension) {
+  // at rest no load departs and the displaced tangent is the steady one: the steady tension
+  // at every point, its share 1 to rounding of the unit tangent's normalisation
+  constexpr double kShareTol = 1e-12;
+  const ModalModel model = TowedModel(1e7);
+  const std::vector<double> q(static_cast<std::size_t>(model.size()), 0.0);
+  ModalShape shape;
+  const LeastTensionEstimate least =
+      model.LeastTension(q.data(), q.data(), model.steady_air(), shape);
+  EXPECT_NEAR(least.share, 1.0, kShareTol);
+  EXPECT_GT(least.tension_N, 0.0);
+  EXPECT_LE(least.tension_N, model.steady().samples.front().tension);
+}
+
+TEST(ModalModel, TheSecondOrderTensionOfASwingingChainHasItsCentripetalPart) {
+  // the hanging chain (aerodynamics off, no companions: the steady shape is straight) passing
+  // its rest position in a rigid swing about the root at Omega (the pinned basis's rigid
+  // rotation sqrt(3) u): no first-order load departs (q = 0, q'' = 0), and the exact tension
+  // gains the centripetal load of everything beyond s,
+  //   T(s) = T_0(s) + Omega^2 (mu (L^2 - s^2) / 2 + m L).
+  // The estimate takes the shortening Delta(s) = Omega^2 s^2 / 2 (|delta r'_perp| = Omega t),
+  // whose acceleration is Omega^2 s: the same load, with the integrals by midpoint sums over
+  // the Gauss points, which place a point at most half its weight off: an error below
+  // Omega^2 (mu L + m) w_max
+  constexpr double kOmega = 0.5;  // [rad/s]
+  const ModalModelParams p = HangingParams(12);
+  const SteadyStateResult steady = SolveFreeSteadyState(p.steady);
+  ASSERT_TRUE(steady.ok());
+  const ModalModel model(p, steady);
+  const int n = model.size();
+  std::vector<double> q(static_cast<std::size_t>(n), 0.0), v(q);
+  const double length = p.steady.length;
+  v[static_cast<std::size_t>(model.DirectionOffset(1))] = kOmega * length / std::sqrt(3.0);
+  ModalShape shape;
+  const LeastTensionEstimate least =
+      model.LeastTension(q.data(), v.data(), model.steady_air(), shape);
+  const double mu = p.steady.linear_density;
+  const double m = p.steady.drogue.mass;
+  double w_max = 0.0;
+  for (int i = 0; i < model.points(); ++i) w_max = std::max(w_max, model.QuadratureWeight(i));
+  const double tol = kOmega * kOmega * (mu * length + m) * w_max;
+  // the share Omega^2 (mu (L^2 - s^2) / 2 + m L) / (g (mu (L - s) + m)) grows towards the
+  // basket, so the least is at the first point: its (s_m) exact tension
+  const double s = least.s_m;
+  const double t0 = p.steady.gravity * (mu * (length - s) + m);
+  const double exact = t0 + kOmega * kOmega * (0.5 * mu * (length * length - s * s) + m * length);
+  std::printf("swinging chain at s = %.3f m: estimate %.3f N, exact %.3f N (tolerance %.3f N)\n", s,
+              least.share * t0, exact, tol);
+  EXPECT_NEAR(least.share * t0, exact, tol + 1e-6 * t0);  // T_0 from the RK4 samples: 1e-9
+  EXPECT_GT(least.share, 1.0);                            // the swing adds tension everywhere
+}
+
 TEST(ModalModel, TheRealTimeRootTensionIsTheFullBalance) {
   // RootTension eliminates the accelerations with precomputed weights; the full balance of
   // AccelerationsAndRootTension computes them: the same linear algebra in another order, so
