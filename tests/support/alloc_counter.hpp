@@ -2,7 +2,10 @@
 /// \file
 /// Counts heap allocations made by the current thread, for zero-allocation guards around steps
 /// and loop iterations (like Drake's LimitMalloc). Linking this file replaces the global
-/// operator new/delete of the test program with counting versions.
+/// operator new/delete of the test program with counting versions, and (with glibc, outside the
+/// sanitizers, which own malloc themselves) interposes malloc, calloc, realloc and the aligned
+/// forms, so that allocations which bypass operator new (Eigen's aligned_malloc of a dynamic
+/// temporary, C library calls) are counted too, in every build type.
 
 #include <cstdint>
 
@@ -14,10 +17,18 @@ class AllocationCounter {
   AllocationCounter();
   /// Allocations (operator new of any form, malloc through new) by this thread since construction.
   [[nodiscard]] std::uint64_t count() const;
+  /// Calls of the malloc family (malloc, calloc, realloc, aligned_alloc, posix_memalign, memalign;
+  /// operator new's among them) by this thread since construction; 0 when MallocsCounted() is
+  /// false.
+  [[nodiscard]] std::uint64_t mallocs() const;
 
  private:
   std::uint64_t start_;
+  std::uint64_t malloc_start_;
 };
+
+/// Whether this build interposes the malloc family (glibc without a sanitizer).
+bool MallocsCounted();
 
 /// Allocations made by the calling thread since it started.
 std::uint64_t ThreadAllocations();

@@ -1,10 +1,12 @@
 #include "tests/support/alloc_counter.hpp"
 
+#include <cstdlib>
 #include <memory>
 #include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace aar::test {
 namespace {
@@ -29,11 +31,27 @@ TEST(AllocationCounter, IgnoresOtherThreads) {
   EXPECT_EQ(counter.count(), after_spawn);
 }
 
+TEST(AllocationCounter, CountsMallocsThatBypassOperatorNew) {
+  if (!MallocsCounted()) GTEST_SKIP() << "the malloc family is not interposed in this build";
+  AllocationCounter counter;
+  void* p = std::malloc(64);       // NOLINT: the call under test
+  EXPECT_EQ(counter.count(), 0u);  // not through operator new
+  EXPECT_EQ(counter.mallocs(), 1u);
+  std::free(p);  // NOLINT
+  // a dynamic Eigen temporary: Eigen's aligned_malloc, not operator new
+  const Eigen::VectorXd a = Eigen::VectorXd::Ones(50);
+  const std::uint64_t before = counter.mallocs();
+  const double sum = (a + a).eval().sum();
+  EXPECT_EQ(sum, 100.0);
+  EXPECT_EQ(counter.mallocs(), before + 1u);
+}
+
 TEST(AllocationCounter, ZeroWhenNothingIsAllocated) {
   std::vector<double> v(10);
   AllocationCounter counter;
   for (double& x : v) x = 2.0 * x + 1.0;
   EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(counter.mallocs(), 0u);
 }
 
 }  // namespace

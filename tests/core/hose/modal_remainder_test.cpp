@@ -157,6 +157,7 @@ TEST(ModalRemainder, EvaluationsAllocateNothing) {
     remainder.AddLinearPart(q.data(), v.data(), out.data());
   }
   EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(counter.mallocs(), 0u);  // Eigen's temporaries included
 }
 
 }  // namespace

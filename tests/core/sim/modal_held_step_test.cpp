@@ -279,6 +279,7 @@ TEST(ModalHeldStep, StepsAllocateNothing) {
     s.environment.Advance(frame, state);
   }
   EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(counter.mallocs(), 0u);  // Eigen's temporaries included
 }
 
 TEST(ModalHeldStep, ATurbulenceStateOfAnotherGeneratorIsBadInput) {

@@ -230,6 +230,9 @@ TEST(ModalSimulator, AllocatesNothingOverTenThousandStepsWithEveryFlowFieldOn) {
       sim.Snapshot(snapshot);
     }
     EXPECT_EQ(counter.count(), 0u);
+    // nor through malloc directly (Eigen's dynamic temporaries: the check of
+    // EIGEN_RUNTIME_NO_MALLOC in every build type)
+    EXPECT_EQ(counter.mallocs(), 0u);
     EXPECT_EQ(sim.outputs().status, SimStatus::kOk);
   }
 }
