@@ -185,6 +185,71 @@ double SweepProbeFree(const DockingContactParams& params, const Bodies& b, int i
   return hit.hit ? hit.fraction * tau : tau;
 }
 
+/// Distance of point `p` from the segment a -> b [m].
+double SegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) noexcept {
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+/// Smallest distance from the basket axis (x_D) of the segment a -> b in D [m].
+double SegmentAxisDistance(const Vec3& a_D, const Vec3& b_D) noexcept {
+  const Eigen::Vector2d a(a_D.y(), a_D.z());
+  const Eigen::Vector2d ab(b_D.y() - a_D.y(), b_D.z() - a_D.z());
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp(-a.dot(ab) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * ab).norm();
+}
+
+/// Round-off allowance of the bounds of ClearOfBasket [m]: far above the rounding of positions
+/// of tens of metres, far below every length of the geometry.
+constexpr double kBoundRoundOff = 1e-9;
+
+/// Whether no active probe of `start` can touch the basket within the frame of free motion to
+/// `end` (start advanced by AdvanceFree over the frame), by bounds alone: then the frame's
+/// contact search finds no candidate within `margin` and each probe's swept test ends in its
+/// first advancement step, so the frame is its free motion. The bounds: every surface a probe
+/// can touch but the seat's forward bore (canopy, rim tube, and the throat a tip centre can
+/// reach, x up to r_p) lies in the cylinder x in [x_r - r_r, r_p], rho <= R + r_r, and so in its
+/// circumscribed sphere (centre x_s on the axis, radius R_s); a surface gap is a distance less
+/// the probe's radius (r_p >= r_s), 1-Lipschitz in the position, and the swept test moves every
+/// probe point by at most `rate` = max(|c_1 - c_0|, |rear_1 - rear_0|) along the frame; so with
+/// d_0 the distance of the sphere's centre from the probe's segment at the start, the clearance
+/// along the whole frame is at least d_0 - rate - R_s - r_p, and the condition is
+///   d_0 - R_s - r_p - (margin + bend) - rate > kBoundRoundOff,
+/// bend the swept test's allowance for the curved relative path. The seat's bore x >= -d_t,
+/// rho <= r_t (a gap from any distance) is excluded for the tip centre's straight path, by x or
+/// by rho. A probe whose canopy side is held (it neared the canopy) is never cleared here.
+bool ClearOfBasket(const DockingContactParams& params, const DockingContactState& state,
+                   const Bodies& start, const Bodies& end, double dt, double margin) noexcept {
+  const BasketGeometry& g = params.basket;
+  for (int i = 0; i < start.count; ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    const ProbeMotion& p = start.probes[ii];
+    if (!p.active) continue;
+    if (state.canopy_side[ii] != 0) return false;
+    const ProbeGeometry& pg = params.probe_types[static_cast<std::size_t>(p.type)];
+    const ProbeInD p0 = ProbePose(start.basket, p, pg);
+    const ProbeInD p1 = ProbePose(end.basket, end.probes[ii], pg);
+    const double bend = 0.125 * ProbeRates(start.basket, p, pg).acceleration * dt * dt;
+    const double rate = std::max((p1.c_D - p0.c_D).norm(), (p1.rear_D - p0.rear_D).norm());
+    const double reach = margin + bend + kBoundRoundOff;
+    const double x_lo = g.rim_x() - g.rim_tube_radius;
+    const double x_hi = pg.tip_radius;
+    const double rho = std::max(g.rim_radius + g.rim_tube_radius, g.throat_radius + pg.tip_radius);
+    const Vec3 centre(0.5 * (x_lo + x_hi), 0.0, 0.0);
+    const double radius = std::hypot(0.5 * (x_hi - x_lo), rho);
+    const double d0 = SegmentDistance(centre, p0.c_D, p0.rear_D);
+    if (!(d0 - radius - pg.tip_radius - reach - rate > 0.0)) return false;
+    const bool aft_of_bore = std::max(p0.c_D.x(), p1.c_D.x()) < -g.throat_depth - reach;
+    if (!aft_of_bore && !(SegmentAxisDistance(p0.c_D, p1.c_D) > g.throat_radius + reach)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double StiffnessOf(const DockingContactParams& params, BasketFeature f) noexcept {
   switch (f) {
     case BasketFeature::kRim:
@@ -539,6 +604,20 @@ DockingContactStatus StepDockingContact(const DockingContactParams& params,
   const double travel = params.substep_travel * thinnest;
   const double margin = kMarginInSteps * travel;
   const double r_capture = params.basket.capture_radius;
+
+  // a frame in which no probe can reach the basket (ClearOfBasket): its free motion, as the
+  // loop below finds it after a contact search and a swept test per probe
+  {
+    Bodies free_end = b;
+    AdvanceFree(free_end, dt);
+    if (ClearOfBasket(params, state, b, free_end, dt, margin)) {
+      out.end_time_s = dt;
+      out.basket_end = free_end.basket;
+      out.probes_end = free_end.probes;
+      out.status = DockingContactStatus::kOk;
+      return out.status;
+    }
+  }
 
   double t = 0.0;
   bool limited = false;

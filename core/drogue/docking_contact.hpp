@@ -40,7 +40,12 @@
 /// substep_travel of the smallest probe or rim radius. Swept test: from the frame start (and after
 /// every separation) the probes' paths relative to the basket are advanced conservatively
 /// (SweptProbe()) to the first possible touch, so the free part of the frame costs one test and a
-/// tip crossing the rim within one frame is caught. Several probes and the two contacts of one
+/// tip crossing the rim within one frame is caught. A frame in which no probe can come near the
+/// basket costs less still: when the distance of every probe's shaft from a sphere about the
+/// basket's surfaces exceeds the frame's relative travel, the probe's radius and the margins,
+/// and its tip's path stays clear of the seat's bore, the frame is the free motion without a
+/// search (the same result to the bit: the search would find nothing and each swept test end in
+/// its first step). Several probes and the two contacts of one
 /// probe (tip against canopy, throat or seat; tip or shaft against the rim) are coupled through
 /// the basket's mobility and solved together by projected Gauss-Seidel sweeps.
 ///
@@ -196,7 +201,7 @@ const char* DockingContactStatusName(DockingContactStatus status) noexcept;
 struct DockingContactResult {
   DockingContactStatus status = DockingContactStatus::kOk;  ///< outcome
   int substeps = 0;                                         ///< contact sub-steps taken [-]
-  int sweeps = 0;                                           ///< swept tests run [-]
+  int sweeps = 0;  ///< swept tests run (none in a frame the bounds clear: see the file comment) [-]
   double end_time_s = 0.0;  ///< where the integration stopped: dt, or the capture [s]
   int captured_probe = -1;  ///< index of the probe that latched (-1: none) [-]
   ContactLoads loads;       ///< the loads on the basket

@@ -421,6 +421,81 @@ TEST(DockingContact, SubstepBudgetIsReportedAndStaysStable) {
   EXPECT_LT(in.probes[0].v_AP.x(), 0.0);  // it still rebounds
 }
 
+/// A probe `aft` [m] behind the rim plane at radius `rho` [m], moving at `v` [m/s] relative to a
+/// free basket that accelerates and turns.
+DockingContactInputs FarProbe(const DockingContactParams& params, double aft, double rho,
+                              const Vec3& v) {
+  DockingContactInputs in;
+  in.basket = FreeBasket();
+  in.basket.v_AD = Vec3(0.1, -0.2, 0.05);
+  in.basket.w_AD_A = Vec3(0.02, 0.1, -0.05);
+  in.basket.a_free_AD = Vec3(0.5, 1.0, -2.0);
+  in.basket.dw_free_A = Vec3(0.3, -0.2, 0.1);
+  in.probe_count = 1;
+  ProbeMotion& p = in.probes[0];
+  p.active = true;
+  p.p_AP = Vec3(params.basket.rim_x() - aft, rho, 0.1);
+  p.v_AP = v;
+  p.a_AP = Vec3(0.2, -0.1, 0.3);
+  p.w_AP_A = Vec3(0.0, 0.01, 0.02);
+  return in;
+}
+
+TEST(DockingContact, FrameBeyondTheBasketsReachIsTheSearchsResultToTheBit) {
+  // a held canopy side turns the bounds off (ClearOfBasket), and aft of the canopy's ends it
+  // does not change the gaps: the full search of the same frame is the reference
+  const DockingContactParams params = DefaultParams();
+  const double dt = 1.0 / 50.0;
+  struct Case {
+    double aft, rho;
+    Vec3 v;
+  };
+  for (const Case& c : {Case{3.0, 0.3, Vec3(1.0, 0.0, 0.0)}, Case{1.0, 0.9, Vec3(0.5, -0.3, 0.2)},
+                        Case{6.0, -0.5, Vec3(30.0, 2.0, 0.0)}}) {
+    const DockingContactInputs in = FarProbe(params, c.aft, c.rho, c.v);
+    DockingContactState bounded;
+    DockingContactState searched;
+    searched.canopy_side[0] = 1;
+    auto ws = std::make_unique<DockingContactWorkspace>();
+    auto fast = std::make_unique<DockingContactResult>();
+    auto full = std::make_unique<DockingContactResult>();
+    ASSERT_EQ(StepDockingContact(params, bounded, *ws, in, dt, *fast), DockingContactStatus::kOk);
+    ASSERT_EQ(StepDockingContact(params, searched, *ws, in, dt, *full), DockingContactStatus::kOk);
+    EXPECT_EQ(fast->sweeps, 0) << c.aft;  // no search
+    EXPECT_EQ(full->sweeps, 1) << c.aft;  // one swept test, clear
+    EXPECT_EQ(searched.canopy_side[0], 0);
+    EXPECT_EQ(bounded.canopy_side[0], 0);
+    EXPECT_EQ(fast->substeps, full->substeps);
+    EXPECT_EQ(fast->end_time_s, full->end_time_s);
+    EXPECT_EQ(fast->basket_end.p_AD, full->basket_end.p_AD);
+    EXPECT_EQ(fast->basket_end.R_AD, full->basket_end.R_AD);
+    EXPECT_EQ(fast->basket_end.v_AD, full->basket_end.v_AD);
+    EXPECT_EQ(fast->basket_end.w_AD_A, full->basket_end.w_AD_A);
+    EXPECT_EQ(fast->probes_end[0].p_AP, full->probes_end[0].p_AP);
+    EXPECT_EQ(fast->probes_end[0].v_AP, full->probes_end[0].v_AP);
+    EXPECT_EQ(fast->probes_end[0].axis_A, full->probes_end[0].axis_A);
+    EXPECT_EQ(fast->loads.impulse_A, full->loads.impulse_A);
+    EXPECT_FALSE(full->probes[0].touched);
+  }
+}
+
+TEST(DockingContact, FastProbeFromBeyondTheBasketsReachStillStrikes) {
+  // 1.5 m aft of the rim at 100 m/s: clear of the basket at the frame's start, on the rim 15 ms
+  // later; the bounds take the frame's travel, so the search runs and the strike is found
+  const DockingContactParams params = DefaultParams();
+  const double dt = 1.0 / 50.0;
+  DockingContactInputs in = FarProbe(params, 1.5, params.basket.rim_radius, Vec3(100.0, 0, 0));
+  in.probes[0].inverse_mass = 1.0 / 5.0;
+  in.probes[0].p_AP.z() = 0.0;
+  DockingContactState state;
+  auto ws = std::make_unique<DockingContactWorkspace>();
+  auto out = std::make_unique<DockingContactResult>();
+  StepDockingContact(params, state, *ws, in, dt, *out);
+  EXPECT_GT(out->sweeps, 0);
+  EXPECT_TRUE(out->probes[0].touched);
+  EXPECT_EQ(out->probes[0].first_feature, BasketFeature::kRim);
+}
+
 TEST(DockingContact, StepAllocatesNothing) {
   const DockingContactParams params = DefaultParams();
   DockingContactInputs in = RimStrike(params, 5.0, 2.0, 0.002);
@@ -436,6 +511,7 @@ TEST(DockingContact, StepAllocatesNothing) {
     in.probes[0] = out->probes_end[0];
   }
   EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(counter.mallocs(), 0u);
 }
 
 TEST(DockingContact, HandOverToAnImplicitHoseEndIsStableAtEveryRate) {
