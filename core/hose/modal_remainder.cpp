@@ -75,77 +75,62 @@ ModalRemainder::ModalRemainder(const ModalModel& model)
       cu_end_[dd] = model.EndCompanion(d).head(n_dir_[dd]);
     }
   }
+  // r = r_0 + sum_d (B_d q_d) e_d [+ (U_d q_d) e_t], r' = r_0' + sum_d (B'_d q_d) e_d + (B_d q_d)
+  // e_d' [+ ((kappa . e_d) B_d q_d) e_t + (U_d q_d) e_t'] per column
+  const int nq = n_quad_;
+  position_map_ = Eigen::MatrixXd::Zero(3 * nq, n_ - 2);
+  slope_map_ = Eigen::MatrixXd::Zero(3 * nq, n_ - 2);
+  for (int d = 0; d < 3; ++d) {
+    const auto dd = static_cast<std::size_t>(d);
+    for (int k = 0; k < n_dir_[dd]; ++k) {
+      const int j = offset_[dd] + k;
+      for (int c = 0; c < 3; ++c) {
+        const auto cc = static_cast<std::size_t>(c);
+        auto position = position_map_.block(c * nq, j, nq, 1).array();
+        auto slope = slope_map_.block(c * nq, j, nq, 1).array();
+        position = b_[dd].col(k).array() * e_[dd][cc].array();
+        slope = db_[dd].col(k).array() * e_[dd][cc].array() +
+                b_[dd].col(k).array() * de_[dd][cc].array();
+        if (d > 0 && companions_) {
+          position += cu_[dd].col(k).array() * e_[0][cc].array();
+          slope += kappa_d_[dd].array() * b_[dd].col(k).array() * e_[0][cc].array() +
+                   cu_[dd].col(k).array() * de_[0][cc].array();
+        }
+      }
+    }
+  }
 }
 
 void ModalRemainder::Kinematics(const double* q, const double* q_dot,
                                 ModalRemainderWorkspace& ws) const noexcept {
+  const int nq = n_quad_;
+  const Eigen::Map<const Eigen::VectorXd> qt(q, n_ - 2);
+  const Eigen::Map<const Eigen::VectorXd> vt(q_dot, n_ - 2);
+  ws.displacement.noalias() = position_map_ * qt;
+  ws.slope.noalias() = slope_map_ * qt;
+  ws.velocity.noalias() = position_map_ * vt;
   for (int c = 0; c < 3; ++c) {
     const auto cc = static_cast<std::size_t>(c);
-    ws.r[cc] = r0_[cc];
-    ws.dr_ds[cc] = dr0_[cc];
-    ws.r_dot[cc].setZero(n_quad_);
+    ws.r[cc] = r0_[cc] + ws.displacement.segment(c * nq, nq);
+    ws.dr_ds[cc] = dr0_[cc] + ws.slope.segment(c * nq, nq);
+    ws.r_dot[cc] = ws.velocity.segment(c * nq, nq);
   }
-  ws.x0 = p_drogue_A_;
-  ws.x0_dot.setZero();
-  for (int d = 0; d < 3; ++d) {
-    const auto dd = static_cast<std::size_t>(d);
-    const int nd = n_dir_[dd];
-    const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], nd);
-    const Eigen::Map<const Eigen::VectorXd> vd(q_dot + offset_[dd], nd);
-    ws.a.noalias() = b_[dd] * qd;
-    ws.da.noalias() = db_[dd] * qd;
-    ws.av.noalias() = b_[dd] * vd;
-    for (int c = 0; c < 3; ++c) {
-      const auto cc = static_cast<std::size_t>(c);
-      const auto& e = e_[dd][cc].array();
-      ws.r[cc].array() += ws.a.array() * e;
-      ws.dr_ds[cc].array() += ws.da.array() * e + ws.a.array() * de_[dd][cc].array();
-      ws.r_dot[cc].array() += ws.av.array() * e;
-    }
-    ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
-    ws.x0_dot += b_end_[dd].dot(vd) * e_end_[dd];
-    if (d > 0 && companions_) {
-      // the companion's tangential motion U q, its slope (kappa . e_d) B q and its rate U q dot
-      ws.da.array() = kappa_d_[dd].array() * ws.a.array();
-      ws.a.noalias() = cu_[dd] * qd;
-      ws.av.noalias() = cu_[dd] * vd;
-      for (int c = 0; c < 3; ++c) {
-        const auto cc = static_cast<std::size_t>(c);
-        const auto& t = e_[0][cc].array();
-        ws.r[cc].array() += ws.a.array() * t;
-        ws.dr_ds[cc].array() += ws.da.array() * t + ws.a.array() * de_[0][cc].array();
-        ws.r_dot[cc].array() += ws.av.array() * t;
-      }
-      ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
-      ws.x0_dot += cu_end_[dd].dot(vd) * e_end_[0];
-    }
-  }
-  const int nr = n_ - 2;
-  const Vec3 theta = q[nr] * e_rot_[0] + q[nr + 1] * e_rot_[1];
-  ws.axis_D = RotateByVector(theta, axis0_);
-  ws.omega_D = q_dot[nr] * e_rot_[0] + q_dot[nr + 1] * e_rot_[1];
+  Coupling(q, q_dot, ws);
 }
 
 void ModalRemainder::Positions(const double* q, ModalRemainderWorkspace& ws) const noexcept {
-  for (int c = 0; c < 3; ++c) ws.r[static_cast<std::size_t>(c)] = r0_[static_cast<std::size_t>(c)];
+  const int nq = n_quad_;
+  ws.displacement.noalias() = position_map_ * Eigen::Map<const Eigen::VectorXd>(q, n_ - 2);
+  for (int c = 0; c < 3; ++c) {
+    const auto cc = static_cast<std::size_t>(c);
+    ws.r[cc] = r0_[cc] + ws.displacement.segment(c * nq, nq);
+  }
   ws.x0 = p_drogue_A_;
   for (int d = 0; d < 3; ++d) {
     const auto dd = static_cast<std::size_t>(d);
     const Eigen::Map<const Eigen::VectorXd> qd(q + offset_[dd], n_dir_[dd]);
-    ws.a.noalias() = b_[dd] * qd;
-    for (int c = 0; c < 3; ++c) {
-      const auto cc = static_cast<std::size_t>(c);
-      ws.r[cc].array() += ws.a.array() * e_[dd][cc].array();
-    }
     ws.x0 += b_end_[dd].dot(qd) * e_end_[dd];
-    if (d > 0 && companions_) {
-      ws.a.noalias() = cu_[dd] * qd;
-      for (int c = 0; c < 3; ++c) {
-        const auto cc = static_cast<std::size_t>(c);
-        ws.r[cc].array() += ws.a.array() * e_[0][cc].array();
-      }
-      ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
-    }
+    if (d > 0 && companions_) ws.x0 += cu_end_[dd].dot(qd) * e_end_[0];
   }
 }
 
@@ -223,14 +208,14 @@ void ModalRemainder::Forces(ModalRemainderWorkspace& ws, const ModalLoadsInput& 
         w_ds_.array() * (e[0].array() * ws.load[0].array() + e[1].array() * ws.load[1].array() +
                          e[2].array() * ws.load[2].array());
     Eigen::Map<Eigen::VectorXd> o(out + offset_[dd], n_dir_[dd]);
-    for (int j = 0; j < n_dir_[dd]; ++j) o(j) = b_[dd].col(j).dot(ws.projected);
+    o.noalias() = b_[dd].transpose() * ws.projected;
     const double end = e_end_[dd].dot(basket_force);
     o += end * b_end_[dd];
     if (d == 0 && companions_) {
       for (int t = 1; t < 3; ++t) {
         const auto tt = static_cast<std::size_t>(t);
         Eigen::Map<Eigen::VectorXd> ot(out + offset_[tt], n_dir_[tt]);
-        for (int j = 0; j < n_dir_[tt]; ++j) ot(j) += cu_[tt].col(j).dot(ws.projected);
+        ot.noalias() += cu_[tt].transpose() * ws.projected;
         ot += end * cu_end_[tt];
       }
     }

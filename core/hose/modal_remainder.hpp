@@ -28,12 +28,16 @@ struct ModalRemainderWorkspace {
   std::array<PointVector, 3> dr_ds;  ///< r' (n_quad) [-]
   std::array<PointVector, 3> r_dot;  ///< velocity relative to A (n_quad) [m/s]
   std::array<PointVector, 3> load;   ///< hose load per unstretched length (n_quad) [N/m]
-  PointVector a, da, av;             ///< B q, B' q / L, B q dot of one direction (n_quad)
-  PointVector projected;             ///< w_i e_d . load of one direction (n_quad) [N]
-  Vec3 x0 = Vec3::Zero();            ///< coupling point [m]
-  Vec3 x0_dot = Vec3::Zero();        ///< its velocity relative to A [m/s]
-  Vec3 axis_D = Vec3::UnitX();       ///< basket forward axis [-]
-  Vec3 omega_D = Vec3::Zero();       ///< basket angular velocity relative to A, in A [rad/s]
+  /// The points' displacements, slopes' changes or velocities, x y z blocks (3 n_quad).
+  using StackedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxQuadraturePoints, 1>;
+  StackedVector displacement;   ///< r - r_0 [m]
+  StackedVector slope;          ///< r' - r_0' [-]
+  StackedVector velocity;       ///< r dot [m/s]
+  PointVector projected;        ///< w_i e_d . load of one direction (n_quad) [N]
+  Vec3 x0 = Vec3::Zero();       ///< coupling point [m]
+  Vec3 x0_dot = Vec3::Zero();   ///< its velocity relative to A [m/s]
+  Vec3 axis_D = Vec3::UnitX();  ///< basket forward axis [-]
+  Vec3 omega_D = Vec3::Zero();  ///< basket angular velocity relative to A, in A [rad/s]
 };
 
 /// The remainder evaluator of one ModalModel (which it copies what it needs from; immutable).
@@ -47,7 +51,9 @@ class ModalRemainder {
   /// Number of quadrature points [-].
   [[nodiscard]] int points() const noexcept { return n_quad_; }
 
-  /// Kinematics of (q, q dot) (n each) into `ws` (ModalModel::Shape without bending).
+  /// Kinematics of (q, q dot) (n each) into `ws` (ModalModel::Shape without bending): the
+  /// points' positions, slopes and velocities are linear in q and q dot, so each is one product
+  /// with a precomputed (3 n_quad x n - 2) map (the rotation coordinates move no point).
   /// Real-time safe.
   void Kinematics(const double* q, const double* q_dot, ModalRemainderWorkspace& ws) const noexcept;
 
@@ -95,6 +101,9 @@ class ModalRemainder {
   std::array<SampleMatrix, 3> cu_;
   std::array<PointVector, 3> kappa_d_;
   std::array<ModalVector, 3> cu_end_;
+  // the points' displacement and slope per translation coordinate, x y z blocks
+  // (3 n_quad x n - 2): Kinematics() as products
+  Eigen::MatrixXd position_map_, slope_map_;
   Vec3 axis0_ = -Vec3::UnitX();       // basket trim axis
   std::array<Vec3, 2> e_rot_{};       // basket rotation axes
   CoordinateVector q_aero0_;          // Q_a(0, 0; v_0) (n)

@@ -156,6 +156,31 @@ double CoupledRootTension(const ModalModel& tension_model, const ModalShape& sha
   return tension;
 }
 
+/// The hose of (q, v) on the rule its air was sampled on, into ws.shape without bending (r'' not
+/// set): the held step's remainder rule by its remainder's kinematics, else the model's Shape.
+/// What the root tension reads.
+void TensionShape(const ModalSimModel& model, ModalSimWorkspace& ws, const double* q,
+                  const double* v) noexcept {
+  const ModalHeldStep* held = model.held();
+  if (held == nullptr) {
+    model.hose().Shape(q, v, ws.shape, true);
+    return;
+  }
+  ModalRemainderWorkspace& rw = ws.held->remainder;
+  held->remainder().Kinematics(q, v, rw);
+  ModalShape& shape = ws.shape;
+  for (int i = 0; i < held->remainder().points(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    shape.r[k] = ModalRemainder::Point(rw, i);
+    shape.dr_ds[k] = Vec3(rw.dr_ds[0](i), rw.dr_ds[1](i), rw.dr_ds[2](i));
+    shape.r_dot[k] = Vec3(rw.r_dot[0](i), rw.r_dot[1](i), rw.r_dot[2](i));
+  }
+  shape.x0 = rw.x0;
+  shape.x0_dot = rw.x0_dot;
+  shape.axis_D = rw.axis_D;
+  shape.omega_D = rw.omega_D;
+}
+
 /// The root tension at the end of the step (state.y) on the rule the step's air was sampled on
 /// (the held step's remainder rule, else the model's), the coupling's force in it while coupled;
 /// leaves that hose's shape in ws.shape.
@@ -165,7 +190,7 @@ double EndRootTension(const ModalSimModel& model, const ModalSimState& state,
   const ModalModel& tension_model = held != nullptr ? held->remainder_model() : model.hose();
   ModalLoadsInput& loads = held != nullptr ? ws.held->loads : ws.loads;
   const double* q = state.y.data();
-  tension_model.Shape(q, q + model.size(), ws.shape, held == nullptr);
+  TensionShape(model, ws, q, q + model.size());
   return CoupledRootTension(tension_model, ws.shape, q, loads, state);
 }
 
@@ -684,7 +709,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   const ModalHeldStep* held = model.held();
   const ModalModel& tension_model = held != nullptr ? held->remainder_model() : hose;
   ModalLoadsInput& loads = held != nullptr ? workspace.held->loads : workspace.loads;
-  tension_model.Shape(q, v, shape, held == nullptr);
+  TensionShape(model, workspace, q, v);
   o.p_WH = frame.p_WH;
   o.q_WA = Quat(frame.R_WA);
   o.v_WH = frame.v_WH;
