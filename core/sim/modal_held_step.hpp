@@ -44,7 +44,7 @@ struct ModalHeldStepWorkspace;
 
 /// Options of the held step (hose.integrator.remainder_points, .mean_field_stations).
 struct HeldStepParams {
-  int remainder_points = 28;     ///< Gauss points of the remainder's rule; 0: the model's [-]
+  int remainder_points = 20;     ///< Gauss points of the remainder's rule; 0: the model's [-]
   int mean_field_stations = 11;  ///< stations of the wake and slipstream; 0: every point [-]
   /// The products with P - I, \Phi - I and \Gamma in float (the state's increments over the
   /// step rounded, not the state), else double.

@@ -58,10 +58,10 @@ enum class ModalIntegratorMethod {
 /// The modal model's fixed-step integration: the ARKODE tables that define the method and how
 /// the frame is taken with them.
 struct ModalIntegratorParams {
-  std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";    ///< DIRK table name
-  std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";     ///< ERK table or ARKODE_ERK_NONE
-  ModalIntegratorMethod method = ModalIntegratorMethod::kArkode;  ///< how a frame is integrated
-  int remainder_points = 28;  ///< held method: Gauss points of the remainder; 0 = the model's [-]
+  std::string implicit_table = "ARKODE_ARK324L2SA_DIRK_4_2_3";  ///< DIRK table name
+  std::string explicit_table = "ARKODE_ARK324L2SA_ERK_4_2_3";   ///< ERK table or ARKODE_ERK_NONE
+  ModalIntegratorMethod method = ModalIntegratorMethod::kHeld;  ///< how a frame is integrated
+  int remainder_points = 20;  ///< held method: Gauss points of the remainder; 0 = the model's [-]
   int mean_field_stations = 11;  ///< held method: wake/slipstream stations; 0 = every point [-]
 };
 
