@@ -257,7 +257,7 @@ bool DockingStage(const ModalSimModel& model, const ModalSimState& state, ModalS
     ws.acceleration.head(n).noalias() = ws.remainder.head(n);
     ws.acceleration.head(n).noalias() -= hose.stiffness() * qv;
     ws.acceleration.head(n).noalias() -= hose.damping() * vv;
-    ws.remainder.head(n) = hose.mass_inverse() * ws.acceleration.head(n);
+    ws.remainder.head(n).noalias() = hose.mass_inverse() * ws.acceleration.head(n);
     const Wrench a6 = model.basket_jacobian() * ws.remainder.head(n);
     b.a_free_AD = a6.head<3>();
     b.dw_free_A = a6.tail<3>();

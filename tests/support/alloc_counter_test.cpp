@@ -34,8 +34,9 @@ TEST(AllocationCounter, IgnoresOtherThreads) {
 TEST(AllocationCounter, CountsMallocsThatBypassOperatorNew) {
   if (!MallocsCounted()) GTEST_SKIP() << "the malloc family is not interposed in this build";
   AllocationCounter counter;
-  void* p = std::malloc(64);       // NOLINT: the call under test
-  EXPECT_EQ(counter.count(), 0u);  // not through operator new
+  // volatile: a malloc whose block is freed unused may be elided by the compiler
+  void* volatile p = std::malloc(64);  // NOLINT: the call under test
+  EXPECT_EQ(counter.count(), 0u);      // not through operator new
   EXPECT_EQ(counter.mallocs(), 1u);
   std::free(p);  // NOLINT
   // a dynamic Eigen temporary: Eigen's aligned_malloc, not operator new
