@@ -131,13 +131,15 @@ TEST(ModalHost, TheReelMovesTheHoseToANewLengthInStepsAtItsSpeed) {
   const double target = config.hose.length_m - 1.0;
   ASSERT_EQ(host.SetHoseLength(target), CommandOutcome::kDone);  // the reel moves from now on
   const SimInputs steady = SteadyFlightInputs(FlightConditionFromConfig(config));
-  const double dt = host.active().dt();
-  // 1 m at node.reel_speed_mps, plus a build time per step: bounded generously
-  const auto max_frames = static_cast<int>(10.0 * (1.0 / config.node.reel_speed_mps + 1.0) / dt);
+  // 1 m at node.reel_speed_mps, plus a model build per reel step on the worker: bounded in wall
+  // time rather than frames, since a sanitizer build takes ten times as long to build a model
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   double largest_jump = 0.0;
   Vec3 previous = host.active().outputs().p_AD;
   int frames = 0;
-  for (; frames < max_frames && host.active().outputs().hose_length_m != target; ++frames) {
+  for (; std::chrono::steady_clock::now() < deadline &&
+         host.active().outputs().hose_length_m != target;
+       ++frames) {
     ASSERT_EQ(host.active().Step(steady), SimStatus::kOk);
     host.AfterStep(SimStatus::kOk);
     const Vec3 p = host.active().outputs().p_AD;
