@@ -243,8 +243,21 @@ TEST(Security, AnImageGeneratorCannotCommandTheNodeAndTheOperatorCan) {
     }
     Fly(host, seq);
   }
+  // the host keeps flying while the reports are read: one written after it stopped would show
+  // HOLD or RUNNING by the phase of the node's 1 Hz report alone
+  std::atomic<bool> flying{true};
+  std::thread keep_flying([&] {
+    while (flying.load()) Fly(host, seq);
+  });
+  const auto land = [&] {
+    flying.store(false);
+    keep_flying.join();
+  };
   ::aar::NodeHealth health;
-  ASSERT_TRUE(watch.Next(health)) << node.Log();
+  if (!watch.Next(health)) {
+    land();
+    FAIL() << "no NodeHealth reached the image generator: " << node.Log();
+  }
   // no command was carried out or reached the loop; a SimControl sample the node's reader could
   // not decode would be counted with the rejected ones (seen once in five runs), so that count
   // is reported, not asserted
@@ -254,15 +267,11 @@ TEST(Security, AnImageGeneratorCannotCommandTheNodeAndTheOperatorCan) {
                  std::to_string(health.commands_rejected()));
   EXPECT_EQ(static_cast<int>(health.status()), 0) << "MODEL_RUNNING: not frozen";
   // the operator's identity: carried out
-  std::atomic<bool> flying{true};
-  std::thread keep_flying([&] {
-    while (flying.load()) Fly(host, seq);
-  });
   const CommandResult as_operator = control(node::kIdentityOperator);
   EXPECT_EQ(as_operator.exit_code, 0) << as_operator.err;
-  ASSERT_TRUE(watch.Next(health));
-  flying.store(false);
-  keep_flying.join();
+  const bool reported = watch.Next(health);
+  land();
+  ASSERT_TRUE(reported);
   EXPECT_EQ(health.commands_accepted(), 1u);
   EXPECT_EQ(static_cast<int>(health.status()), 2) << "MODEL_FROZEN by the operator's command";
   EXPECT_EQ(node.Stop(SIGINT, kStopWait_s), 0) << node.Log();
