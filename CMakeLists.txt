@@ -11,6 +11,7 @@ option(AAR_BUILD_NODE "Build the DDS types, aar_node and the DDS tools (needs Fa
 option(AAR_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
 option(AAR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AAR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(AAR_TEST_PCH "Precompile the test suites' common headers (GoogleTest, Eigen, the standard library)" ON)
 set(AAR_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 option(AAR_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
 

@@ -2,6 +2,28 @@
 # (core/x/y.cpp <-> tests/core/x/y_test.cpp). Exact reference solutions live in tests/exact/.
 include(GoogleTest)
 
+# The suites' common headers, precompiled once per suite: GoogleTest, Eigen and the standard
+# library are most of a test file's compile time (3 s of a small test file's 4.5 s at -O2 on the
+# project's 2-vCPU machine; 40 % less per file with them precompiled). A file still names every
+# header it uses: .ci/tidy parses each file on its own includes, and AAR_TEST_PCH=OFF builds the
+# suites without.
+set(aar_test_pch_headers <gtest/gtest.h> <Eigen/Dense> <algorithm> <chrono> <cmath> <cstdio>
+                         <filesystem> <fstream> <limits> <memory> <numbers> <string> <thread>
+                         <vector>)
+function(aar_test_pch target)
+  if(AAR_TEST_PCH)
+    target_precompile_headers(${target} PRIVATE ${aar_test_pch_headers})
+    # GCC 12 loses the system-header mark of code inlined from a precompiled <string> and then
+    # reports its known -O2 false positives in std::string's operator+ (array-bounds,
+    # stringop-overflow, stringop-overread, restrict) at tests that build a path from two strings
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
+                                               -Wno-stringop-overread
+                                               -Wno-restrict)
+    endif()
+  endif()
+endfunction()
+
 # helpers shared by the suites (running programs, counting allocations)
 file(GLOB aar_test_support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(FILTER aar_test_support_sources EXCLUDE REGEX "_test\\.cpp$")
@@ -15,6 +37,7 @@ file(GLOB_RECURSE aar_core_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/exact/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*_test.cpp)
 add_executable(aar_core_tests ${aar_core_test_sources})
+aar_test_pch(aar_core_tests)
 target_link_libraries(aar_core_tests PRIVATE aar_core aar_test_support GTest::gtest_main
                                              aar_warnings)
 # suites named *Long (long adaptive runs of the reference model) carry the label `long`: the ci
@@ -29,6 +52,7 @@ file(GLOB_RECURSE aar_tools_test_sources CONFIGURE_DEPENDS
 list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS and X: tools/aar_ig/
 list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/ig/ig_convert_test\\.cpp$")  # DDS
 add_executable(aar_tools_tests ${aar_tools_test_sources})
+aar_test_pch(aar_tools_tests)
 target_link_libraries(aar_tools_tests PRIVATE aar_core aar_sim_lib aar_flowgen_lib aar_test_support
                                               GTest::gtest_main aar_warnings)
 target_compile_definitions(aar_tools_tests PRIVATE AAR_SIM_EXE="$<TARGET_FILE:aar_sim>"
@@ -48,6 +72,7 @@ if(AAR_BUILD_NODE)
        ${CMAKE_CURRENT_SOURCE_DIR}/tools/ig/ig_convert_test.cpp)
   list(FILTER aar_node_test_sources EXCLUDE REGEX ".*/node/e2e/.*")
   add_executable(aar_node_tests ${aar_node_test_sources})
+  aar_test_pch(aar_node_tests)
   target_link_libraries(aar_node_tests PRIVATE aar_ig_convert aar_node_lib aar_test_support GTest::gtest_main
                                                aar_warnings)
   gtest_discover_tests(aar_node_tests DISCOVERY_TIMEOUT 60
@@ -60,6 +85,7 @@ if(AAR_BUILD_NODE)
 endif()
 if(AAR_BUILD_NODE AND aar_node_e2e_sources)
   add_executable(aar_node_e2e_tests ${aar_node_e2e_sources})
+  aar_test_pch(aar_node_e2e_tests)
   target_link_libraries(aar_node_e2e_tests PRIVATE aar_node_lib aar_test_support GTest::gtest_main
                                                    aar_warnings)
   target_compile_definitions(aar_node_e2e_tests PRIVATE

@@ -221,8 +221,8 @@ TEST(NodeLoop, CountsTheFramesDuringWhoseWorkTheLoopThreadBlocked) {
 
 TEST(NodeLoop, LockstepDeadReckonsASampleOlderThanTheFrame) {
   // one sample at t = 0, ticks up to 0.1 s (within the 0.5 s timeout): RVW dead reckoning
-  std::vector<double> ticks;
-  for (int k = 0; k < 11; ++k) ticks.push_back(k * kDt);
+  std::vector<double> ticks(11);
+  for (std::size_t k = 0; k < ticks.size(); ++k) ticks[k] = static_cast<double>(k) * kDt;
   const AircraftSample s = Tanker(0.0);
   const LockstepRun run = RunLockstep(ticks, {{0, s}});
   ASSERT_EQ(run.inputs.size(), ticks.size());
