@@ -109,6 +109,18 @@ Reader::Reader(YAML::Node node, std::string prefix, Origin* origin)
     const std::string self = prefix_.empty() ? "" : prefix_.substr(0, prefix_.size() - 1);
     Fail(WhereDotted(self, node_), self + ": expected a mapping of keys, got " + Show(node_));
   }
+  if (node_ && node_.IsMap()) {
+    // LoadYaml has checked every key to be a plain scalar given once
+    entries_.reserve(node_.size());
+    for (const auto& kv : node_) entries_.push_back({kv.first.Scalar(), kv.first, kv.second});
+  }
+}
+
+const Reader::Entry* Reader::Find(const char* key) const {
+  for (const Entry& e : entries_) {
+    if (e.key == key) return &e;
+  }
+  return nullptr;
 }
 
 void Reader::Number(const char* key, double& field, const char* unit, Rule rule, double scale) {
@@ -207,7 +219,7 @@ void Reader::Texts(const char* key, std::vector<std::string>& field) {
   }
 }
 
-bool Reader::Has(const char* key) const { return node_ && node_.IsMap() && node_[key].IsDefined(); }
+bool Reader::Has(const char* key) const { return Find(key) != nullptr; }
 
 void Reader::Require(const char* key, const char* what) const {
   if (!Has(key))
@@ -215,18 +227,14 @@ void Reader::Require(const char* key, const char* what) const {
 }
 
 void Reader::Finish() const {
-  if (!node_ || !node_.IsMap()) return;
-  for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
-    if (taken_.count(k) == 0) {
-      Fail(Where(k, kv.first), "unknown key '" + prefix_ + k + "'");
-    }
+  for (const Entry& e : entries_) {
+    if (!e.taken) Fail(Where(e.key, e.key_node), "unknown key '" + prefix_ + e.key + "'");
   }
 }
 
 std::string Reader::WhereIs(const std::string& key) const {
-  const YAML::Node n = (node_ && node_.IsMap()) ? node_[key] : YAML::Node();
-  return WhereDotted(Key(key), n.IsDefined() ? n : node_);
+  const Entry* e = Find(key.c_str());
+  return WhereDotted(Key(key), e != nullptr ? e->value : node_);
 }
 
 void Reader::Fail(const std::string& where, const std::string& what) const {
@@ -234,12 +242,16 @@ void Reader::Fail(const std::string& where, const std::string& what) const {
 }
 
 YAML::Node Reader::Take(const char* key) {
-  if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  taken_.insert(key);
-  YAML::Node n = node_[key];
-  if (!n.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-  if (n.Mark().line >= 0) origin_->lines[prefix_ + key] = n.Mark().line + 1;
-  return n;
+  for (Entry& e : entries_) {
+    if (e.key != key) continue;
+    e.taken = true;
+    if (e.value.Mark().line >= 0) origin_->lines[prefix_ + key] = e.value.Mark().line + 1;
+    return e.value;
+  }
+  // one undefined node for every absent key: yaml-cpp allocates a node store per constructed
+  // node, and most keys of a file are absent; the readers only test and read what they take
+  static const YAML::Node absent(YAML::NodeType::Undefined);
+  return absent;
 }
 
 double Reader::Element(const char* key, const YAML::Node& list, std::size_t i, const char* unit,

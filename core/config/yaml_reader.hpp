@@ -171,10 +171,22 @@ class Reader {
   [[nodiscard]] std::string WhereDotted(const std::string& dotted, const YAML::Node& n) const;
   static std::string Show(const YAML::Node& n);
 
+  /// One key of the mapping, its value and whether it was read.
+  struct Entry {
+    std::string key;      ///< the key's text
+    YAML::Node key_node;  ///< the key (its mark names the line)
+    YAML::Node value;     ///< its value
+    bool taken = false;   ///< read by a Take
+  };
+  /// The entry of `key`, or nullptr.
+  [[nodiscard]] const Entry* Find(const char* key) const;
+
   YAML::Node node_;
   std::string prefix_;
   Origin* origin_;
-  std::set<std::string> taken_;
+  // the mapping's keys in one pass at construction: yaml-cpp finds a key by converting every key
+  // of the mapping to text, so a look-up per read key was a third of a small file's load
+  std::vector<Entry> entries_;
 };
 
 }  // namespace aar::schema
