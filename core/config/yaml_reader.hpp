@@ -130,7 +130,7 @@ class Reader {
   /// A nested mapping.
   template <class F>
   void Section(const char* key, F&& read) {
-    YAML::Node n = Take(key);
+    const YAML::Node n = Take(key);
     Reader child(n ? n : YAML::Node(), prefix_ + key + ".", origin_);
     read(child);
     child.Finish();
@@ -163,6 +163,8 @@ class Reader {
   [[noreturn]] void Fail(const std::string& where, const std::string& what) const;
 
  private:
+  // the value of `key`, marked read; an absent key gives a shared undefined node (never assign
+  // through the result)
   YAML::Node Take(const char* key);
   [[nodiscard]] double Element(const char* key, const YAML::Node& list, std::size_t i,
                                const char* unit, const Rule& rule) const;
