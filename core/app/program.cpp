@@ -23,4 +23,14 @@ int RunGuarded(const char* program, const std::function<int()>& body) noexcept {
   }
 }
 
+int RunProgramMain(const char* program, int (*main_body)(int, char**), int argc,
+                   char** argv) noexcept {
+  try {
+    return main_body(argc, argv);
+  } catch (...) {
+    std::fprintf(stderr, "%s: error: could not set up the command line\n", program);
+    return kExitFailure;
+  }
+}
+
 }  // namespace aar

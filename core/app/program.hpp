@@ -21,4 +21,11 @@ enum ExitCode : int {
 /// gives kExitFailure. Never lets an exception escape.
 int RunGuarded(const char* program, const std::function<int()>& body) noexcept;
 
+/// main() of a program whose `main_body(argc, argv)` builds its command line and runs its work
+/// through RunGuarded: what can still escape is a failure of that set-up itself (memory running
+/// out), which prints "program: error: could not set up the command line" and gives
+/// kExitFailure. Never lets an exception escape.
+int RunProgramMain(const char* program, int (*main_body)(int, char**), int argc,
+                   char** argv) noexcept;
+
 }  // namespace aar

@@ -783,13 +783,4 @@ int Main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Main turns every failure of the work into an exit code (RunGuarded); what could still
-  // leave it is a failure of the command line's own set-up, such as memory running out
-  try {
-    return Main(argc, argv);
-  } catch (...) {
-    std::fputs("aar_bench: error: could not set up the command line\n", stderr);
-    return aar::kExitFailure;
-  }
-}
+int main(int argc, char** argv) { return aar::RunProgramMain("aar_bench", Main, argc, argv); }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,25 @@ TEST(RunGuarded, ANonStandardExceptionIsAFailedComputationAndDoesNotEscape) {
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_EQ(code, kExitFailure);
   EXPECT_EQ(err, "aar_x: error: unknown exception\n");
+}
+
+int ReturnsArgc(int argc, char** /*argv*/) { return argc; }
+int FailsToSetUp(int /*argc*/, char** /*argv*/) { throw std::bad_alloc(); }
+
+TEST(RunProgramMain, PassesTheBodysExitCodeThrough) {
+  char name[] = "aar_x";
+  char* argv[] = {name, nullptr};
+  EXPECT_EQ(RunProgramMain("aar_x", ReturnsArgc, 1, argv), 1);
+}
+
+TEST(RunProgramMain, AFailedSetUpIsAFailureWithOneLineAndDoesNotEscape) {
+  char name[] = "aar_x";
+  char* argv[] = {name, nullptr};
+  testing::internal::CaptureStderr();
+  const int code = RunProgramMain("aar_x", FailsToSetUp, 1, argv);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, kExitFailure);
+  EXPECT_EQ(err, "aar_x: error: could not set up the command line\n");
 }
 
 }  // namespace
