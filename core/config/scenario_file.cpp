@@ -1,11 +1,14 @@
 #include "core/config/scenario_file.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <utility>
 
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
+#include "core/config/trajectory_file.hpp"
 #include "core/config/yaml_reader.hpp"
 
 namespace aar {
@@ -14,6 +17,37 @@ namespace {
 using schema::Closed;
 using schema::Origin;
 using schema::Reader;
+
+/// The keys a trajectory table replaces: the start state and the segments.
+constexpr std::array<const char*, 5> kReplacedByTrajectory = {
+    "start_position_m", "heading_deg", "true_airspeed_mps", "alpha_deg", "segments"};
+
+/// tanker.trajectory_file: the table (a path relative to the scenario file), loaded and fitted;
+/// the start state is taken from its first row. A table error names the table's own file and
+/// line, then where the scenario refers to it.
+void ReadTrajectoryKey(Reader& t, const Origin& origin, Scenario& sc) {
+  for (const char* key : kReplacedByTrajectory) {
+    if (t.Has(key)) {
+      t.Fail(t.WhereIs(key), t.Key(key) +
+                                 ": not allowed with tanker.trajectory_file (the table gives the "
+                                 "tanker's whole path and attitude)");
+    }
+  }
+  std::string path;
+  t.Text("trajectory_file", path, true);
+  try {
+    sc.trajectory = LoadTrajectory(path);
+  } catch (const InputError& e) {
+    schema::Raise(origin, std::string(e.what()) + " (tanker.trajectory_file, " +
+                              t.WhereIs("trajectory_file") + ")");
+  }
+  const TrajectoryPose start = TrajectoryPoseAt(sc.trajectory, 0.0);
+  sc.tanker_start_W = start.p_W;
+  sc.tanker_heading_rad = std::atan2(start.v_W.y(), start.v_W.x());
+  sc.tanker_airspeed_mps = start.v_W.norm();
+  const Vec3 v_T = start.q_WT.conjugate() * start.v_W;
+  sc.tanker_alpha_rad = std::atan2(v_T.z(), v_T.x());
+}
 
 Scenario Parse(const YAML::Node& root_in, Origin origin) {
   YAML::Node root = root_in;
@@ -38,6 +72,7 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
     t.Number("heading_deg", sc.tanker_heading_rad, "deg", Closed(-360.0, 360.0), kDegToRad);
     t.Number("true_airspeed_mps", sc.tanker_airspeed_mps, "m/s", Closed(20.0, 340.0));
     t.Number("alpha_deg", sc.tanker_alpha_rad, "deg", Closed(-10.0, 20.0), kDegToRad);
+    if (t.Has("trajectory_file")) ReadTrajectoryKey(t, origin, sc);
     t.List("segments", sc.segments, kMaxScenarioSegments, [&](Reader& s, TankerSegment& seg) {
       s.Require("kind", "straight|turn|speed_change|vertical_gust|heave|sway|lateral_offset");
       s.Enum("kind", seg.kind,
@@ -91,6 +126,10 @@ Scenario Parse(const YAML::Node& root_in, Origin origin) {
       }
     });
   });
+  // a trajectory without duration_s runs for the table's span
+  if (!sc.trajectory.empty() && !top.Has("duration_s")) {
+    sc.duration_s = std::min(sc.trajectory.span_s(), kMaxScenarioDuration_s);
+  }
   sc.receiver.present = top.Has("receiver");
   top.Section("receiver", [&](Reader& r) {
     int id = static_cast<int>(sc.receiver.id);

@@ -679,6 +679,26 @@ void CheckReceiver(const Scenario& sc) {
   }
 }
 
+/// The rules of a trajectory table: it replaces the segments, and the run stays inside it.
+void CheckTrajectory(const Scenario& sc) {
+  const TankerTrajectory& tr = sc.trajectory;
+  if (tr.empty()) return;
+  if (tr.second.size() != tr.time_s.size()) {
+    Fail("tanker.trajectory_file",
+         "tanker.trajectory_file '" + tr.source + "': the table is not fitted (at least " +
+             std::to_string(kMinTrajectoryRows) + " rows, times strictly increasing)");
+  }
+  if (!sc.segments.empty()) {
+    Fail("tanker.segments",
+         "tanker.segments: a scenario with tanker.trajectory_file has no segments");
+  }
+  if (!(sc.duration_s <= tr.span_s() * (1.0 + 8.0 * std::numeric_limits<double>::epsilon()))) {
+    Fail("duration_s", "duration_s = " + FormatNumber(sc.duration_s) +
+                           " s: must be <= the trajectory's span " + FormatNumber(tr.span_s()) +
+                           " s (" + tr.source + ", first row to last)");
+  }
+}
+
 /// The rules of the configuration overrides a scenario carries.
 void CheckOverrides(const Scenario& sc) {
   for (std::size_t i = 0; i < sc.config_overrides.size(); ++i) {
@@ -756,6 +776,7 @@ void CheckScenario(const Scenario& sc) {
         break;
     }
   }
+  CheckTrajectory(sc);
   CheckReceiver(sc);
   CheckOverrides(sc);
 }
@@ -814,46 +835,50 @@ void PrepareScenario(Scenario& scenario) {
   scenario.plan = MakePlan(scenario);
 }
 
-SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geometry,
-                           double t_s) noexcept {
-  const double t = std::isfinite(t_s) ? t_s : 0.0;
+namespace {
+
+/// The tanker's motion, its frames T and A, and its air data at one time.
+struct TankerFrames {
+  PointMotion point;             ///< reference point [m, m/s, m/s^2]
+  Quat q_WT = Quat::Identity();  ///< attitude [-]
+  Vec3 w_WT = Vec3::Zero();      ///< angular velocity of T, in W [rad/s]
+  Vec3 w_dot_WT = Vec3::Zero();  ///< angular acceleration of T, in W [rad/s^2]
+  double heading_A = 0.0;        ///< heading of frame A [rad]
+  Vec3 w_WA = Vec3::Zero();      ///< angular velocity of A, in W [rad/s]
+  Vec3 w_dot_WA = Vec3::Zero();  ///< angular acceleration of A, in W [rad/s^2]
+  double airspeed_mps = 0.0;     ///< true airspeed [m/s]
+  double alpha_rad = 0.0;        ///< angle of attack [rad]
+  double beta_rad = 0.0;         ///< sideslip [rad]
+};
+
+/// Air data of the velocity `v_W` through still air for attitude `R_WT`: TAS, alpha, beta.
+void StillAirData(const Mat3& R_WT, const Vec3& v_W, TankerFrames& f) {
+  const Vec3 v_T = R_WT.transpose() * v_W;
+  f.airspeed_mps = v_T.norm();
+  f.alpha_rad = std::atan2(v_T.z(), v_T.x());
+  f.beta_rad = std::asin(v_T.y() / f.airspeed_mps);
+}
+
+/// The tanker of the scenario's analytic segments at t [s].
+TankerFrames SegmentFrames(const Scenario& scenario, double t) {
   const TankerMotion m = TankerAt(scenario, t);
   const double alpha = scenario.tanker_alpha_rad;
-
+  TankerFrames f;
   // attitude: wind axes (heading, then bank about the horizontal velocity), then alpha
-  const Quat q_WT =
+  f.q_WT =
       Quat(Eigen::AngleAxisd(m.heading_rad, Vec3::UnitZ()) *
            Eigen::AngleAxisd(m.bank_rad, Vec3::UnitX()) * Eigen::AngleAxisd(alpha, Vec3::UnitY()));
-  const Mat3 R_WT = q_WT.toRotationMatrix();
   const Vec3 x_heading = Horizontal(m.heading_rad);
   const Vec3 y_heading(-std::sin(m.heading_rad), std::cos(m.heading_rad), 0.0);
-  const Vec3 w_WT = m.heading_rate * Vec3::UnitZ() + m.bank_rate * x_heading;
-  Vec3 w_dot_WT = m.heading_accel * Vec3::UnitZ() + m.bank_rate * m.heading_rate * y_heading;
-  if (m.bank_accel != 0.0) w_dot_WT += m.bank_accel * x_heading;
+  f.w_WT = m.heading_rate * Vec3::UnitZ() + m.bank_rate * x_heading;
+  f.w_dot_WT = m.heading_accel * Vec3::UnitZ() + m.bank_rate * m.heading_rate * y_heading;
+  if (m.bank_accel != 0.0) f.w_dot_WT += m.bank_accel * x_heading;
+  f.point = {m.p_W, m.v_W, m.a_W};
+  f.airspeed_mps = m.airspeed_mps;
+  f.alpha_rad = alpha;
+  // the air data of the velocity through still air, the attitude unchanged
+  if (m.still_air) StillAirData(f.q_WT.toRotationMatrix(), m.v_W, f);
 
-  SimInputs in;
-  AircraftKinematics& tk = in.tanker;
-  tk.p_WB = m.p_W;
-  tk.v_WB = m.v_W;
-  tk.a_WB = m.a_W;
-  tk.q_WB = q_WT;
-  tk.w_WB_B = R_WT.transpose() * w_WT;
-  tk.true_airspeed_mps = m.airspeed_mps;
-  tk.alpha_rad = alpha;
-  tk.beta_rad = 0.0;
-  if (m.still_air) {
-    // the air data of the velocity through still air, the attitude unchanged
-    const Vec3 v_T = R_WT.transpose() * m.v_W;
-    tk.true_airspeed_mps = v_T.norm();
-    tk.alpha_rad = std::atan2(v_T.z(), v_T.x());
-    tk.beta_rad = std::asin(v_T.y() / tk.true_airspeed_mps);
-  }
-  tk.pressure_altitude_m = -m.p_W.z();
-
-  const ReceiverPath& path = scenario.receiver;
-  if (!path.present || path.time_s.empty() || path.time_s.size() != path.probe_tld_m.size()) {
-    return in;
-  }
   // frame A: heading of the body x axis' horizontal projection, psi + atan(tan(alpha) sin(phi))
   const double k = std::tan(alpha);
   const double s_phi = std::sin(m.bank_rad);
@@ -863,14 +888,72 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geo
   const double d_offset = k * c_phi / den;
   const double dd_offset =
       -k * s_phi * (1.0 + k * k * s_phi * s_phi + 2.0 * k * k * c_phi * c_phi) / (den * den);
-  const double heading_A = m.heading_rad + offset;
-  const Vec3 w_WA = (m.heading_rate + d_offset * m.bank_rate) * Vec3::UnitZ();
-  Vec3 w_dot_WA = (m.heading_accel + dd_offset * m.bank_rate * m.bank_rate) * Vec3::UnitZ();
-  if (m.bank_accel != 0.0) w_dot_WA += d_offset * m.bank_accel * Vec3::UnitZ();
-  const Mat3 R_WA = Eigen::AngleAxisd(heading_A, Vec3::UnitZ()).toRotationMatrix();
+  f.heading_A = m.heading_rad + offset;
+  f.w_WA = (m.heading_rate + d_offset * m.bank_rate) * Vec3::UnitZ();
+  f.w_dot_WA = (m.heading_accel + dd_offset * m.bank_rate * m.bank_rate) * Vec3::UnitZ();
+  if (m.bank_accel != 0.0) f.w_dot_WA += d_offset * m.bank_accel * Vec3::UnitZ();
+  return f;
+}
 
-  const PointMotion tanker{m.p_W, m.v_W, m.a_W};
-  const PointMotion exit = Carried(tanker, R_WT, w_WT, w_dot_WT, geometry.exit_T);
+/// The tanker of the scenario's trajectory table at t [s]: its spline pose, frame A from the
+/// horizontal projection b_h of the body x axis b (heading atan2(b_y, b_x), rates from
+/// b_dot = w x b and b_ddot = w_dot x b + w x (w x b)), air data of the velocity in still air.
+TankerFrames TrajectoryFrames(const TankerTrajectory& trajectory, double t) {
+  const TrajectoryPose pose = TrajectoryPoseAt(trajectory, t);
+  TankerFrames f;
+  f.point = {pose.p_W, pose.v_W, pose.a_W};
+  f.q_WT = pose.q_WT;
+  f.w_WT = pose.w_W;
+  f.w_dot_WT = pose.w_dot_W;
+  const Mat3 R_WT = pose.q_WT.toRotationMatrix();
+  StillAirData(R_WT, pose.v_W, f);
+  const Vec3 b = R_WT.col(0);
+  const Vec3 b_dot = pose.w_W.cross(b);
+  const Vec3 b_ddot = pose.w_dot_W.cross(b) + pose.w_W.cross(b_dot);
+  const double rho2 = b.x() * b.x() + b.y() * b.y();  // > 0: |pitch| <= 60 deg
+  const double rate = (b.x() * b_dot.y() - b.y() * b_dot.x()) / rho2;
+  const double accel = (b.x() * b_ddot.y() - b.y() * b_ddot.x()) / rho2 -
+                       2.0 * rate * (b.x() * b_dot.x() + b.y() * b_dot.y()) / rho2;
+  f.heading_A = std::atan2(b.y(), b.x());
+  f.w_WA = rate * Vec3::UnitZ();
+  f.w_dot_WA = accel * Vec3::UnitZ();
+  return f;
+}
+
+}  // namespace
+
+SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geometry,
+                           double t_s) noexcept {
+  const double t = std::isfinite(t_s) ? t_s : 0.0;
+  const bool table = !scenario.trajectory.empty() &&
+                     scenario.trajectory.second.size() == scenario.trajectory.time_s.size();
+  const TankerFrames f =
+      table ? TrajectoryFrames(scenario.trajectory, t) : SegmentFrames(scenario, t);
+  const Mat3 R_WT = f.q_WT.toRotationMatrix();
+  const Vec3& w_WT = f.w_WT;
+  const Vec3& w_dot_WT = f.w_dot_WT;
+
+  SimInputs in;
+  AircraftKinematics& tk = in.tanker;
+  tk.p_WB = f.point.p;
+  tk.v_WB = f.point.v;
+  tk.a_WB = f.point.a;
+  tk.q_WB = f.q_WT;
+  tk.w_WB_B = R_WT.transpose() * w_WT;
+  tk.true_airspeed_mps = f.airspeed_mps;
+  tk.alpha_rad = f.alpha_rad;
+  tk.beta_rad = f.beta_rad;
+  tk.pressure_altitude_m = -f.point.p.z();
+
+  const ReceiverPath& path = scenario.receiver;
+  if (!path.present || path.time_s.empty() || path.time_s.size() != path.probe_tld_m.size()) {
+    return in;
+  }
+  const Vec3& w_WA = f.w_WA;
+  const Vec3& w_dot_WA = f.w_dot_WA;
+  const Mat3 R_WA = Eigen::AngleAxisd(f.heading_A, Vec3::UnitZ()).toRotationMatrix();
+
+  const PointMotion exit = Carried(f.point, R_WT, w_WT, w_dot_WT, geometry.exit_T);
 
   Vec3 tld;
   Vec3 tld_rate;
@@ -886,11 +969,11 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geo
   rc.p_WB = probe.p - r;
   rc.v_WB = probe.v - w_WT.cross(r);
   rc.a_WB = probe.a - w_dot_WT.cross(r) - w_WT.cross(w_WT.cross(r));
-  rc.q_WB = q_WT;
+  rc.q_WB = f.q_WT;
   rc.w_WB_B = tk.w_WB_B;
   rc.true_airspeed_mps = tk.true_airspeed_mps;
-  rc.alpha_rad = alpha;
-  rc.beta_rad = 0.0;
+  rc.alpha_rad = tk.alpha_rad;
+  rc.beta_rad = tk.beta_rad;
   rc.pressure_altitude_m = -rc.p_WB.z();
   in.receiver_present = true;
   in.receiver_id = path.id;

@@ -53,6 +53,11 @@
 /// Air data: TAS V, alpha, beta 0, pressure altitude -p_W.z() (heave, sway and lateral offset:
 /// those of the velocity, above).
 ///
+/// Trajectory (a table of times, positions and Euler angles instead of the segments): the
+/// spline of core/sim/tanker_trajectory.hpp gives p, v, a, the attitude and its rates; frame A
+/// is the horizontal projection of body x, its heading rate and acceleration those of that
+/// projection; air data: TAS |v|, alpha and beta of v in T (still air, no wind).
+///
 /// Receiver: the probe tip P moves in frame A along straight lines between the waypoints
 /// (velocity in A piecewise constant, jumping at a waypoint; held before the first and after the
 /// last); p_WP = p_WH + R_WA p_AP with the hose exit H at tanker.hose_exit_m in T; v and a include
@@ -67,6 +72,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/sim/sim_io.hpp"
+#include "core/sim/tanker_trajectory.hpp"
 
 namespace aar {
 
@@ -163,7 +169,11 @@ struct Scenario {
   double tanker_alpha_rad = 0.05;                 ///< angle of attack (key alpha_deg) [rad]
   std::uint32_t tanker_id = 1;                    ///< tanker aircraft id
   std::vector<TankerSegment> segments;  ///< flown one after the other; straight after the last
-  ReceiverPath receiver;                ///< the receiver, if any
+  /// A recorded tanker path (key tanker.trajectory_file) that replaces the segments and the start
+  /// state: the tanker flies the table's spline (core/sim/tanker_trajectory.hpp), its air data
+  /// those of its velocity through still air. Empty = the segments fly the tanker.
+  TankerTrajectory trajectory;
+  ReceiverPath receiver;  ///< the receiver, if any
   /// Configuration overrides ("dotted.key=value", as --set) the tools apply to the configuration
   /// before the command line's own --set options (which therefore win; see
   /// core/config/scenario_file.hpp).

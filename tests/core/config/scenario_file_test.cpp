@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/common/errors.hpp"
+#include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
 
 namespace aar {
@@ -81,6 +83,75 @@ TEST(ScenarioFile, RefusesAKeyGivenTwiceAndAComplexKey) {
 TEST(ScenarioFile, TextWithoutKeysGivesTheDefaults) {
   const Scenario sc = LoadScenarioFromString("", "s.yaml");
   EXPECT_EQ(sc.duration_s, Scenario{}.duration_s);
+}
+
+/// Rows of straight and level flight east at 110 m/s, 3048 m up, at 10 Hz for `span_s` [s].
+std::string StraightTable(double span_s) {
+  std::string csv = "time_s,north_m,east_m,down_m,roll_deg,pitch_deg,yaw_deg\n";
+  for (int i = 0; i * 0.1 <= span_s + 1e-9; ++i) {
+    csv += std::to_string(0.1 * i) + ",0," + std::to_string(11.0 * i) + ",-3048,0,3,90\n";
+  }
+  return csv;
+}
+
+TEST(ScenarioFile, ATrajectoryFileBesideTheScenarioFliesTheTankerForItsSpan) {
+  const std::filesystem::path dir = Folder("trajectory");
+  std::filesystem::create_directories(dir / "tables");
+  std::ofstream(dir / "tables" / "east.csv") << StraightTable(6.0);
+  std::ofstream(dir / "s.yaml") << "tanker: {id: 3, trajectory_file: tables/east.csv}\n";
+  const Scenario sc = LoadScenario(dir / "s.yaml");
+  EXPECT_EQ(sc.trajectory.source, (dir / "tables" / "east.csv").string());
+  EXPECT_NEAR(sc.duration_s, 6.0, 1e-12);  // no duration_s: the table's span
+  EXPECT_EQ(sc.tanker_id, 3u);
+  // the start state is the table's first row: east at 110 m/s, alpha = pitch in level flight
+  constexpr double kTol = 1e-9;  // rows printed to 1e-6 s and m: 110 m/s to ~1e-5 relative
+  EXPECT_NEAR(sc.tanker_start_W.z(), -3048.0, kTol);
+  EXPECT_NEAR(sc.tanker_heading_rad, 0.5 * std::numbers::pi, 1e-6);
+  EXPECT_NEAR(sc.tanker_airspeed_mps, 110.0, 1e-3);
+  EXPECT_NEAR(sc.tanker_alpha_rad, 3.0 * kDegToRad, 1e-6);
+  const SimInputs in = ScenarioInputsAt(sc, ScenarioGeometry{}, 2.05);
+  EXPECT_NEAR(in.tanker.p_WB.y(), 225.5, 1e-3);
+  EXPECT_NEAR(in.tanker.true_airspeed_mps, 110.0, 1e-3);
+  EXPECT_NEAR(in.tanker.alpha_rad, 3.0 * kDegToRad, 1e-6);
+  EXPECT_NEAR(in.tanker.beta_rad, 0.0, 1e-6);
+}
+
+TEST(ScenarioFile, RefusesATrajectoryShorterThanTheRun) {
+  const std::filesystem::path dir = Folder("trajectory_short");
+  std::ofstream(dir / "t.csv") << StraightTable(2.0);
+  std::ofstream(dir / "s.yaml") << "duration_s: 2.5\ntanker:\n  trajectory_file: t.csv\n";
+  EXPECT_EQ(LoadScenarioError(dir / "s.yaml"),
+            (dir / "s.yaml").string() +
+                ":1: duration_s = 2.5 s: must be <= the trajectory's span 2 s (" +
+                (dir / "t.csv").string() + ", first row to last)");
+}
+
+TEST(ScenarioFile, RefusesSegmentsOrAStartStateBesideATrajectory) {
+  const std::filesystem::path dir = Folder("trajectory_keys");
+  std::ofstream(dir / "t.csv") << StraightTable(2.0);
+  for (const char* key : {"segments: []", "start_position_m: [0, 0, -3000]", "heading_deg: 10",
+                          "true_airspeed_mps: 110", "alpha_deg: 3"}) {
+    std::ofstream(dir / "s.yaml") << "tanker:\n  trajectory_file: t.csv\n  " << key << "\n";
+    const std::string name = std::string(key).substr(0, std::string(key).find(':'));
+    EXPECT_EQ(LoadScenarioError(dir / "s.yaml"),
+              (dir / "s.yaml").string() + ":3: tanker." + name +
+                  ": not allowed with tanker.trajectory_file (the table gives the tanker's whole "
+                  "path and attitude)");
+  }
+}
+
+TEST(ScenarioFile, ATableErrorNamesTheTablesLineThenTheScenarioKey) {
+  const std::filesystem::path dir = Folder("trajectory_bad");
+  std::ofstream(dir / "t.csv") << StraightTable(1.0) << "0.9,0,99,-3048,0,3,90\n";
+  std::ofstream(dir / "s.yaml") << "description: bad table\ntanker:\n  trajectory_file: t.csv\n";
+  EXPECT_EQ(LoadScenarioError(dir / "s.yaml"),
+            (dir / "t.csv").string() +
+                ":13: time_s: 0.9 s: must be > the previous row's 1 s (times strictly increasing) "
+                "(tanker.trajectory_file, " +
+                (dir / "s.yaml").string() + ":3)");
+  std::ofstream(dir / "m.yaml") << "tanker:\n  trajectory_file: missing.csv\n";
+  EXPECT_NE(LoadScenarioError(dir / "m.yaml").find("missing.csv: cannot open trajectory file"),
+            std::string::npos);
 }
 
 }  // namespace

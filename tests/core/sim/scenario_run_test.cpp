@@ -1,11 +1,19 @@
 #include "core/sim/scenario_run.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/config/model_params.hpp"
 #include "core/config/scenario_file.hpp"
+#include "core/config/trajectory_file.hpp"
+#include "core/sim/modal_simulator.hpp"
 #include "tests/support/test_config.hpp"
 
 namespace aar {
@@ -73,6 +81,78 @@ TEST(ScenarioRun, FrameKGetsTheScenariosInputsAtKTimesTheStepAndRejectionsAreCou
     EXPECT_EQ(got.receiver_present, expected.receiver_present) << k;
     EXPECT_EQ(got.receiver.p_WB, expected.receiver.p_WB) << k;
   }
+}
+
+TEST(ScenarioRun, AHeaveRecordedAsATrajectoryFliesTheBasketAsTheHeaveItself) {
+  // the `heave` segment (0.25 m at 1 Hz, 3 cycles between two straight seconds) and the same
+  // motion written at 100 Hz as a trajectory file (core/config/trajectory_file.hpp), each
+  // through the modal simulator: the basket's paths in W agree within the spline's error
+  const std::filesystem::path dir =
+      std::filesystem::path(AAR_BINARY_DIR) / "scenario_run_test" / "trajectory";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Scenario analytic = LoadScenarioFromString(
+      "duration_s: 5\ntanker: {heading_deg: 30, true_airspeed_mps: 110, alpha_deg: 3, segments: "
+      "[{kind: straight, duration_s: 1}, {kind: heave, duration_s: 3, amplitude_m: 0.25, "
+      "frequency_hz: 1, cycles: 3}]}\n",
+      "heave.yaml");
+  const Config config = test::TestConfig();
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  constexpr double kH = 0.01;  // sample step of the recording [s]
+  {
+    std::ofstream csv(dir / "heave.csv");
+    WriteTrajectoryHeader(csv);
+    for (int k = 0; k <= 500; ++k) {
+      const AircraftKinematics tk = ScenarioInputsAt(analytic, geometry, k * kH).tanker;
+      WriteTrajectoryRow(csv, k * kH, tk.p_WB, tk.q_WB);
+    }
+  }
+  std::ofstream(dir / "heave.yaml") << "tanker: {trajectory_file: heave.csv}\n";
+  const Scenario recorded = LoadScenario(dir / "heave.yaml");
+  ASSERT_EQ(ScenarioFrames(recorded, 0.01), ScenarioFrames(analytic, 0.01));
+
+  const HoseSimParams params = HoseSimParamsFromConfig(config);
+  double dt = 0.0;  // the simulator's step [s]
+  auto basket_path = [&](const Scenario& scenario) {
+    ModalSimulator sim(params);
+    dt = sim.dt();
+    std::vector<Vec3> path;
+    const ScenarioRunSummary summary = RunScenario(
+        sim, scenario, geometry,
+        [&](std::int64_t, const SimInputs&, const SimOutputs& o) { path.push_back(o.p_WD); });
+    EXPECT_EQ(summary.rejected, 0);
+    return path;
+  };
+  const std::vector<Vec3> a = basket_path(analytic);
+  const std::vector<Vec3> b = basket_path(recorded);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  // the basket's excursion from its straight-flight path (the first frame's position carried at
+  // the tanker's velocity): its largest value E sets the scale
+  const Vec3 v0 = ScenarioInputsAt(analytic, geometry, 0.0).tanker.v_WB;
+  double excursion = 0.0, worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Vec3 trim = a.front() + v0 * (static_cast<double>(k) * dt);
+    excursion = std::max(excursion, (a[k] - trim).norm());
+    worst = std::max(worst, (b[k] - a[k]).norm());
+  }
+  // the modal model is linear in the exit's rate and acceleration (docs/validation.md, transfer
+  // functions) and places the basket from the exit. The recorded run's inputs differ from the
+  // heave's by at most r of their peaks: r = the Hall-Meyer acceleration bound over the peak
+  // heave acceleration A w^2, with M4 = 3.03 A w^4 (tanker_trajectory_test), r = 3/8 h^2 3.03 w^2
+  // = 4.5e-3 (the rate's share, 1/24 h^3 3.03 w^3, is 100 times smaller). The error's leading
+  // term, h^2/12 times the fourth derivative, has the heave's own shape (w^4 times the motion for
+  // a sinusoid), so its response is at most r E; the ripple at the 100 Hz sample rate, far above
+  // the hose's modes, adds at most as much again: tol = 2 r E, plus the position bound 1.6e-7 m
+  const double w = 2.0 * std::numbers::pi;
+  const double r = kSplineAccelerationErrorFactor * kH * kH * 3.03 * w * w;
+  const double tol = 2.0 * r * excursion + 1.6e-7;
+  EXPECT_GT(excursion, 0.05);  // the heave moves the basket
+  EXPECT_LE(worst, tol);
+  std::printf(
+      "[measured] basket excursion %.4f m, recorded vs analytic heave: largest "
+      "difference %.3g m, tolerance %.3g m\n",
+      excursion, worst, tol);
 }
 
 }  // namespace

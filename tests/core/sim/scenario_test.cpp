@@ -419,8 +419,8 @@ TEST(Scenario, EveryShippedScenarioLoadsAndItsOverridesApply) {
     ++count;
   }
   // straight, approach, gust, turn15, speed_change, turbulence, dock, rim_hit, miss,
-  // fast_closure, breakaway
-  EXPECT_EQ(count, 11);
+  // fast_closure, breakaway, trajectory
+  EXPECT_EQ(count, 12);
 }
 
 TEST(Scenario, TurbulenceAndSpeedChangeCarryTheirConfigOverrides) {
