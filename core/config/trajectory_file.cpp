@@ -125,6 +125,29 @@ void CheckKinematics(const TankerTrajectory& tr, const std::vector<int>& lines,
                       ": must be <= " + FormatNumber(kMaxTrajectoryLoadFactor) +
                       " (noisy positions need smoothing before use)");
     }
+    // the air data and rate the node would check in each sample a player sends
+    const TrajectoryPose pose = TrajectoryPoseAt(tr, tr.time_s[i]);
+    const Vec3 v_T = pose.q_WT.conjugate() * v;
+    const double alpha_deg = std::atan2(v_T.z(), v_T.x()) * kRadToDeg;
+    const double beta_deg = std::asin(v_T.y() / speed) * kRadToDeg;
+    if (!(alpha_deg >= kMinTrajectoryAlpha_deg && alpha_deg <= kMaxTrajectoryAlpha_deg)) {
+      throw Error(origin, lines[i], "roll_deg,pitch_deg,yaw_deg",
+                  "the velocity's angle of attack here is " + FormatNumber(alpha_deg) +
+                      " deg: must be in [" + FormatNumber(kMinTrajectoryAlpha_deg) + ", " +
+                      FormatNumber(kMaxTrajectoryAlpha_deg) + "] deg (still air)");
+    }
+    if (!(std::abs(beta_deg) <= kMaxTrajectorySideslip_deg)) {
+      throw Error(origin, lines[i], "roll_deg,pitch_deg,yaw_deg",
+                  "the velocity's sideslip here is " + FormatNumber(beta_deg) +
+                      " deg: must be within +-" + FormatNumber(kMaxTrajectorySideslip_deg) +
+                      " deg (still air: the attitude must follow the path)");
+    }
+    const double rate = pose.w_W.norm();
+    if (!(rate <= kMaxTrajectoryRate_radps)) {
+      throw Error(origin, lines[i], "roll_deg,pitch_deg,yaw_deg",
+                  "the attitude turns at " + FormatNumber(rate) + " rad/s here: must be <= " +
+                      FormatNumber(kMaxTrajectoryRate_radps) + " rad/s");
+    }
   }
 }
 

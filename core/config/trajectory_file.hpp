@@ -29,6 +29,16 @@ inline constexpr double kMaxTrajectoryPitch_deg = 60.0;
 /// its largest value is at a row): a transport's limit manoeuvring load factor, 2.5 (CS 25.337)
 /// [-].
 inline constexpr double kMaxTrajectoryLoadFactor = 2.5;
+/// Least and largest angle of attack of the velocity through still air at a row [deg]: the node's
+/// plausibility limits of an aircraft state (flight.angle_of_attack_deg's range), so that a
+/// player flying the table to a node is not refused.
+inline constexpr double kMinTrajectoryAlpha_deg = -10.0;
+/// As kMinTrajectoryAlpha_deg, the largest [deg].
+inline constexpr double kMaxTrajectoryAlpha_deg = 20.0;
+/// Largest |sideslip| at a row [deg] (the node's limit, flight.sideslip_deg's range).
+inline constexpr double kMaxTrajectorySideslip_deg = 30.0;
+/// Largest |angular rate| at a row [rad/s] (the node's limit on w_WB_B).
+inline constexpr double kMaxTrajectoryRate_radps = 6.0;
 /// The header line of a trajectory file.
 inline constexpr const char* kTrajectoryHeader =
     "time_s,north_m,east_m,down_m,roll_deg,pitch_deg,yaw_deg";
@@ -38,7 +48,9 @@ inline constexpr const char* kTrajectoryHeader =
 /// row is t = 0), north and east in [-1e6, 1e6] m, down in [-20000, 500] m, roll in [-180, 180],
 /// pitch in [-60, 60] and yaw in [-360, 360] deg, at least kMinTrajectoryRows and at most
 /// kMaxTrajectoryRows rows, and at every row the spline's speed in [20, 340] m/s (the flight
-/// envelope; still air, so the airspeed) and its load factor at most kMaxTrajectoryLoadFactor.
+/// envelope; still air, so the airspeed), its load factor at most kMaxTrajectoryLoadFactor, the
+/// angle of attack and sideslip of the velocity in T and the angular rate within the node's
+/// limits (kMinTrajectoryAlpha_deg ... kMaxTrajectoryRate_radps).
 /// Throws InputError.
 TankerTrajectory ParseTrajectory(const std::string& text, const std::string& origin);
 

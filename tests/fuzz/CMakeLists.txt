@@ -1,6 +1,6 @@
 # libFuzzer harnesses (AAR_BUILD_FUZZERS, preset fuzz): one per input the programs read from
-# outside: the configuration and scenario files, the receiver flow table, the --set options, and
-# the node's DDS inputs through the CDR deserialiser into the input conditioning. Each is also a
+# outside: the configuration and scenario files, the receiver flow table, the tanker trajectory,
+# the --set options, and the node's DDS inputs through the CDR deserialiser into the input conditioning. Each is also a
 # CTest test (label fuzz) that replays its seed corpus (tests/fuzz/corpus/<name>) and then runs a
 # fixed number of mutated inputs; new inputs go to the build tree, never into the sources.
 set(AAR_FUZZ_RUNS 20000 CACHE STRING "Executions of each fuzz harness in its CTest test")
@@ -25,6 +25,7 @@ endfunction()
 aar_fuzzer(config_fuzz LIBS aar_core_loading)
 aar_fuzzer(scenario_fuzz LIBS aar_core_loading)
 aar_fuzzer(flow_table_fuzz LIBS aar_core_loading)
+aar_fuzzer(trajectory_fuzz LIBS aar_core_loading)
 aar_fuzzer(set_fuzz LIBS aar_core_loading)
 if(AAR_BUILD_NODE)
   aar_fuzzer(input_fuzz LIBS aar_node_lib)

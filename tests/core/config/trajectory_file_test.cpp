@@ -63,10 +63,11 @@ TEST(TrajectoryFile, ReadsRowsShiftedToStartAtZeroWithCommentsAndBlanks) {
 }
 
 TEST(TrajectoryFile, UnwrapsTheYawAcross180Degrees) {
-  // a heading through south, written in (-180, 180]: the table's yaw goes on smoothly
+  // flying south with the heading through 180 deg, written in (-180, 180]: the table's yaw
+  // goes on smoothly
   const std::string body =
-      "0,0,0,-3000,0,0,178\n0.1,0,10,-3000,0,0,179.5\n0.2,0,20,-3000,0,0,-179\n"
-      "0.3,0,30,-3000,0,0,-177.5\n";
+      "0,0,0,-3000,0,0,178\n0.1,-10,0,-3000,0,0,179.5\n0.2,-20,0,-3000,0,0,-179\n"
+      "0.3,-30,0,-3000,0,0,-177.5\n";
   const TankerTrajectory tr = ParseTrajectory(Csv(body), "t.csv");
   EXPECT_NEAR(tr.value[2][kTrajectoryYaw], 181.0 * kDegToRad, 1e-12);
   EXPECT_NEAR(tr.value[3][kTrajectoryYaw], 182.5 * kDegToRad, 1e-12);
@@ -77,13 +78,15 @@ TEST(TrajectoryFile, RowsWrittenAreReadBack) {
   WriteTrajectoryHeader(out);
   const Quat q(Eigen::AngleAxisd(2.0, Vec3::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3::UnitY()) *
                Eigen::AngleAxisd(-0.3, Vec3::UnitX()));
+  // flown along the yaw of 2 rad at 120 m/s (the attitude follows the path)
+  auto north = [](int i) { return 120.0 * std::cos(2.0) * 0.02 * i + 0.125; };
   for (int i = 0; i < 4; ++i) {
-    WriteTrajectoryRow(out, 0.02 * i, Vec3(1.5 * i + 0.125, -110.0 * 0.02 * i, -2500.0), q);
+    WriteTrajectoryRow(out, 0.02 * i, Vec3(north(i), 120.0 * std::sin(2.0) * 0.02 * i, -2500.0), q);
   }
   const TankerTrajectory tr = ParseTrajectory(out.str(), "t.csv");
   ASSERT_EQ(tr.time_s.size(), 4u);
   // %.17g round-trips a double; the angles pass deg <-> rad once each way (~1 ulp)
-  EXPECT_EQ(tr.value[3][kTrajectoryNorth], 4.625);
+  EXPECT_EQ(tr.value[3][kTrajectoryNorth], north(3));
   EXPECT_NEAR(tr.value[3][kTrajectoryRoll], -0.3, 1e-15);
   EXPECT_NEAR(tr.value[3][kTrajectoryPitch], 0.1, 1e-15);
   EXPECT_NEAR(tr.value[3][kTrajectoryYaw], 2.0, 1e-15);
@@ -169,6 +172,28 @@ TEST(TrajectoryFile, RejectsAPathOutsideTheFlightEnvelope) {
   EXPECT_NE(ParseError(Csv("0,0,0,-3000,0,2,0\n0.1,10,0,-3000,0,2,0\n0.2,20,0,-2999.5,0,2,0\n"
                            "0.3,30,0,-3000,0,2,0\n0.4,40,0,-3000,0,2,0\n0.5,50,0,-3000,0,2,0\n"))
                 .find("north_m,east_m,down_m: the path's acceleration here"),
+            std::string::npos);
+}
+
+TEST(TrajectoryFile, RejectsAnAttitudeThatDoesNotFollowThePath) {
+  // level flight north at 100 m/s: pitch 25 deg is 25 deg of angle of attack, yaw 40 deg is
+  // -40 deg of sideslip (still air), both beyond the node's limits
+  std::string pitched, yawed, rolling;
+  for (int i = 0; i < 5; ++i) {
+    const std::string t = std::to_string(0.1 * i) + "," + std::to_string(10 * i) + ",0,-3000,";
+    pitched += t + "0,25,0\n";
+    yawed += t + "0,2,40\n";
+    rolling += t + std::to_string(40 * i) + ",2,0\n";  // 400 deg/s = 7 rad/s
+  }
+  EXPECT_EQ(ParseError(Csv(pitched)),
+            "t.csv:2: roll_deg,pitch_deg,yaw_deg: the velocity's angle of attack here is 25 deg: "
+            "must be in [-10, 20] deg (still air)");
+  EXPECT_EQ(ParseError(Csv(yawed)),
+            "t.csv:2: roll_deg,pitch_deg,yaw_deg: the velocity's sideslip here is -40 deg: must "
+            "be within +-30 deg (still air: the attitude must follow the path)");
+  EXPECT_NE(ParseError(Csv(rolling))
+                .find("t.csv:2: roll_deg,pitch_deg,yaw_deg: the attitude "
+                      "turns at 6.98"),
             std::string::npos);
 }
 
