@@ -168,6 +168,8 @@ TankerTrajectory ParseTrajectory(const std::string& text, const std::string& ori
   while (std::getline(in, raw)) {
     ++line;
     if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    // a spreadsheet's UTF-8 byte-order mark before the first line
+    if (line == 1 && raw.compare(0, 3, "\xEF\xBB\xBF") == 0) raw.erase(0, 3);
     if (Skipped(raw)) continue;
     const std::vector<std::string> fields = Fields(raw);
     if (!header) {

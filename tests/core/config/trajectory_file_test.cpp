@@ -60,6 +60,8 @@ TEST(TrajectoryFile, ReadsRowsShiftedToStartAtZeroWithCommentsAndBlanks) {
   EXPECT_NEAR(tr.value[2][kTrajectoryPitch], 2.5 * kDegToRad, 1e-15);
   EXPECT_EQ(tr.second.size(), 5u);
   EXPECT_EQ(tr.source, "t.csv");
+  // as a spreadsheet saves it: a UTF-8 byte-order mark first
+  EXPECT_EQ(ParseTrajectory("\xEF\xBB\xBF" + Csv(Straight(4)), "t.csv").time_s.size(), 4u);
 }
 
 TEST(TrajectoryFile, UnwrapsTheYawAcross180Degrees) {
