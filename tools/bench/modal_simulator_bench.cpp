@@ -87,6 +87,13 @@ void BM_ModalStepDefault(benchmark::State& state) {
 }
 BENCHMARK(BM_ModalStepDefault)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
+/// The held method over exactly one pass of the approach's inputs (4000 frames): a fixed input
+/// mix, for counting instructions per step (valgrind --tool=callgrind
+/// --toggle-collect='aar::ModalSimulator::Step*'), which the timed runs' varying iteration
+/// counts would change.
+void BM_ModalStepHeldApproachPass(benchmark::State& state) { Run(state, {Method(2)}); }
+BENCHMARK(BM_ModalStepHeldApproachPass)->Iterations(4000)->Unit(benchmark::kMicrosecond);
+
 /// 6 axial and 24 + 24 lateral functions with the method range(0).
 void BM_ModalStepLateral24(benchmark::State& state) {
   Run(state, {"hose.modes.lateral=24", Method(static_cast<int>(state.range(0)))});
