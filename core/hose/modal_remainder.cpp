@@ -16,7 +16,7 @@ Mat3 Skew(const Vec3& v) noexcept {
 
 }  // namespace
 
-ModalRemainder::ModalRemainder(const ModalModel& model)
+ModalRemainder::ModalRemainder(const ModalModel& model, bool single_precision)
     : n_(model.size()),
       n_quad_(model.points()),
       n_dir_(model.functions()),
@@ -27,7 +27,8 @@ ModalRemainder::ModalRemainder(const ModalModel& model)
       e_rot_(model.rotation_axes()),
       q_aero0_(model.steady_aero_forces()),
       k_aero_(model.aero_stiffness()),
-      damping_(model.damping()) {
+      damping_(model.damping()),
+      single_(single_precision) {
   companions_ = model.companions();
   s_.resize(n_quad_);
   w_ds_.resize(n_quad_);
@@ -99,6 +100,11 @@ ModalRemainder::ModalRemainder(const ModalModel& model)
       }
     }
   }
+  if (single_) {
+    motion_map_f_.resize(6 * nq, n_ - 2);
+    motion_map_f_.topRows(3 * nq) = position_map_.cast<float>();
+    motion_map_f_.bottomRows(3 * nq) = slope_map_.cast<float>();
+  }
 }
 
 void ModalRemainder::Kinematics(const double* q, const double* q_dot,
@@ -106,6 +112,21 @@ void ModalRemainder::Kinematics(const double* q, const double* q_dot,
   const int nq = n_quad_;
   const Eigen::Map<const Eigen::VectorXd> qt(q, n_ - 2);
   const Eigen::Map<const Eigen::VectorXd> vt(q_dot, n_ - 2);
+  if (single_) {
+    // positions and slopes in one pass over the map, the velocities over its top half
+    ws.q_f = qt.cast<float>();
+    ws.q_dot_f = vt.cast<float>();
+    ws.motion_f.noalias() = motion_map_f_ * ws.q_f;
+    ws.velocity_f.noalias() = motion_map_f_.topRows(3 * nq) * ws.q_dot_f;
+    for (int c = 0; c < 3; ++c) {
+      const auto cc = static_cast<std::size_t>(c);
+      ws.r[cc] = r0_[cc] + ws.motion_f.segment(c * nq, nq).cast<double>();
+      ws.dr_ds[cc] = dr0_[cc] + ws.motion_f.segment((3 + c) * nq, nq).cast<double>();
+      ws.r_dot[cc] = ws.velocity_f.segment(c * nq, nq).cast<double>();
+    }
+    Coupling(q, q_dot, ws);
+    return;
+  }
   ws.displacement.noalias() = position_map_ * qt;
   ws.slope.noalias() = slope_map_ * qt;
   ws.velocity.noalias() = position_map_ * vt;

@@ -30,9 +30,17 @@ struct ModalRemainderWorkspace {
   std::array<PointVector, 3> load;   ///< hose load per unstretched length (n_quad) [N/m]
   /// The points' displacements, slopes' changes or velocities, x y z blocks (3 n_quad).
   using StackedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxQuadraturePoints, 1>;
-  StackedVector displacement;   ///< r - r_0 [m]
-  StackedVector slope;          ///< r' - r_0' [-]
-  StackedVector velocity;       ///< r dot [m/s]
+  StackedVector displacement;  ///< r - r_0 [m]
+  StackedVector slope;         ///< r' - r_0' [-]
+  StackedVector velocity;      ///< r dot [m/s]
+  /// The same products in float (ModalRemainder built with single precision).
+  using StackedVectorF = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, 6 * kMaxQuadraturePoints, 1>;
+  /// A translation coordinate vector in float (n - 2).
+  using CoordinateVectorF = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, kMaxModalCoordinates, 1>;
+  StackedVectorF motion_f;      ///< r - r_0, then r' - r_0' (6 n_quad) [m, -]
+  StackedVectorF velocity_f;    ///< r dot (3 n_quad) [m/s]
+  CoordinateVectorF q_f;        ///< q of the translations (n - 2) [m]
+  CoordinateVectorF q_dot_f;    ///< q dot of the translations (n - 2) [m/s]
   PointVector projected;        ///< w_i e_d . load of one direction (n_quad) [N]
   Vec3 x0 = Vec3::Zero();       ///< coupling point [m]
   Vec3 x0_dot = Vec3::Zero();   ///< its velocity relative to A [m/s]
@@ -43,13 +51,18 @@ struct ModalRemainderWorkspace {
 /// The remainder evaluator of one ModalModel (which it copies what it needs from; immutable).
 class ModalRemainder {
  public:
-  /// From `model`. Not real-time safe.
-  explicit ModalRemainder(const ModalModel& model);
+  /// From `model`; with `single_precision` Kinematics() forms the points' displacements, slopes'
+  /// changes and velocities in float (each rounded to about 6e-8 of the largest term of its sum:
+  /// 1e-7 m for the default hose's displacements of about 1 m) and adds them to the steady
+  /// values in double. Not real-time safe.
+  explicit ModalRemainder(const ModalModel& model, bool single_precision = false);
 
   /// Number of generalised coordinates n [-].
   [[nodiscard]] int size() const noexcept { return n_; }
   /// Number of quadrature points [-].
   [[nodiscard]] int points() const noexcept { return n_quad_; }
+  /// Whether Kinematics() forms its products in float.
+  [[nodiscard]] bool single_precision() const noexcept { return single_; }
 
   /// Kinematics of (q, q dot) (n each) into `ws` (ModalModel::Shape without bending): the
   /// points' positions, slopes and velocities are linear in q and q dot, so each is one product
@@ -108,6 +121,9 @@ class ModalRemainder {
   std::array<Vec3, 2> e_rot_{};       // basket rotation axes
   CoordinateVector q_aero0_;          // Q_a(0, 0; v_0) (n)
   Eigen::MatrixXd k_aero_, damping_;  // K_a, C (n x n)
+  // single precision: [position_map_; slope_map_] in float (6 n_quad x n - 2)
+  bool single_ = false;
+  Eigen::MatrixXf motion_map_f_;
 };
 
 }  // namespace aar

@@ -73,7 +73,7 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
     : n_(model.size()),
       dt_(integrator.dt),
       coarse_(RemainderModel(model, params.remainder_points)),
-      remainder_(coarse_),
+      remainder_(coarse_, params.single_precision),
       predictor_(EulerHalfStep(model, integrator)),
       maps_(LinearRkOperators(model.FirstOrderMatrix(), integrator), ForceInput(model),
             LinearPartAtPrediction(coarse_, predictor_)),

@@ -47,7 +47,8 @@ struct HeldStepParams {
   int remainder_points = 20;     ///< Gauss points of the remainder's rule; 0: the model's [-]
   int mean_field_stations = 11;  ///< stations of the wake and slipstream; 0: every point [-]
   /// The products with P - I, \Phi - I and \Gamma in float (the state's increments over the
-  /// step rounded, not the state), else double.
+  /// step rounded, not the state), and the remainder's kinematics (the points' departures from
+  /// the steady shape rounded: ModalRemainder), else double.
   bool single_precision = true;
 };
 

@@ -1,5 +1,6 @@
 #include "core/hose/modal_remainder.hpp"
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -93,6 +94,64 @@ TEST(ModalRemainder, KinematicsAreTheModelsShape) {
     EXPECT_EQ(basket.x0_dot, ws.x0_dot);
     EXPECT_EQ(basket.axis_D, ws.axis_D);
     EXPECT_EQ(basket.omega_D, ws.omega_D);
+  }
+}
+
+TEST(ModalRemainder, SinglePrecisionKinematicsRoundOnlyTheDepartures) {
+  // in float each departure (displacement, slope change, velocity) is a sum of n - 2 products
+  // A_ij x_j with x_j and A_ij rounded to float: its error is below (n - 1) u sum_j |A_ij x_j|
+  // (u = FLT_EPSILON / 2 per rounding; FLT_EPSILON taken, twice that), and adding the steady
+  // value in double rounds once more, eps |r|; the columns A_ij are the double kinematics of the
+  // unit coordinates less the steady shape. The basket and its axes stay in double (equal).
+  constexpr double kFloatEps = 1.1920929e-7;
+  for (const int lateral : {12, 24}) {
+    SCOPED_TRACE(lateral);
+    const ModalModel m = DefaultModel(lateral);
+    const ModalRemainder exact(m);
+    const ModalRemainder single(m, true);
+    EXPECT_FALSE(exact.single_precision());
+    EXPECT_TRUE(single.single_precision());
+    const int n = m.size();
+    const int nq = m.points();
+    const CoordinateVector zero = CoordinateVector::Zero(n);
+    ModalRemainderWorkspace steady;
+    exact.Kinematics(zero.data(), zero.data(), steady);
+    CoordinateVector q, v;
+    RandomState(m, 0.5, 5u, q, v);
+    // sum_j |A_ij q_j| (positions, slopes) and sum_j |A_ij v_j| (velocities), per component
+    std::array<Eigen::ArrayXd, 3> bound_r, bound_s, bound_v;
+    for (auto* b : {&bound_r, &bound_s, &bound_v}) {
+      for (Eigen::ArrayXd& a : *b) a = Eigen::ArrayXd::Zero(nq);
+    }
+    ModalRemainderWorkspace column;
+    for (int j = 0; j < n - 2; ++j) {
+      CoordinateVector unit = zero;
+      unit(j) = 1.0;
+      exact.Kinematics(unit.data(), unit.data(), column);
+      for (std::size_t c = 0; c < 3; ++c) {
+        bound_r[c] += std::abs(q(j)) * (column.r[c] - steady.r[c]).array().abs();
+        bound_s[c] += std::abs(q(j)) * (column.dr_ds[c] - steady.dr_ds[c]).array().abs();
+        bound_v[c] += std::abs(v(j)) * column.r_dot[c].array().abs();
+      }
+    }
+    ModalRemainderWorkspace a, b;
+    exact.Kinematics(q.data(), v.data(), a);
+    single.Kinematics(q.data(), v.data(), b);
+    const double rounds = (n - 1) * kFloatEps;
+    for (std::size_t c = 0; c < 3; ++c) {
+      for (int i = 0; i < nq; ++i) {
+        EXPECT_LE(std::abs(b.r[c](i) - a.r[c](i)),
+                  rounds * bound_r[c](i) + 2.0 * kEps * std::abs(a.r[c](i)));
+        EXPECT_LE(std::abs(b.dr_ds[c](i) - a.dr_ds[c](i)),
+                  rounds * bound_s[c](i) + 2.0 * kEps * std::abs(a.dr_ds[c](i)));
+        EXPECT_LE(std::abs(b.r_dot[c](i) - a.r_dot[c](i)), rounds * bound_v[c](i));
+      }
+      EXPECT_GT((b.r[c] - a.r[c]).cwiseAbs().maxCoeff(), 0.0);  // it is the float path
+    }
+    EXPECT_EQ(b.x0, a.x0);
+    EXPECT_EQ(b.x0_dot, a.x0_dot);
+    EXPECT_EQ(b.axis_D, a.axis_D);
+    EXPECT_EQ(b.omega_D, a.omega_D);
   }
 }
 

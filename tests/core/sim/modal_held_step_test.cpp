@@ -196,7 +196,9 @@ TEST(ModalHeldStep, StepIsTheCollapsedMethod) {
 TEST(ModalHeldStep, SinglePrecisionStaysWithinAMicrometreOfDouble) {
   // the products in float round the state's increment over a frame (|delta y| < 0.1 in the gust
   // swing) to 6e-8 of itself: 6e-9 per frame, 3e-6 over 500 frames if every rounding added up
-  // in one direction, far less as they do not and the hose's damping forgets them; 1e-6 m or m/s
+  // in one direction, far less as they do not and the hose's damping forgets them; the
+  // remainder's kinematics in float move its points by 6e-8 of their departures (1e-7 m), a
+  // load change of K_a 1e-7 m that the step's compliance turns into less than that; 1e-6 m or m/s
   constexpr double kFloatTol = 1e-6;
   ApproachFrame s(EveryFlowField());
   const Scenario gust = LoadScenario(kScenarios + "gust.yaml");
