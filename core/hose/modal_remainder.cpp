@@ -101,9 +101,10 @@ ModalRemainder::ModalRemainder(const ModalModel& model, bool single_precision)
     }
   }
   if (single_) {
-    motion_map_f_.resize(6 * nq, n_ - 2);
-    motion_map_f_.topRows(3 * nq) = position_map_.cast<float>();
-    motion_map_f_.bottomRows(3 * nq) = slope_map_.cast<float>();
+    const Eigen::Index rows = position_map_.rows();
+    motion_map_f_.resize(2 * rows, n_ - 2);
+    motion_map_f_.topRows(rows) = position_map_.cast<float>();
+    motion_map_f_.bottomRows(rows) = slope_map_.cast<float>();
   }
 }
 
@@ -117,12 +118,13 @@ void ModalRemainder::Kinematics(const double* q, const double* q_dot,
     ws.q_f = qt.cast<float>();
     ws.q_dot_f = vt.cast<float>();
     ws.motion_f.noalias() = motion_map_f_ * ws.q_f;
-    ws.velocity_f.noalias() = motion_map_f_.topRows(3 * nq) * ws.q_dot_f;
-    for (int c = 0; c < 3; ++c) {
+    const Eigen::Index points = nq;
+    ws.velocity_f.noalias() = motion_map_f_.topRows(3 * points) * ws.q_dot_f;
+    for (Eigen::Index c = 0; c < 3; ++c) {
       const auto cc = static_cast<std::size_t>(c);
-      ws.r[cc] = r0_[cc] + ws.motion_f.segment(c * nq, nq).cast<double>();
-      ws.dr_ds[cc] = dr0_[cc] + ws.motion_f.segment((3 + c) * nq, nq).cast<double>();
-      ws.r_dot[cc] = ws.velocity_f.segment(c * nq, nq).cast<double>();
+      ws.r[cc] = r0_[cc] + ws.motion_f.segment(c * points, points).cast<double>();
+      ws.dr_ds[cc] = dr0_[cc] + ws.motion_f.segment((3 + c) * points, points).cast<double>();
+      ws.r_dot[cc] = ws.velocity_f.segment(c * points, points).cast<double>();
     }
     Coupling(q, q_dot, ws);
     return;
