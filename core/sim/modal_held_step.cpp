@@ -113,12 +113,13 @@ ModalHeldStep::ModalHeldStep(const ModalModel& model, const HoseEnvironment& env
       }
     }
   }
+  if (single_) station_map_f_ = station_map_.cast<float>();
   const int points = coarse_.points();
-  interpolation_t_.resize(stations, points + 1);
+  interpolation_.resize(points + 1, stations);
   for (int i = 0; i <= points; ++i) {
     const double s = i < points ? coarse_.ArcLength(i) : length;
     for (int m = 0; m < stations; ++m) {
-      interpolation_t_(m, i) = LagrangeWeight(station_s_, static_cast<std::size_t>(m), s);
+      interpolation_(i, m) = LagrangeWeight(station_s_, static_cast<std::size_t>(m), s);
     }
   }
 }
@@ -128,6 +129,8 @@ ModalHeldStepWorkspace::ModalHeldStepWorkspace(const ModalHeldStep& step)
       next(Eigen::VectorXd::Zero(step.size())),
       forces(Eigen::VectorXd::Zero(step.size() / 2)),
       station_A(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(step.stations().size()))),
+      station_f(Eigen::VectorXf::Zero(3 * static_cast<Eigen::Index>(step.stations().size()))),
+      q_f(Eigen::VectorXf::Zero(step.size() / 2)),
       state_f(Eigen::VectorXf::Zero(step.size())),
       forces_f(Eigen::VectorXf::Zero(step.size() / 2)),
       delta_f(Eigen::VectorXf::Zero(3 * step.size() / 2)) {
@@ -184,7 +187,13 @@ bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& input
     const bool at_stations = !station_s_.empty();
     const std::size_t m_count = at_stations ? station_s_.size() : ucount;
     if (at_stations) {
-      ws.station_A.noalias() = station_map_ * Eigen::Map<const Eigen::VectorXd>(q, n_);
+      if (single_) {
+        ws.q_f = Eigen::Map<const Eigen::VectorXd>(q, n_).cast<float>();
+        ws.station_f.noalias() = station_map_f_ * ws.q_f;
+        ws.station_A = ws.station_f.cast<double>();
+      } else {
+        ws.station_A.noalias() = station_map_ * Eigen::Map<const Eigen::VectorXd>(q, n_);
+      }
       for (std::size_t m = 0; m < m_count; ++m) {
         const Vec3 p_A = station_r0_[m] + ws.station_A.segment<3>(3 * static_cast<Eigen::Index>(m));
         ws.station_T[m] = r_TH_ + R_TA * p_A;
@@ -205,14 +214,15 @@ bool ModalHeldStep::SampleAir(ModalHeldStepWorkspace& ws, const SimInputs& input
       }
     }
     if (at_stations) {
-      // the polynomial through the stations, per component: (n_r + 1 x M) (M)
+      // the polynomial through the stations, per component: (n_r + 1 x M) (M), the stations'
+      // air turned into A once
       const auto stations = static_cast<Eigen::Index>(m_count);
+      ws.mean_A.resize(stations, 3);
+      for (Eigen::Index m = 0; m < stations; ++m) {
+        ws.mean_A.row(m) = (R_AT * mean[static_cast<std::size_t>(m)]).transpose();
+      }
       for (int c = 0; c < 3; ++c) {
-        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeanFieldStations, 1> w(stations);
-        for (Eigen::Index m = 0; m < stations; ++m) {
-          w(m) = R_AT.row(c).dot(mean[static_cast<std::size_t>(m)]);
-        }
-        ws.air_A[static_cast<std::size_t>(c)].noalias() += interpolation_t_.transpose() * w;
+        ws.air_A[static_cast<std::size_t>(c)].noalias() += interpolation_ * ws.mean_A.col(c);
       }
     } else {
       for (std::size_t k = 0; k < ucount; ++k) add(k, R_AT * mean[k]);

@@ -126,8 +126,9 @@ class ModalHeldStep {
   std::vector<double> station_s_;
   std::vector<Vec3> station_r0_;
   Eigen::MatrixXd station_map_;
-  // interpolation from the stations to the remainder's points and the basket (M x n_r + 1)
-  Eigen::MatrixXd interpolation_t_;
+  Eigen::MatrixXf station_map_f_;  // the same in float (single precision)
+  // interpolation from the stations to the remainder's points and the basket (n_r + 1 x M)
+  Eigen::MatrixXd interpolation_;
 };
 
 /// Scratch of HeldStep, sized at construction for one ModalHeldStep.
@@ -139,10 +140,14 @@ struct ModalHeldStepWorkspace {
   Eigen::VectorXd predicted;          ///< \hat y (2n) [m, rad, m/s, rad/s]
   Eigen::VectorXd next;               ///< y_{n+1} (2n)
   Eigen::VectorXd forces;             ///< Q (n) [N, N m]
-  Eigen::VectorXd station_A;          ///< station positions, x y z per station (3M) [m]
-  Eigen::VectorXf state_f;            ///< y_n in float (2n)
-  Eigen::VectorXf forces_f;           ///< Q in float (n)
-  Eigen::VectorXf delta_f;            ///< the increments of the prediction and of the step (4n)
+  Eigen::VectorXd station_A;          ///< station displacements, x y z per station (3M) [m]
+  Eigen::VectorXf station_f;          ///< the same in float (single precision) (3M) [m]
+  Eigen::VectorXf q_f;                ///< q of the frame's start in float (n) [m, rad]
+  /// The wake and slipstream at the stations in A, one row per station (M x 3) [m/s].
+  Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxMeanFieldStations, 3> mean_A;
+  Eigen::VectorXf state_f;   ///< y_n in float (2n)
+  Eigen::VectorXf forces_f;  ///< Q in float (n)
+  Eigen::VectorXf delta_f;   ///< the increments of the prediction and of the step (4n)
   /// A vector over the points and the basket (n_r + 1).
   using FlowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFlowPoints, 1>;
   std::array<FlowVector, 3> start_A;           ///< where they were at the frame's start, A [m]
