@@ -15,10 +15,10 @@
         <transport_id>aar_shm</transport_id>
         <type>SHM</type>
         <!-- room for a second of a 500 Hz node's outputs (HoseState 2.6 kB, NodeHealth,
-             events) while a reader's receive thread is held off the CPU: the defaults (512 kB,
-             512 messages) hold about 0.4 s -->
+             events) while a reader's receive thread is held off the CPU: the default 512 kB
+             segment holds about 0.4 s. The ports keep their default queue (512 messages):
+             every participant on the host that opens a shared port must agree on it -->
         <segment_size>2097152</segment_size>
-        <port_queue_capacity>1024</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>aar_udp</transport_id>
@@ -188,8 +188,8 @@
     </data_reader>
 
     <!-- aar/HoseState for loggers (aar_recorder, aar_bench soak): best effort like every
-         reader of the topic, but a history of 512 frames, so that a logger whose thread is held
-         off the CPU for up to 512 frames (1 s at 500 Hz) loses none; an image generator wants
+         reader of the topic, but a history of 64 frames, so that a logger whose thread is held
+         off the CPU for up to 64 frames (128 ms at 500 Hz) loses none; an image generator wants
          only the latest and keeps hose_state_reader -->
     <data_reader profile_name="hose_state_log_reader">
       <qos>
@@ -198,12 +198,12 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>512</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>2048</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>4</max_instances>
-          <max_samples_per_instance>512</max_samples_per_instance>
-          <allocated_samples>512</allocated_samples>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>

@@ -573,7 +573,7 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   });
   aar::node::Participant p("", domain);
   FrameCounter counter;
-  // a logger's history (512 frames), so that what is counted lost is lost on the way, not
+  // a logger's history (64 frames), so that what is counted lost is lost on the way, not
   // overwritten in this reader while its thread waited for a core
   auto* hose_reader = p.CreateReader(
       p.GetTopic(aar::node::kTopicHoseState, fdds::TypeSupport(new aar::HoseStatePubSubType)),
