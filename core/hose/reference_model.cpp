@@ -23,7 +23,10 @@ Mat3 Skew(const Vec3& v) noexcept {
 }  // namespace
 
 ReferenceModel::ReferenceModel(const ReferenceModelParams& params)
-    : params_(params), n_(params.segments), l0_(params.steady.length / params.segments) {
+    : params_(params),
+      n_(params.segments),
+      l0_(params.steady.length / params.segments),
+      root_length_(l0_) {
   if (n_ < 2 || n_ > kMaxReferenceSegments) {
     throw std::invalid_argument("reference model: segments must be in [2, " +
                                 std::to_string(kMaxReferenceSegments) + "]");
@@ -59,16 +62,57 @@ void ReferenceModel::AirPoints(const double* y, Vec3* points_A) const noexcept {
   points_A[n_] = Node(y, n_);
 }
 
+double ReferenceModel::NodeMass(int i) const noexcept {
+  const double mu = params_.steady.linear_density;
+  if (i <= 0) return mu * (0.5 * root_length_);
+  if (i == 1) return mu * (0.5 * (root_length_ + l0_));
+  return i < n_ ? mu * l0_ : 0.5 * (mu * l0_);
+}
+
+bool ReferenceModel::TakeInRootNode(std::vector<double>& y) {
+  if (n_ <= 2) return false;
+  y.erase(y.begin(), y.begin() + 6);
+  root_length_ += l0_;
+  --n_;
+  return true;
+}
+
+bool ReferenceModel::PayOutRootNode(std::vector<double>& y) {
+  if (n_ >= kMaxReferenceSegments || !(root_length_ > l0_)) return false;
+  // the new node at unstretched l_r - l_0 from the root on the straight segment to node 1
+  const double f = (root_length_ - l0_) / root_length_;
+  const Vec3 x = f * Node(y.data(), 1);
+  const Vec3 v = f * NodeVelocity(y.data(), 1);
+  const std::array<double, 6> node{x.x(), x.y(), x.z(), v.x(), v.y(), v.z()};
+  y.insert(y.begin(), node.begin(), node.end());
+  root_length_ -= l0_;
+  ++n_;
+  return true;
+}
+
 double ReferenceModel::SegmentTension(const double* y, int j) const noexcept {
   const Vec3 d = Node(y, j) - Node(y, j - 1);
   const double len = d.norm();
   const double rate = d.dot(NodeVelocity(y, j) - NodeVelocity(y, j - 1)) / len;
-  return params_.steady.axial_stiffness * (len / l0_ - 1.0 + params_.internal_damping * rate / l0_);
+  const double l = SegmentLength(j);
+  // the root segment's strain rate loses the unstretched hose the reel moves through the exit
+  const double reel = j == 1 ? root_rate_ * len / (l * l) : 0.0;
+  return params_.steady.axial_stiffness *
+         (len / l - 1.0 + params_.internal_damping * rate / l - params_.internal_damping * reel);
 }
 
 double ReferenceModel::RootTension(const double* y) const noexcept {
-  // tensions at the midpoints s = l0/2 and 3 l0/2, extrapolated linearly to s = 0
-  return 1.5 * SegmentTension(y, 1) - 0.5 * SegmentTension(y, 2);
+  // tensions at the midpoints s = l_r/2 and l_r + l0/2, extrapolated linearly to s = 0 (the
+  // weight l_r/(l_r + l0) is 1/2 to the bit at l_r = l0)
+  const double w = root_length_ / (root_length_ + l0_);
+  return (1.0 + w) * SegmentTension(y, 1) - w * SegmentTension(y, 2);
+}
+
+double ReferenceModel::RootTensionPerReelRate(const double* y) const noexcept {
+  const double w = root_length_ / (root_length_ + l0_);
+  const double len = Node(y, 1).norm();
+  return (1.0 + w) * params_.steady.axial_stiffness * params_.internal_damping * len /
+         (root_length_ * root_length_);
 }
 
 double ReferenceModel::LeastTension(const double* y) const noexcept {
@@ -78,7 +122,12 @@ double ReferenceModel::LeastTension(const double* y) const noexcept {
 }
 
 Vec3 ReferenceModel::PointAt(const double* y, double s) const noexcept {
-  const double x = std::clamp(s / l0_, 0.0, static_cast<double>(n_));
+  if (s < root_length_) {
+    const double f = std::max(s, 0.0) / root_length_;
+    return f * Node(y, 1);
+  }
+  // node j at s = l_r + (j - 1) l0 (s / l0 to the bit at l_r = l0)
+  const double x = std::clamp((s - (root_length_ - l0_)) / l0_, 1.0, static_cast<double>(n_));
   const int j = std::min(static_cast<int>(x), n_ - 1);
   const double f = x - j;
   return (1.0 - f) * Node(y, j) + f * Node(y, j + 1);
@@ -107,11 +156,16 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
     len[jj] = d.norm();
     t[jj] = d / len[jj];
     const double rate = t[jj].dot(vb - va);
-    const double tension = ea * (len[jj] / l0_ - 1.0 + params_.internal_damping * rate / l0_);
+    const double l = SegmentLength(j);
+    // the root segment's strain rate loses the unstretched hose the reel moves through the exit
+    const double reel = j == 1 ? root_rate_ * len[jj] / (l * l) : 0.0;
+    const double tension = ea * (len[jj] / l - 1.0 + params_.internal_damping * rate / l -
+                                 params_.internal_damping * reel);
     // each half of the segment at its own node's velocity (trapezoidal rule): a midpoint
     // velocity would leave the node-to-node zig-zag without aerodynamic damping
     const Vec3& u = in.air_A[jj - 1];
-    const double s_mid = (j - 0.5) * l0_;
+    // its midpoint's arc length from the root (to the bit the fixed length's at l_r = l0)
+    const double s_mid = j == 1 ? 0.5 * root_length_ : (j - 0.5) * l0_ + (root_length_ - l0_);
     const Vec3 fa = HoseAeroLoad(sp.hose_aero, air, u - in.w_A.cross(xa) - va, t[jj], s_mid);
     const Vec3 fb = HoseAeroLoad(sp.hose_aero, air, u - in.w_A.cross(xb) - vb, t[jj], s_mid);
     force[jj] += -tension * t[jj] + 0.5 * len[jj] * fb;
@@ -120,12 +174,15 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
   // bending springs E = kb (1 - t_a . t_b) between consecutive segments (and the root tangent)
   const double kb = params_.bending_stiffness / l0_;
   if (kb > 0.0) {
+    // at node 1 the spring of the two segments' mean length (l0 to the bit at l_r = l0)
+    const double kb1 = params_.bending_stiffness / (0.5 * (root_length_ + l0_));
     for (int i = 1; i < n_; ++i) {
       const auto a = static_cast<std::size_t>(i);
       const auto b = a + 1;
+      const double k_i = i == 1 ? kb1 : kb;
       const double c = t[a].dot(t[b]);
-      const Vec3 grad_a = -kb * (t[b] - c * t[a]) / len[a];  // dE/d d_a
-      const Vec3 grad_b = -kb * (t[a] - c * t[b]) / len[b];  // dE/d d_b
+      const Vec3 grad_a = -k_i * (t[b] - c * t[a]) / len[a];  // dE/d d_a
+      const Vec3 grad_b = -k_i * (t[a] - c * t[b]) / len[b];  // dE/d d_b
       force[a] -= grad_a;
       force[a - 1] += grad_a;
       force[b] -= grad_b;
@@ -133,17 +190,21 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
     }
     if (params_.root == RootCondition::kClamped) {
       const Vec3& tr = params_.root_tangent_A;
-      const Vec3 grad = -kb * (tr - tr.dot(t[1]) * t[1]) / len[1];
+      const double kb_root = params_.bending_stiffness / root_length_;
+      const Vec3 grad = -kb_root * (tr - tr.dot(t[1]) * t[1]) / len[1];
       force[1] -= grad;
     }
   }
+  // paying out, node 1 accelerates the hose that joins it from rest at the exit
+  if (root_rate_ > 0.0) force[1] -= (0.5 * mu * root_rate_) * NodeVelocity(y, 1);
   // nodes 1..N-1: free masses
   const double m_node = mu * l0_;
   for (int i = 1; i < n_; ++i) {
     const Vec3 x = Node(y, i);
     const Vec3 v = NodeVelocity(y, i);
     const Vec3 a_frame = FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, x, v);
-    const Vec3 acc = force[static_cast<std::size_t>(i)] / m_node + g_A - a_frame;
+    const double m_i = i == 1 ? NodeMass(1) : m_node;
+    const Vec3 acc = force[static_cast<std::size_t>(i)] / m_i + g_A - a_frame;
     double* out = y_dot + 6 * (i - 1);
     for (int k = 0; k < 3; ++k) {
       out[k] = v(k);

@@ -52,6 +52,20 @@
 /// ARKODE, core/sim/reference_simulator.hpp); the axial wave speed sqrt(EA/\mu) ~ 500 m/s makes
 /// the system stiff (highest axial frequency 2 sqrt(EA/(l_0 m_i)) ~ 1300 rad/s at N = 40).
 /// Not real-time safe in its static solve; Derivative() is (noexcept, no allocation).
+///
+/// Variable length (a hose reel at the root; Kamman & Huston 2001). Hose is paid out and taken in
+/// at the root, so the material coordinate from the coupling is conserved: nodes 1..N keep their
+/// material and only the root segment (nodes 0, 1) changes. Its unstretched length l_r (SetRoot;
+/// l_0 until set) replaces l_0 in that segment's strain, the aerodynamic arc length, the bending
+/// springs at the root and at node 1 (at the mean length (l_r + l_0)/2 of the two segments) and
+/// node 1's mass \mu (l_r + l_0)/2; with the reel's rate \dot L the root strain rate gains
+/// -\dot L |d_1| / l_r^2 (unstretched hose moving through the exit), and paying out, node 1
+/// accelerates the hose that joins it from rest at the exit (-\dot m_1 v_1, \dot m_1 = \mu \dot
+/// L / 2; taken in, the hose leaves at node 1's velocity and exerts nothing). The unstretched
+/// length is L = l_r + (N - 1) l_0. TakeInRootNode and PayOutRootNode change the node count
+/// when l_r leaves [l_0/2, 3 l_0/2] (the caller's choice), with every remaining node's position and
+/// velocity unchanged. With l_r = l_0 and \dot L = 0 every expression is the fixed-length one to
+/// the bit.
 
 #include <array>
 #include <functional>
@@ -110,6 +124,30 @@ class ReferenceModel {
   [[nodiscard]] int size() const noexcept { return 6 * n_ + 6; }
   /// Unstretched segment length l_0 [m].
   [[nodiscard]] double segment_length() const noexcept { return l0_; }
+  /// Unstretched length of the root segment l_r [m].
+  [[nodiscard]] double root_length() const noexcept { return root_length_; }
+  /// The reel's rate \dot L the root strain rate and node 1's transport use, + paying out [m/s].
+  [[nodiscard]] double root_rate() const noexcept { return root_rate_; }
+  /// Unstretched hose length L = l_r + (N - 1) l_0 [m].
+  [[nodiscard]] double length() const noexcept { return root_length_ + (n_ - 1) * l0_; }
+  /// Sets the root segment's unstretched length [m] (> 0) and the reel's rate [m/s]. Real-time
+  /// safe.
+  void SetRoot(double root_length_m, double rate_mps) noexcept {
+    root_length_ = root_length_m;
+    root_rate_ = rate_mps;
+  }
+  /// Lumped mass of node i in 0..N [kg]: node 0, the root, holds half the root segment (it is
+  /// fixed, so its mass enters no equation); the basket's mass is not included.
+  [[nodiscard]] double NodeMass(int i) const noexcept;
+  /// Taking in: removes node 1 from the state `y` (size() before, size() after), the root segment
+  /// takes in the second one (l_r += l_0, N -= 1). Every other node, the basket and their
+  /// velocities are unchanged. Returns false (nothing done) at N = 2. Not real-time safe.
+  bool TakeInRootNode(std::vector<double>& y);
+  /// Paying out: inserts a node on the root segment at l_0 from node 1 (l_r -= l_0, N += 1) into
+  /// `y`, its position and velocity by linear interpolation along the segment from the root (at
+  /// rest). Returns false (nothing done) at N = kMaxReferenceSegments or l_r <= l_0. Not real-time
+  /// safe.
+  bool PayOutRootNode(std::vector<double>& y);
   /// Parameters.
   [[nodiscard]] const ReferenceModelParams& params() const noexcept { return params_; }
 
@@ -128,10 +166,13 @@ class ReferenceModel {
   void AirPoints(const double* y, Vec3* points_A) const noexcept;
   /// Tension at the root [N], extrapolated from the first two segments. Real-time safe.
   [[nodiscard]] double RootTension(const double* y) const noexcept;
+  /// The root tension's fall per unit reel rate, -\partial T_root / \partial \dot L [N s/m]:
+  /// the Kelvin-Voigt part of the root segment's strain rate. Real-time safe.
+  [[nodiscard]] double RootTensionPerReelRate(const double* y) const noexcept;
   /// The least segment tension [N] (EA times strain and its Kelvin-Voigt rate). Real-time
   /// safe.
   [[nodiscard]] double LeastTension(const double* y) const noexcept;
-  /// Position at unstretched arc length s [m] (linear between nodes) [m].
+  /// Position at unstretched arc length s from the root [m] (linear between nodes) [m].
   [[nodiscard]] Vec3 PointAt(const double* y, double s) const noexcept;
 
   /// The nodes on the continuous steady shape `steady`, at rest, the basket at its trim (size()).
@@ -147,9 +188,14 @@ class ReferenceModel {
   // tension of segment j in 1..N [N]
   [[nodiscard]] double SegmentTension(const double* y, int j) const noexcept;
 
+  // unstretched length of segment j in 1..N [m]
+  [[nodiscard]] double SegmentLength(int j) const noexcept { return j == 1 ? root_length_ : l0_; }
+
   ReferenceModelParams params_;
   int n_ = 0;
   double l0_ = 0.0;
+  double root_length_ = 0.0;  // l_r [m]
+  double root_rate_ = 0.0;    // \dot L [m/s]
 };
 
 }  // namespace aar

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -35,10 +37,13 @@ ReferenceLoadsInput UniformStream(const SteadyStateParams& sp) {
 }
 
 /// Largest distance [m] of the static nodes from the exact elastic catenary with the basket's
-/// end force at the solved attitude.
-double CatenaryError(int segments) {
+/// end force at the solved attitude; the root segment `root_share` l0 long (a reel's length),
+/// the catenary of the hose's length L = l_r + (N - 1) l0.
+double CatenaryError(int segments, double root_share = 1.0) {
   const ReferenceModelParams p = AeroOffParams(segments);
-  const ReferenceModel model(p);
+  ReferenceModel model(p);
+  const double l_r = root_share * model.segment_length();
+  model.SetRoot(l_r, 0.0);
   const SteadyStateResult steady = SolveFreeSteadyState(p.steady);
   EXPECT_TRUE(steady.ok()) << steady.message;
   std::vector<double> y = model.StateOnSteadyShape(steady);
@@ -64,7 +69,7 @@ double CatenaryError(int segments) {
   EXPECT_LT(model.LeastTension(y.data()), model.RootTension(y.data()));
   EXPECT_GT(model.LeastTension(y.data()), 0.0);
   exact::ElasticCatenary c;
-  c.length = p.steady.length;
+  c.length = model.length();
   c.axial_stiffness = p.steady.axial_stiffness;
   // the hose weight of the lumped end node is counted in the end force, the rest as w (L - l0/2)
   c.weight_per_length = p.steady.linear_density * p.steady.gravity;
@@ -72,7 +77,7 @@ double CatenaryError(int segments) {
   c.end_vertical = end_force.z() - 0.5 * c.weight_per_length * model.segment_length();
   double worst = 0.0;
   for (int i = 1; i <= n; ++i) {
-    const exact::CatenaryPoint e = exact::Catenary(c, i * model.segment_length());
+    const exact::CatenaryPoint e = exact::Catenary(c, l_r + (i - 1) * model.segment_length());
     const Vec3 x = model.Node(y.data(), i);
     worst = std::max(worst, std::hypot(-x.x() - e.x, x.z() - e.z) + std::abs(x.y()));
   }
@@ -96,6 +101,107 @@ TEST(ReferenceModel, AeroOffReproducesTheCatenaryAtSecondOrder) {
   const double kappa = 4.1 * 9.80665 / 900.0;
   const double kCatenaryBound = 30.0 * kappa * l0 / 8.0;
   EXPECT_LT(e40, kCatenaryBound);
+}
+
+TEST(ReferenceModel, AShortOrLongRootSegmentHangsOnTheCatenaryOfItsLength) {
+  // the reel's root segment at the ends of its range before a node is taken in or paid out: its
+  // strain, its node's mass and weight follow l_r, so the hose hangs on the catenary of
+  // L = l_r + (N - 1) l0 with the fixed length's bound (the test above)
+  const double l0 = 30.0 / 40.0;
+  const double kappa = 4.1 * 9.80665 / 900.0;
+  const double kCatenaryBound = 30.0 * kappa * l0 / 8.0;
+  for (const double share : {0.5, 1.5}) {
+    const double e = CatenaryError(40, share);
+    std::printf("[measured] catenary error N=40, root segment %.1f l0: %.3e m\n", share, e);
+    EXPECT_LT(e, kCatenaryBound) << share;
+  }
+}
+
+/// The default hose on its free steady shape with every node moving (a velocity that varies
+/// along the hose), and its state.
+struct MovingHose {
+  ReferenceModel model{ReferenceModelParams{}};
+  std::vector<double> y;
+  MovingHose() {
+    const SteadyStateResult steady = SolveFreeSteadyState(model.params().steady);
+    EXPECT_TRUE(steady.ok()) << steady.message;
+    y = model.StateOnSteadyShape(steady);
+    for (int i = 1; i <= model.segments(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        y[static_cast<std::size_t>(6 * (i - 1) + 3 + k)] = 0.1 * std::sin(0.7 * i + k);
+      }
+    }
+  }
+  [[nodiscard]] double Mass() const {
+    double m = 0.0;
+    for (int i = 0; i <= model.segments(); ++i) m += model.NodeMass(i);
+    return m;
+  }
+};
+
+TEST(ReferenceModel, ANodeTakenInAndPaidOutAgainKeepsTheNodesAndTheMass) {
+  MovingHose h;
+  ReferenceModel& model = h.model;
+  const double mu = model.params().steady.linear_density;
+  const double l0 = model.segment_length();
+  const int n = model.segments();
+  // round-off of summing N + 1 masses of O(mu l0) to O(mu L)
+  const double kMassRoundOff = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * mu * 30.0;
+  EXPECT_NEAR(h.Mass(), mu * model.length(), kMassRoundOff);
+  // taking in: the root segment at 0.45 l0 takes in the second one
+  model.SetRoot(0.45 * l0, -1.0);
+  const std::vector<double> before = h.y;
+  ASSERT_TRUE(model.TakeInRootNode(h.y));
+  EXPECT_EQ(model.segments(), n - 1);
+  EXPECT_DOUBLE_EQ(model.root_length(), 1.45 * l0);
+  EXPECT_NEAR(model.length(), 0.45 * l0 + (n - 1) * l0, kMassRoundOff / mu);
+  EXPECT_NEAR(h.Mass(), mu * model.length(), kMassRoundOff);
+  ASSERT_EQ(h.y.size(), static_cast<std::size_t>(model.size()));
+  // every node but the one taken in, and the basket, exactly where and as fast as they were
+  EXPECT_TRUE(std::equal(h.y.begin(), h.y.end(), before.begin() + 6));
+  // paying out at 1.55 l0: a node on the root segment, l0 from node 1
+  model.SetRoot(1.55 * l0, 1.0);
+  const Vec3 x1 = model.Node(h.y.data(), 1);
+  const Vec3 v1 = model.NodeVelocity(h.y.data(), 1);
+  const std::vector<double> taken_in = h.y;
+  ASSERT_TRUE(model.PayOutRootNode(h.y));
+  EXPECT_EQ(model.segments(), n);
+  EXPECT_NEAR(model.root_length(), 0.55 * l0, kMassRoundOff / mu);
+  EXPECT_NEAR(h.Mass(), mu * model.length(), kMassRoundOff);
+  EXPECT_TRUE(std::equal(taken_in.begin(), taken_in.end(), h.y.begin() + 6));
+  // on the straight root segment, its share of the way out, moving as the segment's point
+  constexpr double kOnSegment = 1e-12;  // [m, m/s]: round-off of the interpolation
+  EXPECT_LT((model.Node(h.y.data(), 1) - x1 * (0.55 / 1.55)).norm(), kOnSegment);
+  EXPECT_LT((model.NodeVelocity(h.y.data(), 1) - v1 * (0.55 / 1.55)).norm(), kOnSegment);
+  // neither below two segments nor with less than a segment's length at the root
+  ReferenceModelParams two;
+  two.segments = 2;
+  ReferenceModel short_hose(two);
+  std::vector<double> y2(static_cast<std::size_t>(short_hose.size()), 0.0);
+  EXPECT_FALSE(short_hose.TakeInRootNode(y2));
+  EXPECT_FALSE(short_hose.PayOutRootNode(y2));  // l_r = l0
+  EXPECT_EQ(short_hose.segments(), 2);
+}
+
+TEST(ReferenceModel, TheReelRateLoadsTheRootThroughItsStrainRate) {
+  // the reel moving unstretched hose through the exit at rate L' strains the root segment at
+  // -L' |d_1| / l_r^2: the root tension falls linearly in L' by RootTensionPerReelRate
+  MovingHose h;
+  ReferenceModel& model = h.model;
+  const double l_r = 0.8 * model.segment_length();
+  model.SetRoot(l_r, 0.0);
+  const double t0 = model.RootTension(h.y.data());
+  const double a = model.RootTensionPerReelRate(h.y.data());
+  const Vec3 d1 = model.Node(h.y.data(), 1);
+  const ReferenceModelParams& p = model.params();
+  const double w = l_r / (l_r + model.segment_length());
+  EXPECT_DOUBLE_EQ(
+      a, (1.0 + w) * p.steady.axial_stiffness * p.internal_damping * d1.norm() / (l_r * l_r));
+  constexpr double kRate = 1.5;  // [m/s]
+  model.SetRoot(l_r, -kRate);
+  // round-off of O(1e3) N tensions
+  constexpr double kTensionRoundOff = 1e-9;  // [N]
+  EXPECT_NEAR(model.RootTension(h.y.data()), t0 + a * kRate, kTensionRoundOff);
 }
 
 /// Lowest three transverse angular frequencies [rad/s] of the hose hanging vertically (no air)
