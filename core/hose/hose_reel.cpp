@@ -92,6 +92,21 @@ HoseSlackOutcome MonitorHoseSlack(const HoseReelParams& p, HoseReelState& state,
   return out;
 }
 
+double HoseReelRate(const HoseReelParams& p, double length_m, double tension_root_N,
+                    double tension_per_rate) noexcept {
+  const double gain = 1.0 / (p.design_stiffness * p.response_time);  // [m/s per N]
+  // soft stops: towards a stop at most the distance left per response time, so the rate is
+  // continuous in the length (an implicit integrator sees no jump at the stop)
+  const double out =
+      std::min(p.max_pay_out_rate, std::max(p.max_length - length_m, 0.0) / p.response_time);
+  const double in =
+      std::min(p.max_take_up_rate, std::max(length_m - p.min_length, 0.0) / p.response_time);
+  const double rate = std::clamp(
+      gain * (tension_root_N - p.set_tension) / (1.0 + gain * std::max(tension_per_rate, 0.0)), -in,
+      out);
+  return std::isfinite(rate) ? rate : 0.0;
+}
+
 HoseReelStatus StepHoseReel(const HoseReelParams& p, HoseReelState& state, const HoseReelInputs& in,
                             double dt, HoseReelOutputs& out, DockingEventBuffer& events) noexcept {
   out = HoseReelOutputs{};

@@ -109,6 +109,17 @@ struct HoseSlackOutcome {
 HoseSlackOutcome MonitorHoseSlack(const HoseReelParams& params, HoseReelState& state,
                                   const HoseReelInputs& in, DockingEventBuffer& events) noexcept;
 
+/// The reel's instantaneous rate [m/s] (+ paying out) at length `length_m` [m], for a hose model
+/// that integrates the reel with its own state: the law of the file comment solved with the root
+/// tension's own response to the rate, T = T_0 - a \dot L (T_0 `tension_root_N` [N] at \dot L = 0,
+/// a = `tension_per_rate` >= 0 [N s/m]: the hose's instantaneous resistance to being reeled), so
+///   \dot L = clamp(g (T_0 - T_s) / (1 + g a), -\dot L_{in}, \dot L_{out}),  g = 1/(k_d \tau),
+/// the unique solution of \dot L = clamp(g (T_0 - a \dot L - T_s)); towards a travel stop the
+/// limit is also the distance left over \tau (a soft stop: the rate is continuous in L, zero on
+/// the stop). Real-time safe.
+[[nodiscard]] double HoseReelRate(const HoseReelParams& params, double length_m,
+                                  double tension_root_N, double tension_per_rate) noexcept;
+
 /// One reel frame of `dt` [s]; a whip warning goes to `events`. Real-time safe.
 HoseReelStatus StepHoseReel(const HoseReelParams& params, HoseReelState& state,
                             const HoseReelInputs& in, double dt, HoseReelOutputs& out,

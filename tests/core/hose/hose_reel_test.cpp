@@ -235,6 +235,27 @@ TEST(HoseReel, TheSlackMonitorAloneWarnsAsTheReelStepAndLeavesTheLength) {
   EXPECT_EQ(monitor.length, p.max_length);  // the monitor never moves the reel
 }
 
+TEST(HoseReel, ItsInstantaneousRateSolvesTheLawWithTheHosesResponse) {
+  const HoseReelParams p;
+  const double gain = 1.0 / (p.design_stiffness * p.response_time);
+  const double mid = 0.5 * (p.min_length + p.max_length);
+  // proportional inside the rate limits; with the hose's response a the solution of
+  // L' = g (T_0 - a L' - T_s): the tension it leaves is T_s + (T_0 - T_s) / (1 + g a)
+  const double t0 = p.set_tension - 20.0;
+  EXPECT_NEAR(HoseReelRate(p, mid, t0, 0.0), gain * (t0 - p.set_tension), kEps);
+  constexpr double kResponse = 700.0;  // [N s/m], the reference hose's root at l_r = l0
+  const double rate = HoseReelRate(p, mid, t0, kResponse);
+  EXPECT_NEAR(rate, gain * (t0 - kResponse * rate - p.set_tension), 1e3 * kEps);
+  // limited, and stopped towards a stop only
+  EXPECT_EQ(HoseReelRate(p, mid, 0.0, 0.0), -p.max_take_up_rate);
+  EXPECT_EQ(HoseReelRate(p, mid, 1e4, 0.0), p.max_pay_out_rate);
+  EXPECT_EQ(HoseReelRate(p, p.max_length, 1e4, 0.0), 0.0);
+  EXPECT_EQ(HoseReelRate(p, p.max_length, 0.0, 0.0), -p.max_take_up_rate);
+  EXPECT_EQ(HoseReelRate(p, p.min_length, 0.0, 0.0), 0.0);
+  EXPECT_EQ(HoseReelRate(p, p.min_length, 1e4, 0.0), p.max_pay_out_rate);
+  EXPECT_EQ(HoseReelRate(p, mid, std::numeric_limits<double>::quiet_NaN(), 0.0), 0.0);
+}
+
 TEST(HoseReel, BadInputIsRejectedAndChangesNothing) {
   const HoseReelParams p;
   HoseReelState s = HoseReelAtTrail(p);
