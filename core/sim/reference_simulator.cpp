@@ -15,6 +15,7 @@
 
 #include "core/atmosphere/isa.hpp"
 #include "core/drogue/basket_body.hpp"
+#include "core/hose/hose_reel.hpp"
 #include "core/hose/modal_model.hpp"
 #include "core/hose/reference_model.hpp"
 #include "core/sim/hose_environment.hpp"
@@ -32,6 +33,10 @@ constexpr double kMaxExcursionShare = 0.5;
 constexpr int kStaticIterations = 30;
 /// Largest internal steps per frame [-].
 constexpr long kMaxStepsPerFrame = 100000;
+
+/// The reel counts as back on its full-trail stop within this [m] (its soft stop approaches it
+/// exponentially with the reel's response time).
+constexpr double kReelAtStop_m = 1e-3;
 
 void SilentErrors(int, const char*, const char*, char*, void*) {}
 
@@ -54,6 +59,7 @@ struct ReferenceSimulatorImpl {
                                   p.source)),
         projection(p.modal, steady),
         model(MakeParams(p, steady)),
+        rest_model(model),
         n(model.size()),
         environment_workspace(std::make_unique<EnvironmentWorkspace>()) {
     // static equilibrium of the discretised model in steady level flight
@@ -77,7 +83,13 @@ struct ReferenceSimulatorImpl {
     if (!std::isfinite(residual)) {
       throw std::runtime_error("reference model of " + p.source + ": no static equilibrium");
     }
-    BuildProjection();
+    x0_rest = model.Node(y_rest.data(), model.segments());
+    reel_params = p.reel;
+    reel_params.max_length = std::min(p.reel.max_length, p.modal.steady.length);
+    reel_params.min_length = std::min(p.reel.min_length, reel_params.max_length);
+    reel = InitialReel();
+    length_m = p.modal.steady.length;
+    BuildProjection(0);
     // the coupling spring against the end node and the basket
     const double end_mass =
         p.modal.steady.drogue.mass + 0.5 * p.modal.steady.linear_density * model.segment_length();
@@ -98,11 +110,43 @@ struct ReferenceSimulatorImpl {
     return p;
   }
 
+  /// The reel at the hose's configured length, at rest.
+  [[nodiscard]] HoseReelState InitialReel() const noexcept {
+    HoseReelState r;
+    r.length = params.modal.steady.length;
+    return r;
+  }
+
   static int Rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void* user) noexcept {
     auto* self = static_cast<ReferenceSimulatorImpl*>(user);
-    if (self->docking_active) self->DockingLoads(t, N_VGetArrayPointer(yv));
-    self->model.Derivative(N_VGetArrayPointer(yv), self->loads, N_VGetArrayPointer(ydot));
+    double* v = N_VGetArrayPointer(yv);
+    double* v_dot = N_VGetArrayPointer(ydot);
+    const double* yy = v + self->lead;
+    if (self->lead != 0) {
+      if (!(v[0] > 0.0)) return 1;  // no root segment left: a smaller step
+      v_dot[0] = self->ReelAt(v[0], yy);
+    }
+    if (self->docking_active) self->DockingLoads(t, yy);
+    self->model.Derivative(yy, self->loads, v_dot + self->lead);
     return 0;
+  }
+
+  /// The reel's rate at root segment length `root_m` and state `yy` (HoseReelRate on the root
+  /// tension and its response to the rate), set into the model with the root. Real-time safe.
+  double ReelAt(double root_m, const double* yy) noexcept {
+    model.SetRoot(root_m, 0.0);
+    const double length = root_m + (model.segments() - 1) * model.segment_length();
+    const double rate =
+        HoseReelRate(reel_params, length, model.RootTension(yy), model.RootTensionPerReelRate(yy));
+    model.SetRoot(root_m, rate);
+    return rate;
+  }
+
+  /// The integrator's vector from y (and the root segment's length while the reel leads it).
+  void LoadVector() noexcept {
+    double* v = N_VGetArrayPointer(y_nv);
+    if (lead != 0) v[0] = model.root_length();
+    std::copy(y.begin(), y.end(), v + lead);
   }
 
   /// The basket of state `yy` as the contact model sees it (mobility unused by ContactForcesAt).
@@ -331,7 +375,7 @@ struct ReferenceSimulatorImpl {
   /// (MonitorCoupledSlack) on the root tension of the end state and the probe's push-in rate
   /// along the last segment.
   void MonitorSlack(double t_end) noexcept {
-    if (report.phase != DockingPhase::kCoupled && !slack.coupled) return;
+    if (report.phase != DockingPhase::kCoupled && !reel.coupled) return;
     const int segments = model.segments();
     const Vec3 x0 = model.Node(y.data(), segments);
     const Vec3 tangent = (x0 - model.Node(y.data(), segments - 1)).normalized();
@@ -343,19 +387,60 @@ struct ReferenceSimulatorImpl {
     si.push_in_rate_mps =
         held >= 0 ? PushInRate(probes[static_cast<std::size_t>(held)].v_AP, tangent) : 0.0;
     si.p_coupling_A = x0;
-    MonitorCoupledSlack(params.reel, slack, si, report, report.counters);
+    MonitorCoupledSlack(params.reel, reel, si, report, report.counters);
+  }
+
+  /// After an accepted frame: while the reel runs, a node taken in or paid out when the root
+  /// segment has left [l0/2, 3 l0/2]; the reel in the integrator's state from the capture until
+  /// it is back on its full-trail stop uncoupled (free at full trail the fixed-length model runs
+  /// alone, to the bit); the integrator rebuilt when its size changes. Not real-time safe on a
+  /// change (the reference is an offline model).
+  void UpdateReel() {
+    bool resized = false;
+    if (lead != 0) {
+      const double l0 = model.segment_length();
+      if (model.root_length() < 0.5 * l0) resized = model.TakeInRootNode(y);
+      if (model.root_length() > 1.5 * l0) resized = model.PayOutRootNode(y);
+    }
+    // back on the soft full-trail stop (within kReelAtStop_m) uncoupled, the reel leaves the state
+    const int want =
+        latch.coupled || (lead != 0 && length_m < reel_params.max_length - kReelAtStop_m) ? 1 : 0;
+    if (want == 0 && lead != 0) model.SetRoot(model.root_length(), 0.0);  // at rest on its stop
+    if (resized || want != lead) {
+      lead = want;
+      Resize();
+    }
+  }
+
+  /// The integrator and the projection at the model's current node count and the reel's lead
+  /// (y already at the new size). Not real-time safe.
+  void Resize() {
+    n = model.size() + lead;
+    retired = RawStats();
+    arkode_owner.reset();
+    solver_owner.reset();
+    matrix_owner.reset();
+    y_owner.reset();
+    CreateIntegrator(time_s);
+    BuildProjection(rest_model.segments() - model.segments());
   }
 
   void BuildIntegrator() {
     context_owner = sundials::MakeContext();
     context = context_owner.get();
+    CreateIntegrator(0.0);
+  }
+
+  /// ARKODE, its state vector, band matrix and solver at size n from time `t0` [s].
+  void CreateIntegrator(double t0) {
     y_owner.reset(sundials::Checked(N_VNew_Serial(n, context), "the reference state vector"));
     y_nv = y_owner.get();
-    std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_nv));
-    arkode_owner.reset(ARKStepCreate(nullptr, &Rhs, 0.0, y_nv, context));
+    LoadVector();
+    arkode_owner.reset(ARKStepCreate(nullptr, &Rhs, t0, y_nv, context));
     arkode = arkode_owner.get();
+    // the reel's equation leads the state and reads nodes 1 and 2: one more upper diagonal
     matrix_owner.reset(
-        SUNBandMatrix(n, kReferenceUpperBandwidth, kReferenceLowerBandwidth, context));
+        SUNBandMatrix(n, kReferenceUpperBandwidth + lead, kReferenceLowerBandwidth, context));
     matrix = matrix_owner.get();
     solver_owner.reset(matrix != nullptr ? SUNLinSol_Band(y_nv, matrix, context) : nullptr);
     solver = solver_owner.get();
@@ -370,16 +455,19 @@ struct ReferenceSimulatorImpl {
     }
   }
 
-  void BuildProjection() {
+  /// The projection of nodes 1..N onto the modal bases; node i is the rest state's node
+  /// i + `rest_offset` (the same material: the reel takes hose in and out at the root).
+  void BuildProjection(int rest_offset) {
     const int segments = model.segments();
     const double length = params.modal.steady.length;
+    rest_node_offset = rest_offset;
     for (int d = 0; d < 3; ++d) {
       const auto dd = static_cast<std::size_t>(d);
       const int nd = projection.functions()[dd];
       Eigen::MatrixXd b(segments, nd);
       frames[dd].resize(static_cast<std::size_t>(segments));
       for (int i = 1; i <= segments; ++i) {
-        const double s = i * model.segment_length();
+        const double s = (i + rest_offset) * model.segment_length();
         frames[dd][static_cast<std::size_t>(i - 1)] = projection.FrameVector(d, s);
         for (int k = 0; k < nd; ++k) b(i - 1, k) = projection.BasisValue(d, k, s / length);
       }
@@ -404,7 +492,8 @@ struct ReferenceSimulatorImpl {
       const auto dd = static_cast<std::size_t>(d);
       for (int i = 1; i <= segments; ++i) {
         const Vec3& e = frames[dd][static_cast<std::size_t>(i - 1)];
-        components[dd](i - 1) = e.dot(model.Node(yy, i) - model.Node(y_rest.data(), i));
+        components[dd](i - 1) =
+            e.dot(model.Node(yy, i) - model.Node(y_rest.data(), i + rest_node_offset));
         rates[dd](i - 1) = e.dot(model.NodeVelocity(yy, i));
       }
       coefficients[dd].noalias() = pinv[dd] * components[dd];
@@ -426,7 +515,7 @@ struct ReferenceSimulatorImpl {
     o.v_WD = frame.v_WH + frame.R_WA * (x0_dot + frame.w_A.cross(x0));
     o.q_WD = Quat(R_WD);
     o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + omega));
-    o.hose_length_m = params.modal.steady.length;
+    o.hose_length_m = length_m;
     o.tension_root_N = model.RootTension(yy);
     o.least_tension_N = model.LeastTension(yy);
     PublishDocking(report, o);
@@ -460,8 +549,10 @@ struct ReferenceSimulatorImpl {
       loads.density = Isa(params.atmosphere, in.tanker.pressure_altitude_m).density;
       BeginDocking(in, frame, dt);
       const DockingSnapshot before = SaveDocking();
+      const double root_before = model.root_length();
+      const double root_rate_before = model.root_rate();
       double* yv = N_VGetArrayPointer(y_nv);
-      std::copy(y.begin(), y.end(), yv);
+      LoadVector();
       double t_reached = time_s;
       const bool ok = ARKStepSetStopTime(arkode, t_end) == ARK_SUCCESS &&
                       ARKStepEvolve(arkode, t_end, y_nv, &t_reached, ARK_NORMAL) >= 0;
@@ -471,31 +562,37 @@ struct ReferenceSimulatorImpl {
       } else if (!std::all_of(yv, yv + n, [](double v) { return std::isfinite(v); })) {
         status = SimStatus::kNonFinite;
       } else {
-        const Vec3 x0(yv[6 * (segments - 1)], yv[6 * (segments - 1) + 1],
-                      yv[6 * (segments - 1) + 2]);
-        if (!((x0 - model.Node(y_rest.data(), segments)).norm() <
-              kMaxExcursionShare * params.modal.steady.length)) {
+        const double* end = yv + lead + 6 * (segments - 1);
+        const Vec3 x0(end[0], end[1], end[2]);
+        if (!((x0 - x0_rest).norm() < kMaxExcursionShare * params.modal.steady.length)) {
           status = SimStatus::kOutOfRange;
         }
       }
       if (status != SimStatus::kOk) {
-        std::copy(y.begin(), y.end(), yv);
+        model.SetRoot(root_before, root_rate_before);
+        LoadVector();
         ARKStepReset(arkode, time_s, y_nv);
         RestoreDocking(before);
         outputs.status = status;
         return status;
       }
-      std::copy(yv, yv + n, y.begin());
+      std::copy(yv + lead, yv + n, y.begin());
+      if (lead != 0) {
+        reel.rate = ReelAt(yv[0], y.data());
+        reel.length = model.length();
+        length_m = reel.length;
+      }
       EndDocking(t_end, dt);
       MonitorSlack(t_end);
     } else {
-      std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_nv));
+      LoadVector();
       ARKStepReset(arkode, t_end, y_nv);
       report.events.Clear();
     }
     environment.Advance(frame, state_env);
     time_s = t_end;
     ++frame_count;
+    if (!in.freeze) UpdateReel();
     // frame A at the end of the step, the instant the outputs are stamped
     UpdateOutputs(FrameAfter(frame, dt));
     outputs.status = SimStatus::kOk;
@@ -520,7 +617,8 @@ struct ReferenceSimulatorImpl {
     latch = CouplingLatchState{};
     contact_state = DockingContactState{};
     report = SimDockingReport{};
-    slack = HoseReelState{};
+    reel = InitialReel();
+    length_m = params.modal.steady.length;
     slots.fill(ProbeSlot{});
     coupling_preload_A.setZero();
     slot_ids.fill(0);
@@ -531,19 +629,28 @@ struct ReferenceSimulatorImpl {
     time_s = 0.0;
     frame_count = 0;
     state_env = environment.MakeState();
-    std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_nv));
+    const bool resized = model.segments() != rest_model.segments() || lead != 0;
+    model = rest_model;
+    lead = 0;
+    if (resized) Resize();
+    LoadVector();
     ARKStepReset(arkode, 0.0, y_nv);
+    retired = ReferenceIntegratorStats{};
     stats_base = RawStats();
     UpdateOutputs(HoseFrame{});
     outputs.status = SimStatus::kOk;
   }
 
+  /// The integrator's work counters, those of integrators retired by Resize included.
   ReferenceIntegratorStats RawStats() const noexcept {
     ReferenceIntegratorStats s;
     long fe = 0;
     ARKStepGetNumSteps(arkode, &s.steps);
     ARKStepGetNumRhsEvals(arkode, &fe, &s.rhs_evaluations);
     ARKStepGetNumJacEvals(arkode, &s.jacobian_updates);
+    s.steps += retired.steps;
+    s.rhs_evaluations += retired.rhs_evaluations;
+    s.jacobian_updates += retired.jacobian_updates;
     return s;
   }
 
@@ -552,6 +659,7 @@ struct ReferenceSimulatorImpl {
   SteadyStateResult steady;
   ModalModel projection;
   ReferenceModel model;
+  ReferenceModel rest_model;  // the model at its configured length (N, l_r = l0)
   int n = 0;
   std::unique_ptr<EnvironmentWorkspace> environment_workspace;  // scratch of the air sampling
   std::vector<double> y_rest, y;
@@ -567,6 +675,14 @@ struct ReferenceSimulatorImpl {
   std::array<Eigen::VectorXd, 3> components, rates, coefficients, coefficient_rates;
   SimOutputs outputs;
   ReferenceIntegratorStats stats_base;
+  ReferenceIntegratorStats retired;  // the work of integrators Resize replaced
+  Vec3 x0_rest = Vec3::Zero();       // the coupling point at the static equilibrium [m]
+  int rest_node_offset = 0;          // node i is the rest state's node i + this (taken in) [-]
+  // the reel (core/hose/hose_reel.hpp): its travel capped at the configured hose length
+  HoseReelParams reel_params;
+  HoseReelState reel;     // its length and rate at the frame end, the slack monitor's episode
+  double length_m = 0.0;  // unstretched hose length L at the current frame end [m]
+  int lead = 0;           // 1: the root segment's length leads the integrator's state [-]
   // docking (core/sim/sim_docking.hpp): the frame's probes in their slots, the contact's canopy
   // sides, the latch
   bool docking_active = false;
@@ -583,7 +699,6 @@ struct ReferenceSimulatorImpl {
   Vec3 coupling_preload_A = Vec3::Zero();  // the spring's preload (CouplingPreloadAfter) [N]
   double capture_time_s = 0.0;
   SimDockingReport report;
-  HoseReelState slack;  // the slack monitor's episode and peak tension
   // owners in creation order: members die in reverse order, so ARKStep goes first and the
   // context, which everything was made from, last
   sundials::Context context_owner;
@@ -612,7 +727,7 @@ double ReferenceSimulator::dt() const noexcept { return impl_->environment.dt();
 void ReferenceSimulator::Reset() { impl_->Reset(); }
 
 void ReferenceSimulator::ShapeA(int count, Vec3* points_A) const {
-  const double length = impl_->params.modal.steady.length;
+  const double length = impl_->length_m;
   for (int i = 0; i < count; ++i) {
     const double s = count > 1 ? length * i / (count - 1) : 0.0;
     points_A[i] = impl_->model.PointAt(impl_->y.data(), s);
@@ -640,10 +755,10 @@ ReferenceLoadsInput ReferenceSimulator::SteadyLoads() const {
   const HoseEnvironment calm(std::move(calm_params));
   const SimInputs level = SteadyFlightInputs(r.params.flight);
   const HoseFrame frame = calm.Frame(level.tanker, calm.MakeState());
-  const int segments = r.model.segments();
+  const int segments = r.rest_model.segments();
   std::vector<Vec3> points(static_cast<std::size_t>(segments + 1));
   std::vector<Vec3> air(points.size());
-  r.model.AirPoints(r.y_rest.data(), points.data());
+  r.rest_model.AirPoints(r.y_rest.data(), points.data());
   const auto scratch = std::make_unique<EnvironmentWorkspace>();
   if (!calm.Air(level, frame, calm.MakeState(), *scratch, points, air)) {
     throw std::runtime_error("reference model of " + r.params.source +

@@ -238,7 +238,8 @@ struct CoupledEquilibrium {
 
 /// Moves the latched probe from where it is to `target_A` along a cosine ramp over `move_s`, holds
 /// it there for `hold_s` and solves the held-end steady state at the hold point (the tip centre:
-/// the latch has centred the capture offset by then).
+/// the latch has centred the capture offset by then) for the hose length the simulator ends
+/// with (a reel's; the configured one while it stays on its stop).
 inline CoupledEquilibrium SettleCoupled(DockingRun& run, const Vec3& target_A, double move_s,
                                         double hold_s) {
   const Vec3 start = run.tip_A();
@@ -274,7 +275,9 @@ inline CoupledEquilibrium SettleCoupled(DockingRun& run, const Vec3& target_A, d
   e.p_AD = o.p_AD;
   e.tension_root_N = o.tension_root_N;
   e.tension_swing_N = t_max - t_min;
-  e.held = SolveHeldSteadyState(SteadyStateParamsFromConfig(run.config()), target_A);
+  SteadyStateParams held = SteadyStateParamsFromConfig(run.config());
+  held.length = o.hose_length_m;
+  e.held = SolveHeldSteadyState(held, target_A);
   return e;
 }
 

@@ -406,12 +406,36 @@ TEST(ReferenceDocking, TheCoupledSteadyStateIsTheHeldEndSteadyState) {
     const test::CoupledEquilibrium e = test::SettleCoupled(run, probe.at_A, 2.0, 20.0);
     ASSERT_TRUE(e.held.ok()) << e.held.message;
     test::PrintEquilibrium("reference", probe, e);
-    // 0.1 m up, a push-in: the hose, at half the tension, does not settle within the 20 s
-    // (docs/validation.md)
-    if (!probe.held_to_acceptance) continue;
+    // 0.1 m up, a push-in: the reel takes in until the root tension is its set value, and the
+    // held end is solved at the reel's length (the modal model, at its fixed length, does not
+    // meet it)
     EXPECT_LE(e.position_error_m(), kPosition);
     EXPECT_LE(e.tension_error(), kTension);
   }
+}
+
+TEST(ReferenceReel, TheCoupledSteadyStatePushedInIsTheHeldEndSteadyStateAtTheReelsLength) {
+  // issue acceptance: 1 mm and 1 % root tension against `aar_sim steady --hold` at the probe
+  // position 1.5 m pushed in along the basket axis, with the length the reel settled at; the
+  // push-in over 10 s (a cosine ramp, at most 0.24 m/s), then 10 s held
+  constexpr double kPosition = 1e-3;  // [m]
+  constexpr double kTension = 0.01;   // [-]
+  test::DockingRun run(
+      test::FreeStreamOverrides({"reference.segments=" + std::to_string(kTestSegments)}),
+      HoseModelKind::kReference);
+  test::EventLog log;
+  ASSERT_GE(test::Approach(run, log, 1.5, Vec3::Zero()), 0);
+  const test::EquilibriumProbe probe{"1.5 m in", run.tip_A() + 1.5 * run.axis_A(), true};
+  const test::CoupledEquilibrium e = test::SettleCoupled(run, probe.at_A, 10.0, 10.0);
+  ASSERT_TRUE(e.held.ok()) << e.held.message;
+  test::PrintEquilibrium("reference", probe, e);
+  const auto& ref = dynamic_cast<const ReferenceSimulator&>(run.sim());
+  std::printf("[measured] reel length %.4f m, %d segments\n", run.sim().outputs().hose_length_m,
+              ref.model().segments());
+  EXPECT_LT(run.sim().outputs().hose_length_m, run.params().modal.steady.length - 1.0);
+  EXPECT_LT(ref.model().segments(), kTestSegments);
+  EXPECT_LE(e.position_error_m(), kPosition);
+  EXPECT_LE(e.tension_error(), kTension);
 }
 
 TEST(ReferenceDocking, OfTwoReceiversAtTheBasketTheFirstCaptureWinsTheOtherOnlyTouches) {
