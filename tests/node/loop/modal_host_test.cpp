@@ -43,9 +43,11 @@ void Fly(ModalHost& host, const Scenario& scenario, const Config& config, double
 // Free-running, the worker's build takes a few frames: step until it has been swapped in.
 void FlyUntilSwapped(ModalHost& host, const Scenario& scenario, const Config& config, double& t,
                      std::uint64_t swaps) {
-  constexpr int kMaxFrames = 2000;  // bounds a failing run only (a build takes ~30 ms)
+  // bounded in wall time, not frames: a build takes ~30 ms optimised, but under the sanitizers
+  // on a loaded machine the worker's build took longer than 2000 frames of the loop
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   const double dt = host.active().dt();
-  for (int i = 0; i < kMaxFrames && host.relinearisations() < swaps; ++i) {
+  while (host.relinearisations() < swaps && std::chrono::steady_clock::now() < deadline) {
     Fly(host, scenario, config, t, 1);
     t += dt;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -79,8 +81,8 @@ TEST(ModalHost, ResetReturnsToTheSteadyStateWithoutAllocatingAndTimeGoesOn) {
 
 TEST(ModalHost, ReLinearisesInATurnOffTheLoopThreadAndPublishesEachNewModelFirst) {
   const Config config = DefaultConfig();
+  std::vector<std::uint32_t> published;  // outlives the host, whose worker thread appends to it
   ModalHost host(config);
-  std::vector<std::uint32_t> published;
   host.SetModelPublisher([&](const HoseDescriptionData& d) { published.push_back(d.revision); });
   const Scenario turn = LoadScenario(Source("config/scenarios/turn15.yaml"));
   double t = 0.0;
