@@ -60,7 +60,7 @@ inline constexpr double kMaxTickTime_s = 3.2e7;
 /// Queue capacities (powers of two) [-].
 inline constexpr std::size_t kInputRingCapacity = 2048;  ///< aircraft samples between frames
 inline constexpr std::size_t kTickRingCapacity = 256;    ///< frame ticks
-inline constexpr std::size_t kStateRingCapacity = 512;   ///< HoseState records to publish (1 s at 500 Hz)
+inline constexpr std::size_t kStateRingCapacity = 512;   ///< HoseStates to publish (1 s, 500 Hz)
 inline constexpr std::size_t kHealthRingCapacity = 8;    ///< health records to publish
 inline constexpr std::size_t kEventRingCapacity = 64;    ///< coupling events to publish
 inline constexpr std::size_t kControlRingCapacity = 16;  ///< operator commands
