@@ -35,23 +35,23 @@ ReferenceModel::ReferenceModel(const ReferenceModelParams& params)
 
 Vec3 ReferenceModel::Node(const double* y, int i) const noexcept {
   if (i <= 0) return Vec3::Zero();
-  const double* p = y + 6 * (i - 1);
+  const double* p = y + StateIndex(i, 0);
   return Vec3(p[0], p[1], p[2]);
 }
 
 Vec3 ReferenceModel::NodeVelocity(const double* y, int i) const noexcept {
   if (i <= 0) return Vec3::Zero();
-  const double* p = y + 6 * (i - 1) + 3;
+  const double* p = y + StateIndex(i, 3);
   return Vec3(p[0], p[1], p[2]);
 }
 
 Vec3 ReferenceModel::Axis(const double* y) const noexcept {
-  const double* p = y + 6 * n_;
+  const double* p = y + StateIndex(n_ + 1, 0);
   return Vec3(p[0], p[1], p[2]).normalized();
 }
 
 Vec3 ReferenceModel::AngularVelocity(const double* y) const noexcept {
-  const double* p = y + 6 * n_ + 3;
+  const double* p = y + StateIndex(n_ + 1, 3);
   const Vec3 a = Axis(y);
   const Vec3 w(p[0], p[1], p[2]);
   return w - w.dot(a) * a;
@@ -205,7 +205,7 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
     const Vec3 a_frame = FrameAcceleration(in.a_origin_A, in.w_A, in.dw_A, x, v);
     const double m_i = i == 1 ? NodeMass(1) : m_node;
     const Vec3 acc = force[static_cast<std::size_t>(i)] / m_i + g_A - a_frame;
-    double* out = y_dot + 6 * (i - 1);
+    double* out = y_dot + StateIndex(i, 0);
     for (int k = 0; k < 3; ++k) {
       out[k] = v(k);
       out[3 + k] = acc(k);
@@ -245,13 +245,13 @@ void ReferenceModel::Derivative(const double* y, const ReferenceLoadsInput& in,
   rhs.tail<2>() = p.transpose() * moment;
   const Eigen::Matrix<double, 5, 1> sol = lhs.ldlt().solve(rhs);
   const Vec3 beta_dot = p * sol.tail<2>();
-  double* out = y_dot + 6 * (n_ - 1);
+  double* out = y_dot + StateIndex(n_, 0);
   for (int k = 0; k < 3; ++k) {
     out[k] = v0(k);
     out[3 + k] = sol(k);
   }
   const Vec3 axis_dot = omega.cross(axis);
-  double* basket = y_dot + 6 * n_;
+  double* basket = y_dot + StateIndex(n_ + 1, 0);
   for (int k = 0; k < 3; ++k) {
     basket[k] = axis_dot(k);
     basket[3 + k] = beta_dot(k);
@@ -267,11 +267,11 @@ std::vector<double> ReferenceModel::StateOnSteadyShape(const SteadyStateResult& 
     const int j = std::min(static_cast<int>(x), last - 1);
     const double f = x - j;
     const Vec3 p = (1.0 - f) * samples[static_cast<std::size_t>(j)].p_A +
-                   f * samples[static_cast<std::size_t>(j + 1)].p_A;
-    for (int k = 0; k < 3; ++k) y[static_cast<std::size_t>(6 * (i - 1) + k)] = p(k);
+                   f * samples[static_cast<std::size_t>(j) + 1].p_A;
+    for (int k = 0; k < 3; ++k) y[StateIndex(i, k)] = p(k);
   }
   const Vec3 axis = steady.drogue.axis_forward.normalized();
-  for (int k = 0; k < 3; ++k) y[static_cast<std::size_t>(6 * n_ + k)] = axis(k);
+  for (int k = 0; k < 3; ++k) y[StateIndex(n_ + 1, k)] = axis(k);
   return y;
 }
 
@@ -283,7 +283,7 @@ double ReferenceModel::SolveStatic(const ReferenceAirSampler& air, ReferenceLoad
   const Vec3 e2 = axis0.cross(e1);
   // unknowns: node positions, two rotations of the axis from axis0
   Eigen::VectorXd z(nu);
-  for (int i = 1; i <= n_; ++i) z.segment<3>(3 * (i - 1)) = Node(y.data(), i);
+  for (int i = 1; i <= n_; ++i) z.segment<3>(3 * Eigen::Index{i - 1}) = Node(y.data(), i);
   z(nu - 2) = 0.0;
   z(nu - 1) = 0.0;
   std::vector<double> work(y.size(), 0.0);
@@ -294,23 +294,22 @@ double ReferenceModel::SolveStatic(const ReferenceAirSampler& air, ReferenceLoad
     std::fill(work.begin(), work.end(), 0.0);
     for (int i = 1; i <= n_; ++i) {
       for (int k = 0; k < 3; ++k) {
-        work[static_cast<std::size_t>(6 * (i - 1) + k)] = zz(3 * (i - 1) + k);
+        work[StateIndex(i, k)] = zz(3 * (i - 1) + k);
       }
     }
     const Vec3 axis = RotateByVector(zz(nu - 2) * e1 + zz(nu - 1) * e2, axis0);
-    for (int k = 0; k < 3; ++k) work[static_cast<std::size_t>(6 * n_ + k)] = axis(k);
+    for (int k = 0; k < 3; ++k) work[StateIndex(n_ + 1, k)] = axis(k);
   };
   auto residual = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& r) {
     fill(zz);
     Derivative(work.data(), in, y_dot.data());
     for (int i = 1; i <= n_; ++i) {
       for (int k = 0; k < 3; ++k) {
-        r(3 * (i - 1) + k) = y_dot[static_cast<std::size_t>(6 * (i - 1) + 3 + k)];
+        r(3 * (i - 1) + k) = y_dot[StateIndex(i, 3 + k)];
       }
     }
-    const Vec3 alpha(y_dot[static_cast<std::size_t>(6 * n_ + 3)],
-                     y_dot[static_cast<std::size_t>(6 * n_ + 4)],
-                     y_dot[static_cast<std::size_t>(6 * n_ + 5)]);
+    const Vec3 alpha(y_dot[StateIndex(n_ + 1, 3)], y_dot[StateIndex(n_ + 1, 4)],
+                     y_dot[StateIndex(n_ + 1, 5)]);
     r(nu - 2) = alpha.dot(e1);
     r(nu - 1) = alpha.dot(e2);
   };

@@ -68,6 +68,7 @@
 /// the bit.
 
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -122,6 +123,12 @@ class ReferenceModel {
   [[nodiscard]] int segments() const noexcept { return n_; }
   /// Length of the state vector 6N + 6 [-].
   [[nodiscard]] int size() const noexcept { return 6 * n_ + 6; }
+  /// Index [-] in the state vector of component k of node i (1-based; k 0..2 position, 3..5
+  /// velocity); the basket's six states follow node N as "node N + 1" (0..2 axis, 3..5 angular
+  /// velocity).
+  [[nodiscard]] static constexpr std::size_t StateIndex(int i, int k) noexcept {
+    return 6 * static_cast<std::size_t>(i - 1) + static_cast<std::size_t>(k);
+  }
   /// Unstretched segment length l_0 [m].
   [[nodiscard]] double segment_length() const noexcept { return l0_; }
   /// Unstretched length of the root segment l_r [m].

@@ -412,6 +412,18 @@ struct ReferenceSimulatorImpl {
     }
   }
 
+  /// UpdateReel with a failed rebuild (memory, ARKODE's set-up) reported, not thrown: the
+  /// simulator then answers kSolverFailure until Reset.
+  bool UpdateReelOrFail() noexcept {
+    try {
+      UpdateReel();
+      return true;
+    } catch (...) {
+      rebuild_failed = true;
+      return false;
+    }
+  }
+
   /// The integrator and the projection at the model's current node count and the reel's lead
   /// (y already at the new size). Not real-time safe.
   void Resize() {
@@ -522,6 +534,10 @@ struct ReferenceSimulatorImpl {
   }
 
   SimStatus Step(const SimInputs& in) noexcept {
+    if (rebuild_failed) {
+      outputs.status = SimStatus::kSolverFailure;  // until Reset
+      return outputs.status;
+    }
     if (!KinematicsFinite(in.tanker) || !ReceiversFinite(in)) {
       outputs.status = SimStatus::kBadInput;
       return outputs.status;
@@ -532,7 +548,7 @@ struct ReferenceSimulatorImpl {
     if (!in.freeze) {
       const int segments = model.segments();
       model.AirPoints(y.data(), points.data());
-      const auto count = static_cast<std::size_t>(segments + 1);
+      const auto count = static_cast<std::size_t>(segments) + 1;
       if (!environment.Air(in, frame, state_env, *environment_workspace,
                            std::span<const Vec3>(points.data(), count),
                            std::span<Vec3>(air.data(), count))) {
@@ -562,7 +578,7 @@ struct ReferenceSimulatorImpl {
       } else if (!std::all_of(yv, yv + n, [](double v) { return std::isfinite(v); })) {
         status = SimStatus::kNonFinite;
       } else {
-        const double* end = yv + lead + 6 * (segments - 1);
+        const double* end = yv + lead + ReferenceModel::StateIndex(segments, 0);
         const Vec3 x0(end[0], end[1], end[2]);
         if (!((x0 - x0_rest).norm() < kMaxExcursionShare * params.modal.steady.length)) {
           status = SimStatus::kOutOfRange;
@@ -592,7 +608,10 @@ struct ReferenceSimulatorImpl {
     environment.Advance(frame, state_env);
     time_s = t_end;
     ++frame_count;
-    if (!in.freeze) UpdateReel();
+    if (!in.freeze && !UpdateReelOrFail()) {
+      outputs.status = SimStatus::kSolverFailure;
+      return outputs.status;
+    }
     // frame A at the end of the step, the instant the outputs are stamped
     UpdateOutputs(FrameAfter(frame, dt));
     outputs.status = SimStatus::kOk;
@@ -632,7 +651,8 @@ struct ReferenceSimulatorImpl {
     const bool resized = model.segments() != rest_model.segments() || lead != 0;
     model = rest_model;
     lead = 0;
-    if (resized) Resize();
+    if (resized || rebuild_failed) Resize();
+    rebuild_failed = false;
     LoadVector();
     ARKStepReset(arkode, 0.0, y_nv);
     retired = ReferenceIntegratorStats{};
@@ -676,6 +696,7 @@ struct ReferenceSimulatorImpl {
   SimOutputs outputs;
   ReferenceIntegratorStats stats_base;
   ReferenceIntegratorStats retired;  // the work of integrators Resize replaced
+  bool rebuild_failed = false;       // a Resize threw: Step fails until Reset
   Vec3 x0_rest = Vec3::Zero();       // the coupling point at the static equilibrium [m]
   int rest_node_offset = 0;          // node i is the rest state's node i + this (taken in) [-]
   // the reel (core/hose/hose_reel.hpp): its travel capped at the configured hose length

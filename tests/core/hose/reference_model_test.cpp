@@ -128,7 +128,7 @@ struct MovingHose {
     y = model.StateOnSteadyShape(steady);
     for (int i = 1; i <= model.segments(); ++i) {
       for (int k = 0; k < 3; ++k) {
-        y[static_cast<std::size_t>(6 * (i - 1) + 3 + k)] = 0.1 * std::sin(0.7 * i + k);
+        y[ReferenceModel::StateIndex(i, 3 + k)] = 0.1 * std::sin(0.7 * i + k);
       }
     }
   }
@@ -223,9 +223,9 @@ std::array<double, 3> HangingFrequencies(int segments) {
     // segment i carries the basket and the hose nodes below it
     const double tension = p.steady.gravity * m + w * (p.steady.length - (i - 0.5) * l0);
     z += l0 * (1.0 + tension / p.steady.axial_stiffness);
-    y[static_cast<std::size_t>(6 * (i - 1) + 2)] = z;
+    y[ReferenceModel::StateIndex(i, 2)] = z;
   }
-  y[static_cast<std::size_t>(6 * segments)] = -1.0;  // basket axis horizontal, no air
+  y[ReferenceModel::StateIndex(segments + 1, 0)] = -1.0;  // basket axis horizontal, no air
   ReferenceLoadsInput still;
   still.air_A.fill(Vec3::Zero());
   still.density = 0.0;

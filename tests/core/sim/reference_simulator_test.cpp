@@ -98,7 +98,7 @@ TEST(ReferenceSimulator, ItsSteadyLoadsHoldItsEquilibrium) {
   double worst = 0.0;
   for (int i = 1; i <= model.segments(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      worst = std::max(worst, std::abs(y_dot[static_cast<std::size_t>(6 * (i - 1) + 3 + k)]));
+      worst = std::max(worst, std::abs(y_dot[ReferenceModel::StateIndex(i, 3 + k)]));
     }
   }
   EXPECT_LT(worst, kResidualBound);
