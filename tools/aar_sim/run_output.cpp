@@ -183,7 +183,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   history << "time_s,frame,trail_m,lateral_m,drop_m,p_WD_north_m,p_WD_east_m,"
              "p_WD_down_m,v_WD_north_mps,v_WD_east_mps,v_WD_down_mps,"
              "tension_root_N,status,receiver,probe_trail_m,probe_lateral_m,"
-             "probe_drop_m,coupling,slack_predicted,least_tension_N\n";
+             "probe_drop_m,coupling,slack_predicted,least_tension_N,hose_length_m\n";
   events.precision(10);
   events << "time_s,kind,receiver,closure_speed_mps,force_N,location,impulse_Ns,offset_m,"
             "whip_risk,p_trail_m,p_lateral_m,p_drop_m\n";
@@ -198,6 +198,7 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   std::int64_t slack_frames = 0;                 // rows with slack_predicted
   double first_slack_s = -1.0;                   // the first of them [s]
   double least_tension = first.least_tension_N;  // over the run [N]
+  double length_min = first.hose_length_m;       // deployed length over the run [m]
   const auto summary = RunScenario(
       sim, scenario, geometry, [&](std::int64_t k, const SimInputs& in, const SimOutputs& o) {
         any_receiver = any_receiver || in.receiver_present;
@@ -213,9 +214,11 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
                      << o.tension_root_N << ',' << SimStatusName(o.status) << ','
                      << (in.receiver_present ? 1 : 0) << ',' << probe_tld.x() << ','
                      << probe_tld.y() << ',' << probe_tld.z() << ',' << static_cast<int>(o.coupling)
-                     << ',' << (o.slack_predicted ? 1 : 0) << ',' << o.least_tension_N << '\n';
+                     << ',' << (o.slack_predicted ? 1 : 0) << ',' << o.least_tension_N << ','
+                     << o.hose_length_m << '\n';
         history_line.WriteTo(history);
         least_tension = std::min(least_tension, o.least_tension_N);
+        length_min = std::min(length_min, o.hose_length_m);
         if (o.slack_predicted) {
           if (slack_frames == 0) first_slack_s = o.sim_time_s;
           ++slack_frames;
@@ -271,6 +274,8 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   j["relinearisations"] = relinearising ? relinearising->relinearisations() : 0;
   j["slack_predicted_frames"] = slack_frames;
   j["least_tension_N"] = least_tension;
+  j["hose_length_min_m"] = length_min;
+  j["hose_length_final_m"] = sim.outputs().hose_length_m;
   if (slack_frames > 0) j["first_slack_predicted_s"] = first_slack_s;
   j["model_revision"] = sim.outputs().model_revision;
   j["final_state_hash"] = FinalStateHash(sim);

@@ -1,5 +1,6 @@
 #include "tools/aar_sim/run_output.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -54,12 +55,23 @@ TEST(RunAndWrite, WritesTheFilesOfARunAndItsSummary) {
   EXPECT_EQ(j["final_state_hash"], FinalStateHash(*sim));
   EXPECT_LE(j["basket_lateral_min_m"].get<double>(), j["basket_lateral_max_m"].get<double>());
   EXPECT_EQ(nlohmann::json::parse(Read(fs::path(options.out) / "summary.json")), j);
-  // a header and one row per frame
+  // the deployed length: the configured one on a free flight
+  const double length_m = config.hose.length_m;
+  EXPECT_EQ(j["hose_length_min_m"].get<double>(), length_m);
+  EXPECT_EQ(j["hose_length_final_m"].get<double>(), length_m);
+  // a header and one row per frame, each with a field per column; the length last
   std::istringstream history(Read(fs::path(options.out) / "history.csv"));
   std::string line;
-  std::int64_t lines = 0;
-  while (std::getline(history, line)) ++lines;
-  EXPECT_EQ(lines, kFrames + 1);
+  std::getline(history, line);
+  const auto columns = std::count(line.begin(), line.end(), ',') + 1;
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "hose_length_m");
+  std::int64_t rows = 0;
+  while (std::getline(history, line)) {
+    ++rows;
+    ASSERT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns) << line;
+    EXPECT_DOUBLE_EQ(std::stod(line.substr(line.rfind(',') + 1)), length_m) << line;
+  }
+  EXPECT_EQ(rows, kFrames);
 }
 
 TEST(RunAndWrite, ARunOnASharedModelWritesTheSameFilesAsARunOnItsOwn) {
