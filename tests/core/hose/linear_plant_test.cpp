@@ -5,6 +5,7 @@
 #include <complex>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,12 @@ struct StiffnessCase {
   const char* hose;        ///< "illustrative" or "default"
   double axial_stiffness;  ///< EA [N]
 };
+
+/// GoogleTest's name of a case's parameter (not its bytes: CTest's test names stay the same
+/// from build to build).
+void PrintTo(const StiffnessCase& c, std::ostream* os) {
+  *os << c.hose << " EA " << c.axial_stiffness << " N";
+}
 
 class ModalAgainstReferenceModes : public ::testing::TestWithParam<StiffnessCase> {};
 

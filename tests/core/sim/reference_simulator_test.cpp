@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -271,6 +272,10 @@ struct ScenarioCase {
   const char* name;
   double window_s;
 };
+
+/// GoogleTest's name of a case's parameter (not its bytes: CTest's test names stay the same
+/// from build to build).
+void PrintTo(const ScenarioCase& c, std::ostream* os) { *os << c.name; }
 
 class ModalVersusReference : public ::testing::TestWithParam<ScenarioCase> {};
 

@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -156,6 +157,12 @@ struct DockingScenarioCase {
   int missed_approaches;  ///< missed approaches [-]
   int whip_warnings;      ///< hose whip warnings [-]
 };
+
+/// GoogleTest's name of a case's parameter (not its bytes: CTest's test names stay the same
+/// from build to build).
+void PrintTo(const DockingScenarioCase& c, std::ostream* os) {
+  *os << c.scenario << " --model " << c.model;
+}
 
 class AarSimDockingScenario : public ::testing::TestWithParam<DockingScenarioCase> {};
 
