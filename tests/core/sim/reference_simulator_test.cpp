@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <string>
 
@@ -417,6 +418,186 @@ TEST(ReferenceDocking, TheCoupledSteadyStateIsTheHeldEndSteadyState) {
     EXPECT_LE(e.position_error_m(), kPosition);
     EXPECT_LE(e.tension_error(), kTension);
   }
+}
+
+// ---- the reel in the loop: a push-in changes the hose's length ----
+
+/// Closure speed of the captures the push-in runs start from [m/s].
+constexpr double kPushInCapture_mps = 1.5;
+
+/// A receiver's push-in after a centred capture at kPushInCapture_mps: the probe goes on along
+/// the basket axis without stopping, its speed eased by cosine ramps of `ramp_s` from the capture's
+/// to `speed` [m/s] and, `distance` [m] after the capture, back to rest, then holds for `hold_s`
+/// (a receiver of some tonnes changes its closure speed over a second or so: the ramps' peak
+/// deceleration pi speed / (2 ramp_s) is 0.24 g at 1.5 m/s over 1 s). Per frame: the root
+/// tension, the reel's length, the coupling point's step against the probe's and the node count.
+struct PushInRun {
+  std::vector<double> tension_N, least_N, length_m, time_s;
+  std::vector<int> segments;
+  std::vector<double> step_excess_m;   // per frame |step x0| - |step probe| [m]
+  double worst_merge_excess_m = -1.0;  // its largest over the frames that changed the node count
+  double peak_N = 0.0;                 // coupled_peak_tension_N at the end [N]
+  double hold_start_s = 0.0;           // the end of the push-in [s]
+  test::EventLog log;
+  bool coupled = true;  // coupled all along
+};
+
+/// The probe's speed [m/s] along the axis at `t` [s] after the capture, and whether it still moves:
+/// a cosine ramp from `v0` to `v1` over `ramp_s`, `v1` until the last ramp, which brings it to rest
+/// `distance` [m] after the capture.
+struct PushProfile {
+  double v0, v1, distance, ramp_s;
+  [[nodiscard]] double cruise_end_s() const {
+    // the ramps cover (v0 + v1) ramp / 2 and v1 ramp / 2
+    const double ramps_m = 0.5 * (v0 + v1) * ramp_s + 0.5 * v1 * ramp_s;
+    return ramp_s + std::max(0.0, distance - ramps_m) / v1;
+  }
+  [[nodiscard]] double end_s() const { return cruise_end_s() + ramp_s; }
+  [[nodiscard]] double SpeedAt(double t) const {
+    const double pi = std::numbers::pi;
+    if (t < ramp_s) return v0 + (v1 - v0) * 0.5 * (1.0 - std::cos(pi * t / ramp_s));
+    if (t < cruise_end_s()) return v1;
+    if (t < end_s()) return v1 * 0.5 * (1.0 + std::cos(pi * (t - cruise_end_s()) / ramp_s));
+    return 0.0;
+  }
+};
+
+PushInRun RunPushIn(test::DockingRun& run, double speed, double distance, double hold_s,
+                    double ramp_s = 1.0) {
+  PushInRun r;
+  EXPECT_GE(test::Approach(run, r.log, kPushInCapture_mps, Vec3::Zero()), 0);
+  const auto& ref = dynamic_cast<const ReferenceSimulator&>(run.sim());
+  const double dt = run.dt();
+  const PushProfile profile{kPushInCapture_mps, speed, distance, ramp_s};
+  const std::int64_t pushing = std::lround(profile.end_s() / dt);
+  const std::int64_t frames = pushing + std::lround(hold_s / dt);
+  Vec3 tip = run.tip_A() + kPushInCapture_mps * run.axis_A() * dt;  // where the capture left it
+  Vec3 x0 = run.sim().outputs().p_AD;
+  int segments = ref.model().segments();
+  for (std::int64_t k = 0; k < frames; ++k) {
+    // the speed at the frame's end, the position by the trapezoid over the frame
+    const double t0 = static_cast<double>(k) * dt;
+    const double u = profile.SpeedAt(t0 + dt);
+    const Vec3 next = tip + 0.5 * (profile.SpeedAt(t0) + u) * dt * run.axis_A();
+    EXPECT_EQ(run.Step(next, u * run.axis_A()), SimStatus::kOk) << k;
+    const SimOutputs& o = run.sim().outputs();
+    r.log.Take(o, k);
+    r.coupled = r.coupled && o.coupling == CouplingState::kCoupled;
+    const double excess = (o.p_AD - x0).norm() - (next - tip).norm();
+    r.step_excess_m.push_back(excess);
+    if (ref.model().segments() != segments) {
+      r.worst_merge_excess_m = std::max(r.worst_merge_excess_m, excess);
+    }
+    segments = ref.model().segments();
+    r.tension_N.push_back(o.tension_root_N);
+    r.least_N.push_back(o.least_tension_N);
+    r.length_m.push_back(o.hose_length_m);
+    r.time_s.push_back(o.sim_time_s);
+    r.segments.push_back(segments);
+    r.peak_N = o.coupled_peak_tension_N;
+    if (k == pushing - 1) r.hold_start_s = o.sim_time_s;
+    if (!r.coupled) break;  // released: this frame is the last
+    tip = next;
+    x0 = o.p_AD;
+  }
+  return r;
+}
+
+/// The largest of `values` [-] over the frames of `r` from `from_s` [s] on (-inf: none).
+double LargestFrom(const PushInRun& r, const std::vector<double>& values, double from_s) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (r.time_s[k] >= from_s) worst = std::max(worst, values[k]);
+  }
+  return worst;
+}
+
+TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWithoutSteps) {
+  // issue acceptance: root tension within 10 % of the reel's set value during a push-in, and no
+  // basket step above the probe's motion in one frame plus 2 mm at 1 m/s. 3 m at 1 m/s, two thirds
+  // of the reel's 1.5 m/s take-up limit (at the limit itself the reel has no margin to take up
+  // the slack the capture's impact leaves, and the tension stays 30-45 % low: docs/docking.md),
+  // takes two of the 1.5 m segments in (merges at l_r < 0.75 m). The tension is checked from the
+  // end of the speed ramp (the push at its speed) to the end of the hold, the steps from 0.1 s
+  // after the capture (before, the seat's impact draws the basket onto the probe: the capture
+  // transient, printed)
+  constexpr double kTension = 0.10;
+  constexpr double kStep = 2e-3;          // [m]
+  constexpr double kCaptureSettle = 0.1;  // [s]
+  constexpr double kRamp = 1.0;           // [s]
+  test::DockingRun run = ReferenceDockingRun();
+  const HoseReelParams& reel = run.params().reel;
+  const PushInRun r = RunPushIn(run, 1.0, 3.0, 0.5, kRamp);
+  ASSERT_TRUE(r.coupled) << r.log.Count(DockingEventKind::kDisconnect) << " disconnects, "
+                         << r.log.Count(DockingEventKind::kBreakaway) << " breakaways";
+  const double captured = r.time_s.front() - run.dt();
+  std::vector<double> error(r.tension_N.size());
+  for (std::size_t k = 0; k < error.size(); ++k) {
+    error[k] = std::abs(r.tension_N[k] - reel.set_tension) / reel.set_tension;
+  }
+  const double worst_tension = LargestFrom(r, error, captured + kRamp);
+  const double worst_step = LargestFrom(r, r.step_excess_m, captured + kCaptureSettle);
+  std::printf(
+      "[measured] reference push-in 3 m at 1 m/s: %d -> %d segments, reel %.3f m, root tension "
+      "within %.2f %% of %.0f N from the push's speed on, worst basket step beyond the probe's "
+      "%.3f mm (%.3f mm in a node change's frame; %.3f mm in the capture's first 0.1 s), %d whip "
+      "warnings (the first %.3f s after the capture)\n",
+      r.segments.front(), r.segments.back(), run.params().modal.steady.length - r.length_m.back(),
+      worst_tension * 1e2, reel.set_tension, worst_step * 1e3, r.worst_merge_excess_m * 1e3,
+      LargestFrom(r, r.step_excess_m, captured) * 1e3,
+      r.log.Count(DockingEventKind::kHoseWhipWarning),
+      r.log.First(DockingEventKind::kHoseWhipWarning) != nullptr
+          ? r.log.First(DockingEventKind::kHoseWhipWarning)->time_s - captured
+          : -1.0);
+  EXPECT_LE(r.segments.back(), kTestSegments - 2);
+  EXPECT_LT(worst_tension, kTension);
+  EXPECT_LE(worst_step, kStep);
+  EXPECT_LE(r.worst_merge_excess_m, kStep);
+}
+
+TEST(ReferenceReel, APushInFasterThanTheReelWarnsGoesSlackAndSnapsTaut) {
+  // 2.5 m/s, beyond the reel's 1.5 m/s: one whip warning; the hose goes slack along its length
+  // (its least segment tension below the reel's slack threshold once the push is at its speed),
+  // and when the reel, still at its limit after the probe has stopped, has taken the slack up,
+  // the hose snaps taut: a force on the probe above the set tension, here at an angle that breaks
+  // the probe away (above the disconnect force more than the breakaway cone off the axis)
+  constexpr double kRamp = 0.5;  // [s]
+  test::DockingRun run = ReferenceDockingRun();
+  const HoseReelParams& reel = run.params().reel;
+  const PushInRun r = RunPushIn(run, 2.5, 3.5, 2.0, kRamp);
+  const double captured = r.time_s.front() - run.dt();
+  // the least tension along the hose once at speed, and the root's highest after it
+  double slack_at = -1.0;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < r.least_N.size(); ++k) {
+    if (r.time_s[k] < captured + kRamp) continue;
+    if (r.least_N[k] < lowest) {
+      lowest = r.least_N[k];
+      slack_at = r.time_s[k];
+    }
+  }
+  const DockingEvent* released = r.log.First(DockingEventKind::kBreakaway);
+  const double snap = std::max(LargestFrom(r, r.tension_N, slack_at),
+                               released != nullptr ? released->force_N : 0.0);
+  std::printf(
+      "[measured] reference push-in 3.5 m at 2.5 m/s: %d whip warnings, least segment tension "
+      "%.0f N at %.3f s, then the hose snaps taut at %.0f N (set %.0f N; push-in ends at %.3f s), "
+      "peak while coupled %.0f N, reel %.3f m, %s\n",
+      r.log.Count(DockingEventKind::kHoseWhipWarning), lowest, slack_at, snap, reel.set_tension,
+      r.hold_start_s, r.peak_N, run.params().modal.steady.length - r.length_m.back(),
+      released != nullptr ? "breakaway" : (r.coupled ? "coupled to the end" : "disconnected"));
+  if (released != nullptr) {
+    std::printf("[measured] breakaway at %.3f s at %.0f N (breakaway force %.0f N)\n",
+                released->time_s, released->force_N, run.params().docking.latch.breakaway_force);
+  }
+  EXPECT_EQ(r.log.Count(DockingEventKind::kHoseWhipWarning), 1);
+  EXPECT_LT(lowest, reel.slack_tension);
+  EXPECT_GT(snap, reel.set_tension);
+  if (released != nullptr) {  // released by the snap, after the slack and the push
+    EXPECT_GT(released->time_s, r.hold_start_s);
+    EXPECT_GE(released->force_N, run.params().docking.latch.disconnect_force);
+  }
+  EXPECT_EQ(r.log.Count(DockingEventKind::kDisconnect), 0);
 }
 
 TEST(ReferenceReel, TheCoupledSteadyStatePushedInIsTheHeldEndSteadyStateAtTheReelsLength) {
