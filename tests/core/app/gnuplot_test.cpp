@@ -1,9 +1,14 @@
 #include "core/app/gnuplot.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -17,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::path(AAR_BINARY_DIR) / ("gnuplot_test_" + name);
+  fs::path dir = fs::path(AAR_BINARY_DIR) / ("gnuplot_test_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -71,16 +76,40 @@ TEST(RunGnuplot, ControlCharactersAreRefusedBeforeGnuplotRuns) {
 }
 
 TEST(RunGnuplot, AFailingScriptIsAnErrorAndItsTemporaryFileGoes) {
-  const auto count_scripts = [] {
-    int n = 0;
-    for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
-      if (e.path().filename().string().rfind("aar_gp_", 0) == 0) ++n;
-    }
-    return n;
-  };
-  const int before = count_scripts();
-  EXPECT_THROW(RunGnuplot("this is not gnuplot\n", {}), std::runtime_error);
-  EXPECT_EQ(count_scripts(), before);
+  // in a temporary folder of its own (TMPDIR), since tests running beside this one make scripts
+  // of their own; gnuplot's error line (its stderr, caught in a file) names the script, which
+  // shows that it was made there
+  const fs::path tmp = Scratch("failing_tmp");
+  const fs::path err = Scratch("failing_err") / "stderr.txt";
+  const char* old_tmp = std::getenv("TMPDIR");
+  const std::string saved_tmp = old_tmp != nullptr ? old_tmp : "";
+  ASSERT_EQ(setenv("TMPDIR", tmp.c_str(), 1), 0);
+  std::fflush(stderr);
+  const int saved_err = dup(STDERR_FILENO);
+  const int err_fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ASSERT_GE(saved_err, 0);
+  ASSERT_GE(err_fd, 0);
+  dup2(err_fd, STDERR_FILENO);
+  close(err_fd);
+  bool threw = false;
+  try {
+    RunGnuplot("this is not gnuplot\n", {});
+  } catch (const std::runtime_error&) {
+    threw = true;
+  }
+  std::fflush(stderr);
+  dup2(saved_err, STDERR_FILENO);
+  close(saved_err);
+  if (old_tmp != nullptr) {
+    setenv("TMPDIR", saved_tmp.c_str(), 1);
+  } else {
+    unsetenv("TMPDIR");
+  }
+  EXPECT_TRUE(threw);
+  std::ifstream in(err);
+  const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(said.find((tmp / "aar_gp_").string()), std::string::npos) << said;
+  EXPECT_TRUE(fs::is_empty(tmp)) << "the script was left in " << tmp;
 }
 
 TEST(RunProgram, PassesArgumentsWithoutAShell) {
