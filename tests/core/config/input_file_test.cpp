@@ -11,30 +11,23 @@
 #include <gtest/gtest.h>
 
 #include "core/common/errors.hpp"
+#include "tests/support/test_files.hpp"
 
 namespace aar {
 namespace {
 
 /// A fresh folder under the build tree for one test's files.
 std::filesystem::path Folder(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(AAR_BINARY_DIR) / "input_file_test" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test::FreshFolder("input_file_test", name);
 }
 
 /// Expects ReadInputFile to throw an InputError of one line containing every fragment.
 void ExpectRefused(const std::string& path, std::size_t limit,
                    const std::vector<std::string>& fragments) {
-  try {
-    (void)ReadInputFile(path, "test file", limit);
-    ADD_FAILURE() << "read " << path;
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-    for (const auto& f : fragments) {
-      EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
-    }
+  const std::string message =
+      test::OneLineError<InputError>([&] { (void)ReadInputFile(path, "test file", limit); }, path);
+  for (const auto& f : fragments) {
+    EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
   }
 }
 

@@ -13,6 +13,7 @@
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
+#include "tests/support/test_files.hpp"
 
 namespace aar {
 namespace {
@@ -21,24 +22,12 @@ const std::string kScenarioDir = std::string(AAR_SOURCE_DIR) + "/config/scenario
 
 /// A fresh folder under the build tree for one test's files.
 std::filesystem::path Folder(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(AAR_BINARY_DIR) / "scenario_file_test" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test::FreshFolder("scenario_file_test", name);
 }
 
 /// The InputError message LoadScenario gives for `path`, checking that it is one line.
 std::string LoadScenarioError(const std::string& path) {
-  try {
-    (void)LoadScenario(path);
-    ADD_FAILURE() << "accepted " << path;
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-    return message;
-  }
-  return "";
+  return test::OneLineError<InputError>([&] { (void)LoadScenario(path); }, path);
 }
 
 TEST(ScenarioFile, LoadsAShippedScenario) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -11,17 +12,14 @@
 
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
+#include "tests/support/test_files.hpp"
 
 namespace aar {
 namespace {
 
 /// A fresh folder under the build tree for one test's files.
 std::filesystem::path Folder(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(AAR_BINARY_DIR) / "trajectory_file_test" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return test::FreshFolder("trajectory_file_test", name);
 }
 
 /// Rows of straight and level flight north at 100 m/s, 3000 m up, at 10 Hz from t = `t0`.
@@ -39,15 +37,21 @@ std::string Csv(const std::string& body) { return std::string(kTrajectoryHeader)
 
 /// The InputError message of parsing `text` as "t.csv", checking it is one line.
 std::string ParseError(const std::string& text) {
-  try {
-    (void)ParseTrajectory(text, "t.csv");
-    ADD_FAILURE() << "accepted:\n" << text;
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    return message;
+  return test::OneLineError<InputError>([&] { (void)ParseTrajectory(text, "t.csv"); },
+                                        ":\n" + text);
+}
+
+/// A row after two of straight flight (file line 4) and the message its rejection must give.
+struct BadRow {
+  const char* row;
+  const char* message;
+};
+
+/// Expects each row of `cases` to be rejected with exactly its message.
+void ExpectRowsRejected(std::initializer_list<BadRow> cases) {
+  for (const BadRow& c : cases) {
+    EXPECT_EQ(ParseError(Csv(Straight(2) + c.row + "\n")), c.message) << c.row;
   }
-  return "";
 }
 
 TEST(TrajectoryFile, ReadsRowsShiftedToStartAtZeroWithCommentsAndBlanks) {
@@ -122,16 +126,11 @@ TEST(TrajectoryFile, RejectsARowWithTooFewOrTooManyValues) {
 }
 
 TEST(TrajectoryFile, RejectsAValueThatIsNotAFiniteNumber) {
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,x,-3000,0,2.5,0\n")),
-            "t.csv:4: east_m: 'x' is not a number");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,,-3000,0,2.5,0\n")),
-            "t.csv:4: east_m: '' is not a number");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-3000,nan,2.5,0\n")),
-            "t.csv:4: roll_deg: non-finite value 'nan'");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-3000,0,2.5,-inf\n")),
-            "t.csv:4: yaw_deg: non-finite value '-inf'");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "1e999,20,0,-3000,0,2.5,0\n")),
-            "t.csv:4: time_s: non-finite value '1e999'");
+  ExpectRowsRejected({{"0.2,20,x,-3000,0,2.5,0", "t.csv:4: east_m: 'x' is not a number"},
+                      {"0.2,20,,-3000,0,2.5,0", "t.csv:4: east_m: '' is not a number"},
+                      {"0.2,20,0,-3000,nan,2.5,0", "t.csv:4: roll_deg: non-finite value 'nan'"},
+                      {"0.2,20,0,-3000,0,2.5,-inf", "t.csv:4: yaw_deg: non-finite value '-inf'"},
+                      {"1e999,20,0,-3000,0,2.5,0", "t.csv:4: time_s: non-finite value '1e999'"}});
 }
 
 TEST(TrajectoryFile, RejectsTimesThatDoNotIncrease) {
@@ -149,16 +148,12 @@ TEST(TrajectoryFile, RejectsTooFewRows) {
 }
 
 TEST(TrajectoryFile, RejectsValuesOutOfRange) {
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-20001,0,2.5,0\n")),
-            "t.csv:4: down_m: -20001 m: must be in [-20000, 500] m");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-3000,0,61,0\n")),
-            "t.csv:4: pitch_deg: 61 deg: must be in [-60, 60] deg");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,2e6,-3000,0,2.5,0\n")),
-            "t.csv:4: east_m: 2000000 m: must be in [-1000000, 1000000] m");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-3000,181,2.5,0\n")),
-            "t.csv:4: roll_deg: 181 deg: must be in [-180, 180] deg");
-  EXPECT_EQ(ParseError(Csv(Straight(2) + "0.2,20,0,-3000,0,2.5,361\n")),
-            "t.csv:4: yaw_deg: 361 deg: must be in [-360, 360] deg");
+  ExpectRowsRejected(
+      {{"0.2,20,0,-20001,0,2.5,0", "t.csv:4: down_m: -20001 m: must be in [-20000, 500] m"},
+       {"0.2,20,0,-3000,0,61,0", "t.csv:4: pitch_deg: 61 deg: must be in [-60, 60] deg"},
+       {"0.2,20,2e6,-3000,0,2.5,0", "t.csv:4: east_m: 2000000 m: must be in [-1000000, 1000000] m"},
+       {"0.2,20,0,-3000,181,2.5,0", "t.csv:4: roll_deg: 181 deg: must be in [-180, 180] deg"},
+       {"0.2,20,0,-3000,0,2.5,361", "t.csv:4: yaw_deg: 361 deg: must be in [-360, 360] deg"}});
 }
 
 TEST(TrajectoryFile, RejectsAPathOutsideTheFlightEnvelope) {
