@@ -12,6 +12,7 @@
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
+#include "core/config/number_field.hpp"
 
 namespace aar {
 namespace {
@@ -70,15 +71,9 @@ class Reader {
   /// A finite number from field `token` of keyword `field` on `line`.
   [[nodiscard]] double Number(const Line& line, const std::string& field,
                               const std::string& token) const {
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0') {
-      throw Error(line.number, field, "'" + token + "' is not a number");
-    }
-    // nan, inf and overflow (strtod gives +-HUGE_VAL = inf); underflow to ~0 is accepted
-    if (!std::isfinite(value)) {
-      throw Error(line.number, field, "non-finite value '" + token + "'");
-    }
+    double value = 0.0;
+    std::string why;
+    if (!ParseFiniteNumber(token, value, why)) throw Error(line.number, field, why);
     return value;
   }
 

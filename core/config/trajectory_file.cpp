@@ -14,6 +14,7 @@
 #include "core/common/format.hpp"
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
+#include "core/config/number_field.hpp"
 #include "core/sim/flight_envelope.hpp"
 
 namespace aar {
@@ -79,14 +80,9 @@ void CheckHeader(const std::vector<std::string>& fields, const std::string& orig
 
 /// A finite number from `token` in column `column`.
 double Number(const std::string& token, const std::string& origin, int line, std::size_t column) {
-  char* end = nullptr;
-  const double value = std::strtod(token.c_str(), &end);
-  if (token.empty() || end == token.c_str() || *end != '\0') {
-    throw Error(origin, line, kColumnNames[column], "'" + token + "' is not a number");
-  }
-  if (!std::isfinite(value)) {
-    throw Error(origin, line, kColumnNames[column], "non-finite value '" + token + "'");
-  }
+  double value = 0.0;
+  std::string why;
+  if (!ParseFiniteNumber(token, value, why)) throw Error(origin, line, kColumnNames[column], why);
   return value;
 }
 
