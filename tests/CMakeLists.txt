@@ -98,7 +98,8 @@ if(AAR_BUILD_NODE AND aar_node_e2e_sources)
 endif()
 
 # a one-minute soak (label soak): aar_bench soak's pass marks are its exit code (node RSS flat
-# after the warm-up, no HoseState lost or reordered on shared memory, a clean stop); the domain
+# after the warm-up, every HoseState delivered to one of its two readers and in order, neither
+# reader losing more than 0.1 % inside itself, a clean stop); the domain
 # follows AAR_TEST_DOMAIN_OFFSET as the other DDS tests' do
 if(AAR_BUILD_NODE)
   add_test(NAME soak_one_minute

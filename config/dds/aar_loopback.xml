@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   aar Fast DDS profiles, loopback only: the default for the built-in demo, every test and CI.
-  Transports: shared memory plus UDPv4 restricted to 127.0.0.1. Discovery: SIMPLE over unicast only
-  (initial peers on 127.0.0.1, metatraffic unicast on 127.0.0.1, no multicast locators), so nothing
-  leaves the machine. QoS lives here and only here: the code creates every entity from a profile.
+  Transports: shared memory plus UDPv4 restricted to 127.0.0.1; the topics' samples go over UDP
+  on 127.0.0.1 (the user-data locator list). Discovery: SIMPLE over unicast only (initial peers on
+  127.0.0.1, metatraffic unicast on 127.0.0.1, no multicast locators), so nothing leaves the
+  machine. QoS lives here and only here: the code creates every entity from a profile.
   For a real simulator network use aar_network.xml (same profile names).
 -->
 <dds>
@@ -12,15 +13,22 @@
       <transport_descriptor>
         <transport_id>aar_shm</transport_id>
         <type>SHM</type>
-        <!-- room for a second of a 500 Hz node's outputs (HoseState 2.6 kB, NodeHealth,
-             events) while a reader's receive thread is held off the CPU: the default 512 kB
-             segment holds about 0.4 s. The ports keep their default queue (512 messages):
-             every participant on the host that opens a shared port must agree on it -->
+        <!-- the participants open this transport, but with the user-data locator list below
+             naming only UDP on 127.0.0.1 (Fast DDS 2.9's XML has no shared-memory locator)
+             the topics' samples travel over UDP loopback; the segment is what each
+             participant maps. The ports keep their default queue (512 messages): every
+             participant on the host that opens a shared port must agree on it -->
         <segment_size>2097152</segment_size>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>aar_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <!-- a socket's receive queue: 1 MB holds about 230 HoseStates (0.46 s at 500 Hz) for a
+             reader whose receive thread is held off the CPU; the kernel's default (212 kB,
+             about 46 frames) lost frames at a logger on a busy machine. The kernel caps it at
+             net.core.rmem_max; a smaller cap only shortens that margin -->
+        <receiveBufferSize>1048576</receiveBufferSize>
+        <receiveBufferSize>1048576</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

@@ -15,14 +15,19 @@
         <transport_id>aar_shm</transport_id>
         <type>SHM</type>
         <!-- room for a second of a 500 Hz node's outputs (HoseState 2.6 kB, NodeHealth,
-             events) while a reader's receive thread is held off the CPU: the default 512 kB
-             segment holds about 0.4 s. The ports keep their default queue (512 messages):
-             every participant on the host that opens a shared port must agree on it -->
+             events) for peers on this machine. The ports keep their default queue (512
+             messages): every participant on the host that opens a shared port must agree on
+             it -->
         <segment_size>2097152</segment_size>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>aar_udp</transport_id>
         <type>UDPv4</type>
+        <!-- a socket's receive queue: 1 MB holds about 230 HoseStates (0.46 s at 500 Hz) for a
+             reader whose receive thread is held off the CPU; the kernel's default (212 kB,
+             about 46 frames) lost frames at a logger on a busy machine. The kernel caps it at
+             net.core.rmem_max; a smaller cap only shortens that margin -->
+        <receiveBufferSize>1048576</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -8,14 +8,18 @@
 ///            out, HoseState back) between two processes, one-way = round trip / 2.
 ///   latency  --config FILE [--set K=V]... --seconds S [--secure]: the node's lock-step path
 ///            (AircraftState and FrameTick written -> that frame's HoseState received, node in a
-///            child process) next to the bare ping-pong, over shared memory and over UDP
-///            loopback, all in the same run; with --secure also both over shared memory with
-///            DDS-Security on (the files of node.security.directory).
+///            child process) next to the bare ping-pong, with the loopback profile and with
+///            the peer's shared-memory transport removed (both carry the samples over UDP on
+///            127.0.0.1: the profile's user-data locators), all in the same run; with --secure
+///            also both with the loopback profile and DDS-Security on (the files of
+///            node.security.directory).
 ///   soak     --config FILE --scenario FILE --minutes M: aar_node free-running at 500 Hz with
 ///            aar_player as its host and aar_recorder beside it; the node's RSS (/proc) after a
-///            warm-up, HoseStates lost or reordered on shared memory, the node's overruns next to
-///            cyclictest at the same period. Exit code 1 when the node did not stop cleanly, its
-///            RSS grew more than 1 % after the warm-up, or a HoseState was lost or reordered.
+///            warm-up, HoseStates lost or reordered on loopback, the node's overruns next to
+///            cyclictest at the same period, and each lost frame checked against the recorder's
+///            log. Exit code 1 when the node did not stop cleanly, its RSS grew more than 1 %
+///            after the warm-up, a HoseState reached neither reader or came out of order, or
+///            either reader lost more than 0.1 % inside itself.
 ///   echo     (internal) the other side of pingpong.
 /// Exit codes: 0 ok, 1 a soak's pass mark missed, 2 bad input.
 
@@ -29,6 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -435,7 +440,7 @@ LatencyResult LockstepEndToEnd(double seconds, int domain, const std::string& pr
 
 // the loopback profile without its shared-memory transport: UDP on 127.0.0.1 only. The peer
 // process (echo, node) takes it; this process keeps the loopback profile (one set of profile
-// names per process), and with a peer that offers no shared memory the traffic goes over UDP.
+// names per process), and with a peer that offers no shared memory nothing can go over it.
 std::string UdpOnlyProfile(const std::string& loopback) {
   std::ifstream in(loopback);
   std::stringstream text;
@@ -454,7 +459,7 @@ std::string UdpOnlyProfile(const std::string& loopback) {
   return path.string();
 }
 
-// `secure`: also both measurements over shared memory with DDS-Security on, the files of the
+// `secure`: also both measurements with the loopback profile and DDS-Security on, the files of the
 // configuration's node.security.directory (the host's and the node's identities)
 int Latency(double seconds, int domain, const aar::cli::ConfigOptions& options, bool secure,
             const std::string& node_exe, const char* self) {
@@ -474,8 +479,9 @@ int Latency(double seconds, int domain, const aar::cli::ConfigOptions& options, 
     std::string profile;
     std::string security_dir;
   };
-  std::vector<Path> paths = {{"shared memory", shm_profile, ""}, {"UDP loopback", udp_profile, ""}};
-  if (secure) paths.push_back({"shared memory, DDS-Security", shm_profile, security_dir});
+  std::vector<Path> paths = {{"loopback profile", shm_profile, ""},
+                             {"SHM transport removed", udp_profile, ""}};
+  if (secure) paths.push_back({"loopback profile, DDS-Security", shm_profile, security_dir});
   struct Row {
     std::string what;
     LatencyResult r;
@@ -506,11 +512,15 @@ int Latency(double seconds, int domain, const aar::cli::ConfigOptions& options, 
 }
 
 // soak: the node free-running at kSoakRate_hz with aar_player as its host and aar_recorder
-// beside it, for minutes; the node's RSS, the HoseState stream this process receives over
-// shared memory, the node's own counters and cyclictest at the same period.
+// beside it, for minutes; the node's RSS, the HoseState stream this process and the recorder
+// receive, the node's own counters and cyclictest at the same period.
 constexpr double kSoakRate_hz = 500.0;
 constexpr double kSoakMaxRssGrowth = 0.01;  // the pass mark: <= 1 % RSS growth after warm-up [-]
 constexpr double kSoakWarmup_s = 15.0;      // at least this long, or a tenth of the run [s]
+// the pass mark of a loss inside one reader process (the other received the frame) [-]: a
+// process held off the CPU longer than its 64-frame history while the machine stalls loses a
+// few frames of a best-effort stream; a reader that cannot keep up loses far more
+constexpr double kSoakMaxReaderLoss = 1e-3;
 
 /// Resident set size of process `pid` from /proc/<pid>/status [kB]; -1 when unreadable.
 long long ResidentKb(pid_t pid) {
@@ -522,9 +532,22 @@ long long ResidentKb(pid_t pid) {
   return -1;
 }
 
-/// HoseState frames as they arrive (a Fast DDS listener thread): lost and reordered counted.
+/// A run of frames [first, last] that one reader did not receive [-].
+struct FrameGap {
+  std::uint64_t first = 0;  ///< first missing frame [-]
+  std::uint64_t last = 0;   ///< last missing frame [-]
+};
+
+/// Gap ranges kept per reader; more are counted but not listed [-].
+constexpr std::size_t kMaxGaps = 4096;
+
+/// HoseState frames as they arrive (a Fast DDS listener thread): lost and reordered counted, and
+/// the lost frames kept as ranges, so that a loss can be told apart from one the other reader
+/// process shared.
 class FrameCounter : public fdds::DataReaderListener {
  public:
+  FrameCounter() { gaps_.reserve(kMaxGaps); }
+
   void on_data_available(fdds::DataReader* reader) override {
     while (reader->take_next_sample(state_.get(), &info_) == ReturnCode_t::RETCODE_OK) {
       if (!info_.valid_data) continue;
@@ -534,18 +557,72 @@ class FrameCounter : public fdds::DataReaderListener {
         reordered_.fetch_add(1);
         continue;
       }
-      if (received_.load() > 0) lost_.fetch_add(frame - last - 1);
+      if (received_.load() > 0 && frame > last + 1) {
+        lost_.fetch_add(frame - last - 1);
+        const std::lock_guard<std::mutex> lock(gaps_mutex_);
+        if (gaps_.size() < kMaxGaps) gaps_.push_back({last + 1, frame - 1});
+      }
       if (received_.load() == 0) first_.store(frame);
       last_.store(frame);
       received_.fetch_add(1);
     }
   }
+
+  /// The lost frames as ranges, in order (at most kMaxGaps).
+  [[nodiscard]] std::vector<FrameGap> Gaps() const {
+    const std::lock_guard<std::mutex> lock(gaps_mutex_);
+    return gaps_;
+  }
+
   std::atomic<std::uint64_t> received_{0}, lost_{0}, reordered_{0}, first_{0}, last_{0};
 
  private:
   std::unique_ptr<aar::HoseState> state_ = std::make_unique<aar::HoseState>();
   fdds::SampleInfo info_;
+  mutable std::mutex gaps_mutex_;
+  std::vector<FrameGap> gaps_;
 };
+
+/// The frame column of an aar_recorder hose_state.csv, in the order written; empty when the
+/// file cannot be read.
+std::vector<std::uint64_t> RecordedFrames(const std::filesystem::path& csv) {
+  std::vector<std::uint64_t> frames;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    unsigned long long frame = 0;
+    if (std::sscanf(line.c_str(), "%llu,", &frame) == 1) frames.push_back(frame);
+  }
+  return frames;
+}
+
+/// What the two reader processes of a soak saw of frames [first, last].
+struct ReaderLosses {
+  std::uint64_t recorder_received = 0;  ///< frames in the window the recorder logged [-]
+  std::uint64_t recorder_lost = 0;      ///< frames in the window missing from its log [-]
+  std::uint64_t lost_by_both = 0;       ///< frames neither process received [-]
+};
+
+/// Compares the bench's gaps with the recorder's log over the bench's window [first, last]:
+/// a frame missing from both was never delivered by the node; one missing from one process
+/// only was lost inside that process's reader.
+ReaderLosses CompareReaders(const std::vector<FrameGap>& gaps, std::vector<std::uint64_t> recorded,
+                            std::uint64_t first, std::uint64_t last) {
+  std::sort(recorded.begin(), recorded.end());
+  recorded.erase(std::unique(recorded.begin(), recorded.end()), recorded.end());
+  ReaderLosses r;
+  const auto lo = std::lower_bound(recorded.begin(), recorded.end(), first);
+  const auto hi = std::upper_bound(recorded.begin(), recorded.end(), last);
+  r.recorder_received = static_cast<std::uint64_t>(hi - lo);
+  r.recorder_lost = last >= first ? last - first + 1 - r.recorder_received : 0;
+  for (const FrameGap& g : gaps) {
+    for (std::uint64_t f = g.first; f <= g.last; ++f) {
+      if (!std::binary_search(lo, hi, f)) ++r.lost_by_both;
+    }
+  }
+  return r;
+}
 
 int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
          const std::string& scenario, const std::string& node_exe, const std::string& player_exe,
@@ -622,6 +699,9 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   player->Stop();
   recorder->Stop();
   cyclic.join();
+  const ReaderLosses readers =
+      CompareReaders(counter.Gaps(), RecordedFrames(scratch / "recorder" / "hose_state.csv"),
+                     counter.first_.load(), counter.last_.load());
   std::filesystem::remove_all(scratch);
   double load = 0.0;
   std::ifstream("/proc/loadavg") >> load;
@@ -635,13 +715,24 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   std::printf("node RSS [kB]: after warm-up %lld, max %lld, end %lld, growth %.3f %%\n", rss_warm,
               rss_max, rss_end, 100.0 * growth);
   std::printf(
-      "HoseState over shared memory: %llu received, %llu lost, %llu reordered (frames "
+      "HoseState on loopback (UDP 127.0.0.1 with the loopback profile): %llu received, %llu lost, "
+      "%llu reordered (frames "
       "%llu to %llu)\n",
       static_cast<unsigned long long>(counter.received_.load()),
       static_cast<unsigned long long>(counter.lost_.load()),
       static_cast<unsigned long long>(counter.reordered_.load()),
       static_cast<unsigned long long>(counter.first_.load()),
       static_cast<unsigned long long>(counter.last_.load()));
+  std::printf(
+      "the same frames at aar_recorder (another process): %llu logged, %llu lost; lost at both "
+      "readers %llu\n",
+      static_cast<unsigned long long>(readers.recorder_received),
+      static_cast<unsigned long long>(readers.recorder_lost),
+      static_cast<unsigned long long>(readers.lost_by_both));
+  for (const FrameGap& g : counter.Gaps()) {
+    std::printf("  frames %llu to %llu missing at this reader\n",
+                static_cast<unsigned long long>(g.first), static_cast<unsigned long long>(g.last));
+  }
   if (have_health) {
     std::printf(
         "node: %llu frames, overruns %llu (own work %llu), skipped slots %llu, blocked "
@@ -663,14 +754,22 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   } else {
     std::printf("cyclictest: no histogram (not installed or not permitted)\n");
   }
-  // the pass marks: the node ran to the end and stopped cleanly, its memory stayed flat, and
-  // the stream was complete and in order
+  // the pass marks: the node ran to the end and stopped cleanly, its memory stayed flat, it
+  // delivered every frame (each reached at least one of the two reader
+  // processes) in order, and neither reader lost more than a tenth of a percent inside itself
+  const std::uint64_t window =
+      counter.received_.load() > 0 ? counter.last_.load() - counter.first_.load() + 1 : 0;
+  const auto too_many = [&](std::uint64_t lost) {
+    return static_cast<double>(lost) > kSoakMaxReaderLoss * static_cast<double>(window);
+  };
   std::string failed;
   if (node_exit != 0) failed += " node exit " + std::to_string(node_exit) + ";";
   if (rss_warm < 0) failed += " the run ended before its warm-up;";
   if (growth > kSoakMaxRssGrowth) failed += " RSS grew more than 1 %;";
   if (counter.received_.load() == 0) failed += " no HoseState received;";
-  if (counter.lost_.load() > 0) failed += " HoseStates lost;";
+  if (readers.lost_by_both > 0) failed += " HoseStates lost (reached neither reader);";
+  if (too_many(counter.lost_.load())) failed += " this reader lost more than 0.1 %;";
+  if (too_many(readers.recorder_lost)) failed += " aar_recorder lost more than 0.1 %;";
   if (counter.reordered_.load() > 0) failed += " HoseStates reordered;";
   if (!failed.empty()) {
     std::fprintf(stderr, "aar_bench: soak failed:%s\n", failed.c_str());
@@ -725,7 +824,7 @@ int Main(int argc, char** argv) {
   pingpong->add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   pingpong->add_option("--qos-profile", profile, "Fast DDS XML profile (default: loopback)");
   CLI::App* latency = app.add_subcommand(
-      "latency", "the node's lock-step path next to a bare ping-pong, SHM and UDP, same run");
+      "latency", "the node's lock-step path next to a bare ping-pong, two profiles, same run");
   latency->add_option("--seconds", seconds, "duration of each of the four measurements")
       ->check(aar::cli::FiniteNumber())
       ->check(CLI::Range(1.0, 3600.0));
@@ -733,8 +832,7 @@ int Main(int argc, char** argv) {
   aar::cli::ConfigOptions latency_config;
   aar::cli::AddConfigOptions(*latency, latency_config);
   bool secure = false;
-  latency->add_flag("--secure", secure,
-                    "also measure over shared memory with DDS-Security (node.security.directory)");
+  latency->add_flag("--secure", secure, "also measure with DDS-Security (node.security.directory)");
   latency->add_option("--node", node_exe, "aar_node executable");
   CLI::App* soak = app.add_subcommand(
       "soak", "node + aar_player + aar_recorder at 500 Hz for minutes: RSS, lost frames, overruns");

@@ -197,7 +197,13 @@ void ExpectRejected(const std::string& from, const std::string& to,
   const auto at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  const std::string path = std::string(AAR_BINARY_DIR) + "/geometry_rejected.yaml";
+  // a folder per test: the rejection tests run two at a time
+  const std::filesystem::path dir =
+      std::filesystem::path(AAR_BINARY_DIR) /
+      ("geometry_rejected_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "geometry_rejected.yaml").string();
   std::ofstream(path) << text;
   try {
     (void)LoadGeometryFile(path);
