@@ -131,7 +131,9 @@ TEST(GripenTable, LargestIncrementIsTheStagnationValueAtTheNoseTip) {
   const ReceiverFlowTable table = LoadReceiverFlowTable(kTable);
   const GeometryFile f = LoadGeometryFile(kGeometry);
   const ReceiverFlowTableData& d = table.data();
-  const std::size_t nodes = static_cast<std::size_t>(d.points[0] * d.points[1] * d.points[2]);
+  const std::size_t nodes = static_cast<std::size_t>(d.points[0]) *
+                            static_cast<std::size_t>(d.points[1]) *
+                            static_cast<std::size_t>(d.points[2]);
   const Vec3 tip(f.geometry.nose_x_m, 0.0, f.geometry.axis_z_m);
   double largest = 0.0;
   double largest_ratio = 0.0;
@@ -145,9 +147,13 @@ TEST(GripenTable, LargestIncrementIsTheStagnationValueAtTheNoseTip) {
     const std::size_t node = n % nodes;
     const auto nx = static_cast<std::size_t>(d.points[0]);
     const auto ny = static_cast<std::size_t>(d.points[1]);
-    const Vec3 p = d.box_min_R + Vec3(static_cast<double>(node % nx) * d.spacing_R.x(),
-                                      static_cast<double>((node / nx) % ny) * d.spacing_R.y(),
-                                      static_cast<double>(node / (nx * ny)) * d.spacing_R.z());
+    // the node's grid indices (integer division on purpose), then its place
+    const std::size_t ix = node % nx;
+    const std::size_t iy = (node / nx) % ny;
+    const std::size_t iz = node / (nx * ny);
+    const Vec3 p = d.box_min_R + Vec3(static_cast<double>(ix) * d.spacing_R.x(),
+                                      static_cast<double>(iy) * d.spacing_R.y(),
+                                      static_cast<double>(iz) * d.spacing_R.z());
     if ((p - tip).norm() > 1e-9) largest_off_tip = std::max(largest_off_tip, u);
   }
   std::printf("Gripen table: largest |increment| %.3f m/s (%.4f V), largest off the tip %.3f m/s\n",
