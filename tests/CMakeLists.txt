@@ -53,7 +53,8 @@ list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/aar_ig/.*")  # DDS an
 list(FILTER aar_tools_test_sources EXCLUDE REGEX ".*/tools/ig/ig_convert_test\\.cpp$")  # DDS
 add_executable(aar_tools_tests ${aar_tools_test_sources})
 aar_test_pch(aar_tools_tests)
-target_link_libraries(aar_tools_tests PRIVATE aar_core aar_sim_lib aar_flowgen_lib aar_test_support
+target_link_libraries(aar_tools_tests PRIVATE aar_core aar_sim_lib aar_flowgen_lib aar_bench_lib
+                                              aar_test_support
                                               GTest::gtest_main aar_warnings)
 target_compile_definitions(aar_tools_tests PRIVATE AAR_SIM_EXE="$<TARGET_FILE:aar_sim>"
                                                    AAR_FLOWGEN_EXE="$<TARGET_FILE:aar_flowgen>")

@@ -41,10 +41,15 @@ if(AAR_BUILD_NODE)
   add_subdirectory(aar_ig)
 endif()
 
+# aar_bench's soak accounting without DDS (tested in aar_tools_tests)
+add_library(aar_bench_lib STATIC aar_bench/frame_tally.cpp)
+target_include_directories(aar_bench_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aar_bench_lib PRIVATE aar_warnings)
+
 # aar_bench: loop wake-up latency, step compute time and DDS latency (DESIGN §9)
 if(AAR_BUILD_NODE)
   add_executable(aar_bench aar_bench/main.cpp)
-  target_link_libraries(aar_bench PRIVATE aar_node_lib aar_warnings)
+  target_link_libraries(aar_bench PRIVATE aar_node_lib aar_bench_lib aar_warnings)
   target_compile_definitions(aar_bench PRIVATE AAR_NODE_EXE="$<TARGET_FILE:aar_node>"
     AAR_PLAYER_EXE="$<TARGET_FILE:aar_player>" AAR_RECORDER_EXE="$<TARGET_FILE:aar_recorder>")
   add_dependencies(aar_bench aar_node aar_player aar_recorder)

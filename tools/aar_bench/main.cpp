@@ -58,6 +58,7 @@
 #include "node/rt/latency_histogram.hpp"
 #include "node/rt/periodic_schedule.hpp"
 #include "node/rt/realtime_os.hpp"
+#include "tools/aar_bench/frame_tally.hpp"
 
 namespace {
 namespace fdds = eprosima::fastdds::dds;
@@ -532,97 +533,30 @@ long long ResidentKb(pid_t pid) {
   return -1;
 }
 
-/// A run of frames [first, last] that one reader did not receive [-].
-struct FrameGap {
-  std::uint64_t first = 0;  ///< first missing frame [-]
-  std::uint64_t last = 0;   ///< last missing frame [-]
-};
-
-/// Gap ranges kept per reader; more are counted but not listed [-].
-constexpr std::size_t kMaxGaps = 4096;
-
-/// HoseState frames as they arrive (a Fast DDS listener thread): lost and reordered counted, and
-/// the lost frames kept as ranges, so that a loss can be told apart from one the other reader
-/// process shared.
+/// HoseState frames as they arrive (a Fast DDS listener thread) in a FrameTally; Tally() is a
+/// copy for the reading thread.
 class FrameCounter : public fdds::DataReaderListener {
  public:
-  FrameCounter() { gaps_.reserve(kMaxGaps); }
-
   void on_data_available(fdds::DataReader* reader) override {
     while (reader->take_next_sample(state_.get(), &info_) == ReturnCode_t::RETCODE_OK) {
       if (!info_.valid_data) continue;
-      const std::uint64_t frame = state_->frame();
-      const std::uint64_t last = last_.load();
-      if (received_.load() > 0 && frame <= last) {
-        reordered_.fetch_add(1);
-        continue;
-      }
-      if (received_.load() > 0 && frame > last + 1) {
-        lost_.fetch_add(frame - last - 1);
-        const std::lock_guard<std::mutex> lock(gaps_mutex_);
-        if (gaps_.size() < kMaxGaps) gaps_.push_back({last + 1, frame - 1});
-      }
-      if (received_.load() == 0) first_.store(frame);
-      last_.store(frame);
-      received_.fetch_add(1);
+      const std::lock_guard<std::mutex> lock(mutex_);
+      tally_.Add(state_->frame());
     }
   }
 
-  /// The lost frames as ranges, in order (at most kMaxGaps).
-  [[nodiscard]] std::vector<FrameGap> Gaps() const {
-    const std::lock_guard<std::mutex> lock(gaps_mutex_);
-    return gaps_;
+  /// What arrived so far.
+  [[nodiscard]] aar::bench::FrameTally Tally() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return tally_;
   }
-
-  std::atomic<std::uint64_t> received_{0}, lost_{0}, reordered_{0}, first_{0}, last_{0};
 
  private:
   std::unique_ptr<aar::HoseState> state_ = std::make_unique<aar::HoseState>();
   fdds::SampleInfo info_;
-  mutable std::mutex gaps_mutex_;
-  std::vector<FrameGap> gaps_;
+  mutable std::mutex mutex_;
+  aar::bench::FrameTally tally_;
 };
-
-/// The frame column of an aar_recorder hose_state.csv, in the order written; empty when the
-/// file cannot be read.
-std::vector<std::uint64_t> RecordedFrames(const std::filesystem::path& csv) {
-  std::vector<std::uint64_t> frames;
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);  // the header
-  while (std::getline(in, line)) {
-    unsigned long long frame = 0;
-    if (std::sscanf(line.c_str(), "%llu,", &frame) == 1) frames.push_back(frame);
-  }
-  return frames;
-}
-
-/// What the two reader processes of a soak saw of frames [first, last].
-struct ReaderLosses {
-  std::uint64_t recorder_received = 0;  ///< frames in the window the recorder logged [-]
-  std::uint64_t recorder_lost = 0;      ///< frames in the window missing from its log [-]
-  std::uint64_t lost_by_both = 0;       ///< frames neither process received [-]
-};
-
-/// Compares the bench's gaps with the recorder's log over the bench's window [first, last]:
-/// a frame missing from both was never delivered by the node; one missing from one process
-/// only was lost inside that process's reader.
-ReaderLosses CompareReaders(const std::vector<FrameGap>& gaps, std::vector<std::uint64_t> recorded,
-                            std::uint64_t first, std::uint64_t last) {
-  std::sort(recorded.begin(), recorded.end());
-  recorded.erase(std::unique(recorded.begin(), recorded.end()), recorded.end());
-  ReaderLosses r;
-  const auto lo = std::lower_bound(recorded.begin(), recorded.end(), first);
-  const auto hi = std::upper_bound(recorded.begin(), recorded.end(), last);
-  r.recorder_received = static_cast<std::uint64_t>(hi - lo);
-  r.recorder_lost = last >= first ? last - first + 1 - r.recorder_received : 0;
-  for (const FrameGap& g : gaps) {
-    for (std::uint64_t f = g.first; f <= g.last; ++f) {
-      if (!std::binary_search(lo, hi, f)) ++r.lost_by_both;
-    }
-  }
-  return r;
-}
 
 int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
          const std::string& scenario, const std::string& node_exe, const std::string& player_exe,
@@ -699,9 +633,10 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   player->Stop();
   recorder->Stop();
   cyclic.join();
-  const ReaderLosses readers =
-      CompareReaders(counter.Gaps(), RecordedFrames(scratch / "recorder" / "hose_state.csv"),
-                     counter.first_.load(), counter.last_.load());
+  const aar::bench::FrameTally tally = counter.Tally();
+  const aar::bench::ReaderLosses readers = aar::bench::CompareReaders(
+      tally.gaps(), aar::bench::RecordedFrames(scratch / "recorder" / "hose_state.csv"),
+      tally.first(), tally.last());
   std::filesystem::remove_all(scratch);
   double load = 0.0;
   std::ifstream("/proc/loadavg") >> load;
@@ -718,18 +653,18 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
       "HoseState on loopback (UDP 127.0.0.1 with the loopback profile): %llu received, %llu lost, "
       "%llu reordered (frames "
       "%llu to %llu)\n",
-      static_cast<unsigned long long>(counter.received_.load()),
-      static_cast<unsigned long long>(counter.lost_.load()),
-      static_cast<unsigned long long>(counter.reordered_.load()),
-      static_cast<unsigned long long>(counter.first_.load()),
-      static_cast<unsigned long long>(counter.last_.load()));
+      static_cast<unsigned long long>(tally.received()),
+      static_cast<unsigned long long>(tally.lost()),
+      static_cast<unsigned long long>(tally.reordered()),
+      static_cast<unsigned long long>(tally.first()),
+      static_cast<unsigned long long>(tally.last()));
   std::printf(
       "the same frames at aar_recorder (another process): %llu logged, %llu lost; lost at both "
       "readers %llu\n",
       static_cast<unsigned long long>(readers.recorder_received),
       static_cast<unsigned long long>(readers.recorder_lost),
       static_cast<unsigned long long>(readers.lost_by_both));
-  for (const FrameGap& g : counter.Gaps()) {
+  for (const aar::bench::FrameGap& g : tally.gaps()) {
     std::printf("  frames %llu to %llu missing at this reader\n",
                 static_cast<unsigned long long>(g.first), static_cast<unsigned long long>(g.last));
   }
@@ -757,8 +692,7 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   // the pass marks: the node ran to the end and stopped cleanly, its memory stayed flat, it
   // delivered every frame (each reached at least one of the two reader
   // processes) in order, and neither reader lost more than a tenth of a percent inside itself
-  const std::uint64_t window =
-      counter.received_.load() > 0 ? counter.last_.load() - counter.first_.load() + 1 : 0;
+  const std::uint64_t window = tally.received() > 0 ? tally.last() - tally.first() + 1 : 0;
   const auto too_many = [&](std::uint64_t lost) {
     return static_cast<double>(lost) > kSoakMaxReaderLoss * static_cast<double>(window);
   };
@@ -766,11 +700,11 @@ int Soak(double minutes, int domain, const aar::cli::ConfigOptions& options,
   if (node_exit != 0) failed += " node exit " + std::to_string(node_exit) + ";";
   if (rss_warm < 0) failed += " the run ended before its warm-up;";
   if (growth > kSoakMaxRssGrowth) failed += " RSS grew more than 1 %;";
-  if (counter.received_.load() == 0) failed += " no HoseState received;";
+  if (tally.received() == 0) failed += " no HoseState received;";
   if (readers.lost_by_both > 0) failed += " HoseStates lost (reached neither reader);";
-  if (too_many(counter.lost_.load())) failed += " this reader lost more than 0.1 %;";
+  if (too_many(tally.lost())) failed += " this reader lost more than 0.1 %;";
   if (too_many(readers.recorder_lost)) failed += " aar_recorder lost more than 0.1 %;";
-  if (counter.reordered_.load() > 0) failed += " HoseStates reordered;";
+  if (tally.reordered() > 0) failed += " HoseStates reordered;";
   if (!failed.empty()) {
     std::fprintf(stderr, "aar_bench: soak failed:%s\n", failed.c_str());
     return aar::kExitFailure;

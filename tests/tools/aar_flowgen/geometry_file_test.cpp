@@ -15,6 +15,7 @@
 #include "core/config/receiver_table_file.hpp"
 #include "core/flow/potential_body.hpp"
 #include "core/flow/receiver_table.hpp"
+#include "tests/support/test_files.hpp"
 
 namespace aar::flowgen {
 namespace {
@@ -204,11 +205,8 @@ void ExpectRejected(const std::string& from, const std::string& to,
   ASSERT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
   // a folder per test: the rejection tests run two at a time
-  const std::filesystem::path dir =
-      std::filesystem::path(AAR_BINARY_DIR) /
-      ("geometry_rejected_" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::FreshFolder(
+      "geometry_file_test", ::testing::UnitTest::GetInstance()->current_test_info()->name());
   const std::string path = (dir / "geometry_rejected.yaml").string();
   std::ofstream(path) << text;
   try {
