@@ -2,8 +2,10 @@
 <!--
   aar Fast DDS profiles for a real simulator network (node, host and image generators on several
   machines of one LAN). Same profile names and topic QoS as aar_loopback.xml; only the participant
-  differs: shared memory for peers on the same machine plus UDPv4 on every interface, SIMPLE
-  discovery with multicast (the Fast DDS default). To restrict it to the simulator LAN, add that
+  differs: the shared-memory transport plus UDPv4 on every interface, SIMPLE discovery with
+  multicast (the Fast DDS default). Fast DDS 2.9 opens shared-memory ports with this participant,
+  but with the loopback profile's locator list removed (the same transports) the samples of
+  peers on one machine still went over UDP (docs/node.md, "Which transport"). To restrict it to the simulator LAN, add that
   interface's address under <interfaceWhiteList>; to go without multicast, list the other machines
   in <initialPeersList> (see the Fast DDS documentation, "Initial peers").
   Select it with node.qos_profile (config) or with the option "set node.qos_profile=dds/aar_network.xml".
@@ -14,10 +16,9 @@
       <transport_descriptor>
         <transport_id>aar_shm</transport_id>
         <type>SHM</type>
-        <!-- room for a second of a 500 Hz node's outputs (HoseState 2.6 kB, NodeHealth,
-             events) for peers on this machine. The ports keep their default queue (512
-             messages): every participant on the host that opens a shared port must agree on
-             it -->
+        <!-- the segment each participant maps (2 MiB). The ports keep their default queue
+             (512 messages): every participant on the host that opens a shared port must agree
+             on it -->
         <segment_size>2097152</segment_size>
       </transport_descriptor>
       <transport_descriptor>
