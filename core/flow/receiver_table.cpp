@@ -35,19 +35,27 @@ void LocateOnAxis(const std::vector<double>& axis, double value, std::size_t& i0
 
 }  // namespace
 
-/// "node (i, j, k) at R = (x, y, z) m" for node index `node` of a case of `data`.
-std::string FlowTableNodeName(const ReceiverFlowTableData& data, std::size_t node) {
+std::array<std::size_t, 3> FlowTableNodeIndices(const ReceiverFlowTableData& data,
+                                                std::size_t node) noexcept {
   const auto nx = static_cast<std::size_t>(data.points[0]);
   const auto ny = static_cast<std::size_t>(data.points[1]);
-  const std::size_t i = node % nx;
-  const std::size_t j = (node / nx) % ny;
-  const std::size_t k = node / (nx * ny);
-  const Vec3 p = data.box_min_R + Vec3(static_cast<double>(i) * data.spacing_R.x(),
-                                       static_cast<double>(j) * data.spacing_R.y(),
-                                       static_cast<double>(k) * data.spacing_R.z());
+  return {node % nx, (node / nx) % ny, node / (nx * ny)};
+}
+
+Vec3 FlowTableNodePosition_R(const ReceiverFlowTableData& data, std::size_t node) noexcept {
+  const std::array<std::size_t, 3> ijk = FlowTableNodeIndices(data, node);
+  return data.box_min_R + Vec3(static_cast<double>(ijk[0]) * data.spacing_R.x(),
+                               static_cast<double>(ijk[1]) * data.spacing_R.y(),
+                               static_cast<double>(ijk[2]) * data.spacing_R.z());
+}
+
+/// "node (i, j, k) at R = (x, y, z) m" for node index `node` of a case of `data`.
+std::string FlowTableNodeName(const ReceiverFlowTableData& data, std::size_t node) {
+  const std::array<std::size_t, 3> ijk = FlowTableNodeIndices(data, node);
+  const Vec3 p = FlowTableNodePosition_R(data, node);
   std::ostringstream s;
-  s << "node (" << i << ", " << j << ", " << k << ") at R = (" << p.x() << ", " << p.y() << ", "
-    << p.z() << ") m";
+  s << "node (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") at R = (" << p.x() << ", "
+    << p.y() << ", " << p.z() << ") m";
   return s.str();
 }
 

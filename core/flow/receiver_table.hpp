@@ -97,6 +97,13 @@ double IncrementBound(const ReceiverFlowTableData& data) noexcept;
 /// |increment| .. m/s exceeds 2 V_max = .. m/s"; empty if there is none. Not real-time safe.
 std::string FindUnboundedIncrement(const ReceiverFlowTableData& data);
 
+/// The grid indices (i, j, k) of node index `node` of a case of `data` (x fastest) [-].
+std::array<std::size_t, 3> FlowTableNodeIndices(const ReceiverFlowTableData& data,
+                                                std::size_t node) noexcept;
+
+/// The place in R of node index `node` of a case of `data` [m].
+Vec3 FlowTableNodePosition_R(const ReceiverFlowTableData& data, std::size_t node) noexcept;
+
 /// "node (i, j, k) at R = (x, y, z) m" for node index `node` of a case of `data`. Not real-time
 /// safe.
 std::string FlowTableNodeName(const ReceiverFlowTableData& data, std::size_t node);

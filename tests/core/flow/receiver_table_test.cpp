@@ -1,6 +1,8 @@
 #include "core/flow/receiver_table.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -83,6 +85,26 @@ TEST(ReceiverFlowTable, IsZeroOutsideTheBoxAndAtNodesEqualsTheData) {
       kExactTolerance);
 }
 
+TEST(ReceiverFlowTable, EveryNodeIndexNamesTheNodeWhoseDataTheTableReturnsThere) {
+  const ReceiverFlowTableData d = MakeData(LinearField);
+  const ReceiverFlowTable table(d, "linear");
+  const std::size_t nodes = static_cast<std::size_t>(d.points[0]) *
+                            static_cast<std::size_t>(d.points[1]) *
+                            static_cast<std::size_t>(d.points[2]);
+  for (std::size_t node = 0; node < nodes; ++node) {
+    const std::array<std::size_t, 3> ijk = FlowTableNodeIndices(d, node);
+    EXPECT_EQ(ijk[0] + static_cast<std::size_t>(d.points[0]) *
+                           (ijk[1] + static_cast<std::size_t>(d.points[1]) * ijk[2]),
+              node);
+    const Vec3 p = FlowTableNodePosition_R(d, node);
+    // case 0: the first airspeed, alpha and beta; the table at a node is that node's datum
+    EXPECT_LT((table.Increment_R(p, d.airspeeds[0], d.alphas[0], d.betas[0]) - d.increments_R[node])
+                  .norm(),
+              kExactTolerance)
+        << node;
+  }
+}
+
 TEST(ReceiverFlowTable, ClampsTheFlightConditionOutsideItsRange) {
   const ReceiverFlowTable table(MakeData(LinearField), "linear");
   const Vec3 p(0.5, 0.5, 0.5);
@@ -114,6 +136,7 @@ TEST(ReceiverFlowTable, BatchLookupIsBitIdenticalToThePointLookup) {
                                 }),
                                 "smooth");
   std::vector<Vec3> points;
+  points.reserve(202);
   for (int n = 0; n < 200; ++n) {
     // through the box and out of it, on nodes and faces as well as inside cells
     points.emplace_back(-1.5 + 0.025 * n, -2.5 + 0.0251 * n, -0.2 + 0.01 * n);
@@ -140,7 +163,7 @@ TEST(ReceiverFlowTable, RejectsDataWithAnIncrementBeyondTheBound) {
   EXPECT_EQ(FindUnboundedIncrement(d), "");
   EXPECT_DOUBLE_EQ(IncrementBound(d), 280.0);
   // case 4 of 12 (V 80 m/s, alpha 8 deg, beta 4 deg), node 7 = (2, 1, 0): x 1, y 0, z 0 m
-  const std::size_t nodes = 5 * 3 * 4;
+  const std::size_t nodes = std::size_t{5} * 3 * 4;
   d.increments_R[3 * nodes + 7] = Vec3(0.0, 2.3e21, 0.0);
   try {
     const ReceiverFlowTable t(d, "generated");

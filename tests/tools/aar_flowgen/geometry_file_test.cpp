@@ -145,16 +145,7 @@ TEST(GripenTable, LargestIncrementIsTheStagnationValueAtTheNoseTip) {
     const double u = d.increments_R[n].norm();
     largest = std::max(largest, u);
     largest_ratio = std::max(largest_ratio, u / v);
-    const std::size_t node = n % nodes;
-    const auto nx = static_cast<std::size_t>(d.points[0]);
-    const auto ny = static_cast<std::size_t>(d.points[1]);
-    // the node's grid indices (integer division on purpose), then its place
-    const std::size_t ix = node % nx;
-    const std::size_t iy = (node / nx) % ny;
-    const std::size_t iz = node / (nx * ny);
-    const Vec3 p = d.box_min_R + Vec3(static_cast<double>(ix) * d.spacing_R.x(),
-                                      static_cast<double>(iy) * d.spacing_R.y(),
-                                      static_cast<double>(iz) * d.spacing_R.z());
+    const Vec3 p = FlowTableNodePosition_R(d, n % nodes);
     if ((p - tip).norm() > 1e-9) largest_off_tip = std::max(largest_off_tip, u);
   }
   std::printf("Gripen table: largest |increment| %.3f m/s (%.4f V), largest off the tip %.3f m/s\n",
