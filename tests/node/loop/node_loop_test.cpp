@@ -21,7 +21,10 @@ class InputRecordingSimulator final : public RealTimeSimulator {
   /// `block_every` > 0: every so many steps sleep briefly (a step that blocks).
   explicit InputRecordingSimulator(double dt, int block_every = 0)
       : dt_(dt), block_every_(block_every) {
-    inputs_.reserve(4096);
+    // touched here, not in Step: a first touch inside the step is a page fault, which blocks
+    // (a voluntary context switch) whenever another thread of the process holds the mmap lock
+    inputs_.resize(kCapacity);
+    inputs_.clear();
   }
   SimStatus Step(const SimInputs& in) noexcept override {
     if (inputs_.size() < inputs_.capacity()) inputs_.push_back(in);
@@ -43,6 +46,7 @@ class InputRecordingSimulator final : public RealTimeSimulator {
   double dt_;
   int block_every_;
   SimOutputs out_;
+  static constexpr std::size_t kCapacity = 4096;
   std::vector<SimInputs> inputs_;
 };
 
@@ -99,8 +103,11 @@ LockstepRun RunLockstepOn(SimulatorHost& host, const std::vector<double>& ticks,
   auto queues = std::make_unique<LoopQueues>();
   NodeLoop loop(config, host, *queues);
   std::atomic<bool> stop{false};
-  std::thread thread([&] { loop.Run(stop); });
   LockstepRun run;
+  // reserved before the loop runs: growing it maps and unmaps memory, which takes the process's
+  // mmap lock, and the loop thread's page faults would block on it (counted as blocked frames)
+  run.records.reserve(ticks.size());
+  std::thread thread([&] { loop.Run(stop); });
   std::size_t next_sample = 0;
   std::size_t next_control = 0;
   for (std::size_t k = 0; k < ticks.size(); ++k) {
@@ -215,6 +222,10 @@ TEST(NodeLoop, CountsTheFramesDuringWhoseWorkTheLoopThreadBlocked) {
     ticks.push_back(static_cast<double>(k) * kDt);
     samples.emplace_back(k, Tanker(ticks.back()));
   }
+  // a warm-up run first: the first call of each code page faults it in from the executable,
+  // and that fault sleeps on the page's lock while another test process of the same executable
+  // (ctest runs two) reads the same page in
+  (void)RunLockstep(ticks, samples);
   EXPECT_EQ(RunLockstep(ticks, samples).blocked_frames, 0u);
   EXPECT_EQ(RunLockstep(ticks, samples, kBlockEvery).blocked_frames, kFrames / kBlockEvery);
 }
