@@ -40,6 +40,12 @@ int main(int argc, char** argv) {
       ->check(aar::cli::FiniteNumber())
       ->check(CLI::NonNegativeNumber)
       ->type_name("S");
+  app.add_option("--discovery-timeout", options.discovery_timeout_s,
+                 "longest wait for the node before the first frame (default 10; longer on a "
+                 "secure network, whose handshakes come first)")
+      ->check(aar::cli::FiniteNumber())
+      ->check(CLI::Range(0.0, 3600.0))
+      ->type_name("S");
   app.footer("Exit codes: 0 ok, 1 lock-step frames unanswered, 2 bad input.");
   if (const int code = aar::cli::Parse(app, argc, argv); code >= 0) return code;
 

@@ -349,7 +349,10 @@ TEST(Security, TheLockStepRunsWithTheNetworksIdentities) {
   const Network n = MakeNetwork("security_lockstep");
   ASSERT_FALSE(HasFailure());
   constexpr double kScenarioSeconds = 2.0;
-  constexpr double kPlayerWait_s = 60.0;  // bounds a failing run only
+  constexpr double kPlayerWait_s = 90.0;  // bounds a failing run only
+  // the player's wait for the node's readers: the handshakes of three endpoints have taken more
+  // than the default 10 s on a loaded machine (a frame then went unanswered); bounds only
+  constexpr double kDiscovery_s = 45.0;
   const std::vector<std::string> secure = SecuritySettings(n.net);
   ChildProcess node(NodeCommand(kDomain, Plus({"node.timing=lockstep"}, secure)),
                     (n.dir / "node.log").string());
@@ -371,7 +374,9 @@ TEST(Security, TheLockStepRunsWithTheNetworksIdentities) {
       std::string(AAR_SOURCE_DIR) + "/config/scenarios/straight.yaml",
       "--lockstep",
       "--duration",
-      std::to_string(kScenarioSeconds)};
+      std::to_string(kScenarioSeconds),
+      "--discovery-timeout",
+      std::to_string(kDiscovery_s)};
   for (const std::string& s : secure) player_argv = Plus(player_argv, {"--set", s});
   ChildProcess player(player_argv, (n.dir / "player.log").string());
   const int player_exit = player.Wait(kPlayerWait_s);

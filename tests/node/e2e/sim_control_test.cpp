@@ -171,6 +171,7 @@ TEST(CommandLines, NonFiniteNumbersAreBadInputBeforeAnyDdsTraffic) {
       {AAR_CONTROL_EXE, "--config", config, "--hose-length", "inf"},
       {AAR_PLAYER_EXE, "--config", config, "--scenario", scenario, "--duration", "nan"},
       {AAR_PLAYER_EXE, "--config", config, "--scenario", scenario, "--rate-hz", "-inf"},
+      {AAR_PLAYER_EXE, "--config", config, "--scenario", scenario, "--discovery-timeout", "nan"},
       {AAR_RECORDER_EXE, "--out", dir.string(), "--duration", "nan"},
       {AAR_NODE_EXE, "--config", config, "--duration", "inf"}};
   for (std::size_t i = 0; i < commands.size(); ++i) {
