@@ -97,6 +97,8 @@ receiver:
   probe_shaft_radius_m: 0.035     # ASSUMPTION: the probe mast's last part taken at the nozzle's radius (<= the tip radius)
   probe_shaft_length_m: 0.8       # ASSUMPTION: the last 0.8 m of the telescopic probe, the part that can touch the rim (Forsvarsmakten 2009: "a telescopic arm")
   flow_table: receivers/gripen_c_flow.txt  # bow-wave table (docs/flow_table_format.md), built by aar_flowgen from receivers/gripen_c_geometry.yaml; "" = none
+  other_types: []               # receivers with another probe, by id (docs/docking.md), e.g.
+                                # - {type: F/A-18C, ids: [3], probe_tip_m: [7.5, 0.9, -1.1], probe_axis: [1, 0, 0.05]}
 
 docking:                        # probe-and-drogue docking (DESIGN §4.11, docs/docking.md)
   basket:                       # the basket's surfaces in its frame D (core/drogue/docking_geometry.hpp)

@@ -1,7 +1,9 @@
 #include "core/config/config.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -172,15 +174,25 @@ void Visit(V& v, Config& c) {
       p.Number("speed_rpm", prop.speed_rpm, "rpm", Positive());
     });
   });
+  // a receiver type's probe keys, in the receiver section and in each of its other types
+  const auto probe = [](auto& s, ProbeConfig& p) {
+    s.Numbers("probe_tip_m", p.probe_tip_m, "m", Closed(-50.0, 50.0));
+    s.Numbers("probe_axis", p.probe_axis, "(-)", Closed(-1e3, 1e3));
+    s.Number("probe_tip_radius_m", p.probe_tip_radius_m, "m", {0.0, 0.5, true, false});
+    s.Number("probe_shaft_radius_m", p.probe_shaft_radius_m, "m", {0.0, 0.5, true, false});
+    s.Number("probe_shaft_length_m", p.probe_shaft_length_m, "m", Closed(0.0, 20.0));
+  };
   v.Section("receiver", [&](auto& s) {
     ReceiverConfig& r = c.receiver;
     s.Text("type", r.type);
-    s.Numbers("probe_tip_m", r.probe_tip_m, "m", Closed(-50.0, 50.0));
-    s.Numbers("probe_axis", r.probe_axis, "(-)", Closed(-1e3, 1e3));
-    s.Number("probe_tip_radius_m", r.probe_tip_radius_m, "m", {0.0, 0.5, true, false});
-    s.Number("probe_shaft_radius_m", r.probe_shaft_radius_m, "m", {0.0, 0.5, true, false});
-    s.Number("probe_shaft_length_m", r.probe_shaft_length_m, "m", Closed(0.0, 20.0));
+    probe(s, r);
     s.Text("flow_table", r.flow_table, true);
+    s.List("other_types", r.other_types, kMaxOtherReceiverTypes,
+           [&](auto& t, ReceiverTypeConfig& type) {
+             t.Text("type", type.type);
+             t.Integers("ids", type.ids, 0, std::numeric_limits<int>::max(), kMaxNodeReceivers);
+             probe(t, type);
+           });
   });
   v.Section("flow", [&](auto& s) {
     s.Section("tanker_wake", [&](auto& w) {
@@ -449,26 +461,57 @@ void ValidateDocking(const Config& c, const Origin& origin) {
     throw ConfigError(where(key) + ": " + key + " = " + FormatNumber(value) + " " + unit +
                       ": must be " + rule);
   };
-  const ReceiverConfig& r = c.receiver;
-  const auto& a = r.probe_axis;
-  if (!(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) > 1e-9)) {
-    throw ConfigError(where("receiver.probe_axis") + ": receiver.probe_axis = [" +
-                      FormatNumber(a[0]) + ", " + FormatNumber(a[1]) + ", " + FormatNumber(a[2]) +
-                      "]: must not be the zero vector");
-  }
-  if (!(r.probe_shaft_radius_m <= r.probe_tip_radius_m)) {
-    fail("receiver.probe_shaft_radius_m", r.probe_shaft_radius_m, "m",
-         "<= receiver.probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
-  }
   const DockingBasketConfig& b = c.docking.basket;
-  if (!(b.throat_radius_m > r.probe_tip_radius_m)) {
-    fail("docking.basket.throat_radius_m", b.throat_radius_m, "m",
-         "> receiver.probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
-  }
-  if (!(b.capture_radius_m <= b.throat_radius_m - r.probe_tip_radius_m)) {
-    fail("docking.basket.capture_radius_m", b.capture_radius_m, "m",
-         "<= docking.basket.throat_radius_m - receiver.probe_tip_radius_m = " +
-             FormatNumber(b.throat_radius_m - r.probe_tip_radius_m) + " m");
+  // each probe against itself and against the basket; `at` is its keys' prefix
+  const auto check_probe = [&](const ProbeConfig& r, const std::string& at) {
+    const auto& a = r.probe_axis;
+    if (!(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) > 1e-9)) {
+      throw ConfigError(where(at + "probe_axis") + ": " + at + "probe_axis = [" +
+                        FormatNumber(a[0]) + ", " + FormatNumber(a[1]) + ", " + FormatNumber(a[2]) +
+                        "]: must not be the zero vector");
+    }
+    if (!(r.probe_shaft_radius_m <= r.probe_tip_radius_m)) {
+      fail(at + "probe_shaft_radius_m", r.probe_shaft_radius_m, "m",
+           "<= " + at + "probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
+    }
+    if (!(b.throat_radius_m > r.probe_tip_radius_m)) {
+      fail("docking.basket.throat_radius_m", b.throat_radius_m, "m",
+           "> " + at + "probe_tip_radius_m = " + FormatNumber(r.probe_tip_radius_m) + " m");
+    }
+    if (!(b.capture_radius_m <= b.throat_radius_m - r.probe_tip_radius_m)) {
+      fail("docking.basket.capture_radius_m", b.capture_radius_m, "m",
+           "<= docking.basket.throat_radius_m - " + at + "probe_tip_radius_m = " +
+               FormatNumber(b.throat_radius_m - r.probe_tip_radius_m) + " m");
+    }
+  };
+  check_probe(c.receiver, "receiver.");
+  // the other types' receivers: tracked ones, each of one type only
+  const std::vector<ReceiverTypeConfig>& types = c.receiver.other_types;
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    const std::string at = "receiver.other_types[" + std::to_string(i) + "].";
+    check_probe(types[i], at);
+    if (types[i].ids.empty()) {
+      throw ConfigError(where(at + "ids") + ": " + at +
+                        "ids is empty: must name at least one receiver");
+    }
+    for (std::size_t k = 0; k < types[i].ids.size(); ++k) {
+      const int id = types[i].ids[k];
+      const std::string key = at + "ids[" + std::to_string(k) + "]";
+      const std::vector<int>& tracked = c.node.receiver_ids;
+      if (std::find(tracked.begin(), tracked.end(), id) == tracked.end()) {
+        throw ConfigError(where(at + "ids") + ": " + key + " = " + std::to_string(id) +
+                          ": must be one of node.receiver_ids");
+      }
+      for (std::size_t j = 0; j <= i; ++j) {
+        const std::vector<int>& before = types[j].ids;
+        const auto end = j == i ? before.begin() + static_cast<std::ptrdiff_t>(k) : before.end();
+        if (std::find(before.begin(), end, id) != end) {
+          throw ConfigError(where(at + "ids") + ": " + key + " = " + std::to_string(id) +
+                            ": already has a type (receiver.other_types[" + std::to_string(j) +
+                            "])");
+        }
+      }
+    }
   }
   if (!(b.throat_radius_m + b.rim_tube_radius_m < b.rim_radius_m)) {
     fail("docking.basket.rim_radius_m", b.rim_radius_m, "m",

@@ -113,16 +113,31 @@ struct TankerConfig {
   std::vector<PropellerConfig> propellers;                ///< one entry per propeller
 };
 
-/// Receiver aircraft.
-struct ReceiverConfig {
-  std::string type = "JAS 39 Gripen C";                   ///< designation (informative)
+/// A receiver type's refuelling probe, in its body frame R.
+struct ProbeConfig {
   std::array<double, 3> probe_tip_m = {5.6, -0.7, -0.9};  ///< probe tip (nozzle centre) in R [m]
   /// Forward axis of the probe's last part in R (any length; normalised for use) [-].
   std::array<double, 3> probe_axis = {1.0, 0.0, 0.05};
   double probe_tip_radius_m = 0.035;    ///< nozzle head radius [m]
   double probe_shaft_radius_m = 0.035;  ///< radius of the probe's last part [m]
   double probe_shaft_length_m = 0.8;    ///< modelled length of the shaft behind the tip [m]
-  std::string flow_table;               ///< flow-field table path (resolved); "" = none
+};
+
+/// A receiver type other than the receiver section's own (receiver.other_types[]): its probe,
+/// for the receivers of its ids; every other receiver has the section's probe.
+struct ReceiverTypeConfig : ProbeConfig {
+  std::string type;      ///< designation (informative)
+  std::vector<int> ids;  ///< AircraftState ids of its receivers, each in node.receiver_ids [-]
+};
+
+/// Largest number of receiver types besides the receiver section's own [-].
+inline constexpr std::size_t kMaxOtherReceiverTypes = 7;
+
+/// Receiver aircraft: the type of every tracked receiver but those of other_types.
+struct ReceiverConfig : ProbeConfig {
+  std::string type = "JAS 39 Gripen C";         ///< designation (informative)
+  std::string flow_table;                       ///< flow-field table path (resolved); "" = none
+  std::vector<ReceiverTypeConfig> other_types;  ///< receivers with another probe (at most 7)
 };
 
 /// The basket's docking surfaces (core/drogue/docking_geometry.hpp).

@@ -7,6 +7,8 @@ namespace aar {
 
 static_assert(kMaxDockingProbes == static_cast<int>(kMaxNodeReceivers),
               "every tracked receiver has a probe slot in the contact model");
+static_assert(kMaxProbeTypes == static_cast<int>(kMaxOtherReceiverTypes) + 1,
+              "the receiver section's probe and each of its other types have a probe type");
 
 namespace {
 
@@ -14,8 +16,7 @@ Vec3 ToVec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
 }  // namespace
 
-ProbeGeometry ProbeGeometryFromConfig(const Config& config) {
-  const ReceiverConfig& r = config.receiver;
+ProbeGeometry ProbeGeometryFromConfig(const ProbeConfig& r) {
   ProbeGeometry p;
   p.tip_R = ToVec3(r.probe_tip_m);
   p.axis_R = ToVec3(r.probe_axis).normalized();
@@ -35,8 +36,20 @@ DockingParams DockingParamsFromConfig(const Config& config) {
   b.throat_radius = d.basket.throat_radius_m;
   b.throat_depth = d.basket.throat_depth_m;
   b.capture_radius = d.basket.capture_radius_m;
-  p.contact.probe_types[0] = ProbeGeometryFromConfig(config);
+  // type 0 the receiver section's probe, then each of its other types with its receivers
+  p.contact.probe_types[0] = ProbeGeometryFromConfig(config.receiver);
   p.contact.probe_type_count = 1;
+  std::size_t typed = 0;
+  for (const ReceiverTypeConfig& type : config.receiver.other_types) {
+    const int index = p.contact.probe_type_count++;
+    p.contact.probe_types[static_cast<std::size_t>(index)] = ProbeGeometryFromConfig(type);
+    for (const int id : type.ids) {
+      if (typed == p.typed_receiver_ids.size()) break;  // at most node.receiver_ids: validated
+      p.typed_receiver_ids[typed] = static_cast<std::uint32_t>(id);
+      p.typed_receiver_types[typed] = index;
+      ++typed;
+    }
+  }
   p.contact.rim_stiffness = d.contact.rim_stiffness_N_per_m;
   p.contact.canopy_stiffness = d.contact.canopy_stiffness_N_per_m;
   p.contact.coupling_stiffness = d.contact.coupling_stiffness_N_per_m;

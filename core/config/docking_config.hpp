@@ -10,13 +10,14 @@
 
 namespace aar {
 
-/// The probe of the configured receiver type (receiver.probe_*; the axis normalised).
-ProbeGeometry ProbeGeometryFromConfig(const Config& config);
+/// The probe of a receiver type (its probe_* keys; the axis normalised).
+ProbeGeometry ProbeGeometryFromConfig(const ProbeConfig& probe);
 
-/// Contact, latch and approach parameters (docking.*, receiver.probe_*); one probe type, the
-/// configured receiver's. The Hunt-Crossley damping is solved from docking.contact.restitution at
-/// docking.contact.restitution_speed_mps. Throws ConfigError if the result fails its own check
-/// (a rule the schema does not cover).
+/// Contact, latch and approach parameters (docking.*, receiver.probe_*): probe type 0 the
+/// receiver section's, type i the probe of receiver.other_types[i - 1] for the receivers of its
+/// ids (DockingParams::typed_receiver_ids). The Hunt-Crossley damping is solved from
+/// docking.contact.restitution at docking.contact.restitution_speed_mps. Throws ConfigError if the
+/// result fails its own check (a rule the schema does not cover).
 DockingParams DockingParamsFromConfig(const Config& config);
 
 /// The hose reel (docking.reel.*): full trail at hose.length_m, the take-up stop travel_m inside

@@ -189,8 +189,19 @@ ScenarioGeometry ScenarioGeometryFromConfig(const Config& config) {
   ScenarioGeometry g;
   g.exit_T = Vec3(config.tanker.hose_exit_m[0], config.tanker.hose_exit_m[1],
                   config.tanker.hose_exit_m[2]);
-  g.probe_tip_R = Vec3(config.receiver.probe_tip_m[0], config.receiver.probe_tip_m[1],
-                       config.receiver.probe_tip_m[2]);
+  const auto tip = [](const ProbeConfig& p) {
+    return Vec3(p.probe_tip_m[0], p.probe_tip_m[1], p.probe_tip_m[2]);
+  };
+  g.probe_tip_R = tip(config.receiver);
+  std::size_t typed = 0;
+  for (const ReceiverTypeConfig& type : config.receiver.other_types) {
+    for (const int id : type.ids) {
+      if (typed == g.typed_ids.size()) break;  // at most node.receiver_ids: validated
+      g.typed_ids[typed] = static_cast<std::uint32_t>(id);
+      g.typed_tips_R[typed] = tip(type);
+      ++typed;
+    }
+  }
   return g;
 }
 

@@ -21,7 +21,8 @@ Scenario LoadScenario(const std::string& path);
 /// InputError.
 Scenario LoadScenarioFromString(const std::string& yaml_text, const std::string& origin);
 
-/// The hose exit and probe tip of a configuration (tanker.hose_exit_m, receiver.probe_tip_m).
+/// The hose exit and probe tips of a configuration (tanker.hose_exit_m, receiver.probe_tip_m,
+/// and the tips of receiver.other_types by their ids).
 ScenarioGeometry ScenarioGeometryFromConfig(const Config& config);
 
 /// Loads a configuration for a scenario: the scenario's config_overrides first, then `sets`

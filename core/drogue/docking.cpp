@@ -25,7 +25,27 @@ const char* CheckDockingParams(const DockingParams& p) noexcept {
   if (!(p.approach_radius > p.contact.basket.rim_radius && std::isfinite(p.approach_radius))) {
     return "approach radius must exceed the rim radius";
   }
+  for (std::size_t i = 0; i < p.typed_receiver_ids.size(); ++i) {
+    if (p.typed_receiver_ids[i] == 0) continue;
+    const int type = p.typed_receiver_types[i];
+    if (!(type >= 1 && type < p.contact.probe_type_count)) {
+      return "a typed receiver's probe type must be one of the other types in use";
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.typed_receiver_ids[j] == p.typed_receiver_ids[i]) {
+        return "a receiver may have one probe type only";
+      }
+    }
+  }
   return "";
+}
+
+int ProbeTypeOf(const DockingParams& params, std::uint32_t receiver_id) noexcept {
+  if (receiver_id == 0) return 0;
+  for (std::size_t i = 0; i < params.typed_receiver_ids.size(); ++i) {
+    if (params.typed_receiver_ids[i] == receiver_id) return params.typed_receiver_types[i];
+  }
+  return 0;
 }
 
 const char* DockingPhaseName(DockingPhase phase) noexcept {

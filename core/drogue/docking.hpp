@@ -35,10 +35,18 @@ struct DockingParams {
   DockingContactParams contact;  ///< shapes and the contact law
   CouplingLatchParams latch;     ///< capture window and release thresholds
   double approach_radius = 1.5;  ///< tip centre within this of the rim centre: an approach [m]
+  /// Receivers whose probe is of a type other than 0, by AircraftState id (0: unused entry) [-].
+  std::array<std::uint32_t, kMaxDockingProbes> typed_receiver_ids{};
+  /// Their probe types, indices into contact.probe_types (in [1, probe_type_count)) [-].
+  std::array<int, kMaxDockingProbes> typed_receiver_types{};
 };
 
 /// "" when `params` are usable, otherwise one line naming the first bad value.
 const char* CheckDockingParams(const DockingParams& params) noexcept;
+
+/// The probe type of receiver `receiver_id` [-]: its entry of typed_receiver_ids, else 0.
+/// Real-time safe.
+int ProbeTypeOf(const DockingParams& params, std::uint32_t receiver_id) noexcept;
 
 /// The coupling state of the basket.
 enum class DockingPhase : std::uint8_t {

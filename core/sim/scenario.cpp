@@ -964,7 +964,7 @@ SimInputs ScenarioInputsAt(const Scenario& scenario, const ScenarioGeometry& geo
   probe.a += 2.0 * w_WA.cross(v_rel_W);
 
   // the receiver flies the tanker's attitude: its reference point is behind the probe tip
-  const Vec3 r = R_WT * geometry.probe_tip_R;
+  const Vec3 r = R_WT * geometry.ProbeTipOf(path.id);
   AircraftKinematics& rc = in.receiver;
   rc.p_WB = probe.p - r;
   rc.v_WB = probe.v - w_WT.cross(r);

@@ -65,6 +65,7 @@
 /// tanker's; p_WR = p_WP - R_WR probe_tip_m. Air data: the tanker's TAS, alpha, beta, and
 /// pressure altitude -p_WR.z().
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -87,6 +88,17 @@ inline constexpr double kMaxScenarioDuration_s = 86400.0;
 struct ScenarioGeometry {
   Vec3 exit_T = Vec3(-2.5, 12.4, 1.3);       ///< hose exit H in the tanker body frame T [m]
   Vec3 probe_tip_R = Vec3(5.6, -0.7, -0.9);  ///< probe tip in the receiver body frame R [m]
+  /// Receivers of another probe type (receiver.other_types) by id (0: unused entry) [-].
+  std::array<std::uint32_t, kMaxSimReceivers> typed_ids{};
+  /// Their probe tips in R [m].
+  std::array<Vec3, kMaxSimReceivers> typed_tips_R{};
+  /// The probe tip of receiver `id` in R: its entry of typed_ids, else probe_tip_R [m].
+  [[nodiscard]] Vec3 ProbeTipOf(std::uint32_t id) const noexcept {
+    for (std::size_t i = 0; i < typed_ids.size(); ++i) {
+      if (id != 0 && typed_ids[i] == id) return typed_tips_R[i];
+    }
+    return probe_tip_R;
+  }
 };
 
 /// One piece of the tanker's flight, flown after the previous one.

@@ -113,14 +113,17 @@ int ProbesInSlots(const SimInputs& in, const HoseFrame& frame, const DockingPara
   if (latched_slot) {
     di.receiver_ids[static_cast<std::size_t>(latched)] = latch.receiver_id;
   }
-  const ProbeGeometry& geometry = params.contact.probe_types[0];
   int active = 0;
   for (int j = 0; j < count; ++j) {
     const int slot = slot_of[static_cast<std::size_t>(j)];
     if (slot < 0) continue;
     const auto ss = static_cast<std::size_t>(slot);
-    di.probes[ss] = ProbeMotionInA(*kinematics[static_cast<std::size_t>(j)], frame, geometry, 0);
-    di.receiver_ids[ss] = ids[static_cast<std::size_t>(j)];
+    const std::uint32_t id = ids[static_cast<std::size_t>(j)];
+    const int type = ProbeTypeOf(params, id);
+    di.probes[ss] =
+        ProbeMotionInA(*kinematics[static_cast<std::size_t>(j)], frame,
+                       params.contact.probe_types[static_cast<std::size_t>(type)], type);
+    di.receiver_ids[ss] = id;
     ++active;
   }
   return active;

@@ -52,14 +52,14 @@ bool AnyReceiver(const SimInputs& in) noexcept;
 /// Whether every receiver of `in` has finite kinematics (KinematicsFinite) [-]. Real-time safe.
 bool ReceiversFinite(const SimInputs& in) noexcept;
 
-/// The probes of every receiver of `in` (the nearest, then the others; geometry of probe type 0)
-/// at the frame start in A, each in its docking slot of `di` (ProbeMotionInA): a receiver keeps
-/// the slot that carried its id last frame (`last_ids`, 0: unused), so that its contact episode,
-/// approach and latch go on whatever the order of the inputs; the slot of `latch` stays its
-/// receiver's while that receiver is missing (inactive, the latch is not handed to another); a
-/// new receiver takes the lowest slot nobody keeps; a repeated id or id 0 among the others is
-/// left out. Sets di.probe_count to kMaxDockingProbes (unused slots inactive, id 0). Returns the
-/// active probes [-]. Real-time safe.
+/// The probes of every receiver of `in` (the nearest, then the others; each of its receiver's
+/// probe type, ProbeTypeOf) at the frame start in A, each in its docking slot of `di`
+/// (ProbeMotionInA): a receiver keeps the slot that carried its id last frame (`last_ids`, 0:
+/// unused), so that its contact episode, approach and latch go on whatever the order of the inputs;
+/// the slot of `latch` stays its receiver's while that receiver is missing (inactive, the latch is
+/// not handed to another); a new receiver takes the lowest slot nobody keeps; a repeated id or id 0
+/// among the others is left out. Sets di.probe_count to kMaxDockingProbes (unused slots inactive,
+/// id 0). Returns the active probes [-]. Real-time safe.
 int ProbesInSlots(const SimInputs& in, const HoseFrame& frame, const DockingParams& params,
                   const std::array<std::uint32_t, kMaxDockingProbes>& last_ids,
                   const CouplingLatchState& latch, DockingInputs& di) noexcept;

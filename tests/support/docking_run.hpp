@@ -41,7 +41,8 @@ class DockingRun {
         base_(SteadyFlightInputs(FlightConditionFromConfig(config_))) {
     const HoseEnvironment env(params_.environment);
     frame0_ = env.Frame(base_.tanker, env.MakeState());
-    tip_R_ = params_.docking.contact.probe_types[0].tip_R;
+    tip_R_ = TipOf(kReceiverId);
+    second_tip_R_ = TipOf(kSecondReceiverId);
     const SimOutputs& o = sim_->outputs();
     R_AD0_ = frame0_.R_WA.transpose() * o.q_WD.toRotationMatrix();
   }
@@ -60,7 +61,7 @@ class DockingRun {
     SimInputs in = Inputs(p_AP, v_AP);
     in.other_receiver_count = 1;
     in.other_receivers[0].id = kSecondReceiverId;
-    in.other_receivers[0].kinematics = Receiver(p2_AP, v2_AP);
+    in.other_receivers[0].kinematics = Receiver(p2_AP, v2_AP, second_tip_R_);
     ++frame_;
     tip_A_ = p_AP;
     return sim_->Step(in);
@@ -82,13 +83,20 @@ class DockingRun {
   static constexpr std::uint32_t kSecondReceiverId = 5;
 
  private:
-  /// The receiver, flying with the tanker, whose tip is at `p_AP` moving at `v_AP` (in A) at the
-  /// current frame's start.
-  [[nodiscard]] AircraftKinematics Receiver(const Vec3& p_AP, const Vec3& v_AP) const {
+  /// The probe tip in R of receiver `id`'s type (receiver.other_types) [m].
+  [[nodiscard]] Vec3 TipOf(std::uint32_t id) const {
+    const int type = ProbeTypeOf(params_.docking, id);
+    return params_.docking.contact.probe_types[static_cast<std::size_t>(type)].tip_R;
+  }
+
+  /// The receiver, flying with the tanker, whose tip `tip_R` (in R) is at `p_AP` moving at
+  /// `v_AP` (in A) at the current frame's start.
+  [[nodiscard]] AircraftKinematics Receiver(const Vec3& p_AP, const Vec3& v_AP,
+                                            const Vec3& tip_R) const {
     const double t = static_cast<double>(frame_) * sim_->dt();
     AircraftKinematics r = base_.tanker;
     const Vec3 p_WH = frame0_.p_WH + frame0_.v_WH * t;
-    r.p_WB = p_WH + frame0_.R_WA * p_AP - base_.tanker.q_WB * tip_R_;
+    r.p_WB = p_WH + frame0_.R_WA * p_AP - base_.tanker.q_WB * tip_R;
     r.v_WB = frame0_.v_WH + frame0_.R_WA * v_AP;
     return r;
   }
@@ -100,7 +108,7 @@ class DockingRun {
     in.tanker.p_WB = base_.tanker.p_WB + base_.tanker.v_WB * t;
     in.receiver_present = true;
     in.receiver_id = kReceiverId;
-    in.receiver = Receiver(p_AP, v_AP);
+    in.receiver = Receiver(p_AP, v_AP, tip_R_);
     return in;
   }
 
@@ -109,7 +117,8 @@ class DockingRun {
   std::unique_ptr<HoseSimulator> sim_;
   SimInputs base_;
   HoseFrame frame0_;
-  Vec3 tip_R_ = Vec3::Zero();
+  Vec3 tip_R_ = Vec3::Zero();         // the first receiver's probe tip in R [m]
+  Vec3 second_tip_R_ = Vec3::Zero();  // the second's [m]
   Mat3 R_AD0_ = Mat3::Identity();
   Vec3 tip_A_ = Vec3::Zero();
   std::int64_t frame_ = 0;

@@ -137,7 +137,7 @@ void WriteCoefficientRow(CsvLine& line, const SimOutputs& o) {
 Vec3 ProbeTrailLateralDrop(const SimInputs& in, const SimOutputs& o,
                            const ScenarioGeometry& geometry) {
   if (!in.receiver_present) return Vec3::Constant(std::nan(""));
-  const Vec3 tip_W = in.receiver.p_WB + in.receiver.q_WB * geometry.probe_tip_R;
+  const Vec3 tip_W = in.receiver.p_WB + in.receiver.q_WB * geometry.ProbeTipOf(in.receiver_id);
   const Vec3 exit_W = in.tanker.p_WB + in.tanker.q_WB * geometry.exit_T;
   return TrailLateralDrop(o.q_WA.conjugate() * (tip_W - exit_W));
 }

@@ -1,5 +1,6 @@
 #include "core/config/config.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -507,6 +508,62 @@ TEST(ConfigRejects, ProbeAxisZero) {
 TEST(ConfigRejects, ProbeShaftThickerThanItsTip) {
   ExpectRejected("receiver: {probe_shaft_radius_m: 0.05}",
                  {"receiver.probe_shaft_radius_m = 0.05 m", "<= receiver.probe_tip_radius_m"});
+}
+
+TEST(Config, OtherReceiverTypesCarryTheirOwnProbeAndReceivers) {
+  const Config c = LoadConfigFromString(
+      "node: {receiver_ids: [2, 3, 4]}\n"
+      "receiver:\n"
+      "  other_types:\n"
+      "    - {type: F/A-18C, ids: [3, 4], probe_tip_m: [7.2, 0.9, -1.1], probe_axis: [1, 0, 0]}\n",
+      "test.yaml");
+  ASSERT_EQ(c.receiver.other_types.size(), 1U);
+  const ReceiverTypeConfig& t = c.receiver.other_types[0];
+  EXPECT_EQ(t.type, "F/A-18C");
+  EXPECT_EQ(t.ids, (std::vector<int>{3, 4}));
+  EXPECT_EQ(t.probe_tip_m, (std::array<double, 3>{7.2, 0.9, -1.1}));
+  EXPECT_EQ(t.probe_axis, (std::array<double, 3>{1.0, 0.0, 0.0}));
+  // a key left out takes its default, as in the receiver section
+  EXPECT_EQ(t.probe_tip_radius_m, ProbeConfig{}.probe_tip_radius_m);
+  EXPECT_EQ(t.probe_shaft_length_m, ProbeConfig{}.probe_shaft_length_m);
+  // the receiver section keeps its own probe
+  EXPECT_EQ(c.receiver.probe_tip_m, (std::array<double, 3>{5.6, -0.7, -0.9}));
+  // and the dump reads back to the same
+  const Config again = LoadConfigFromString(ConfigToYaml(c), "dump.yaml");
+  EXPECT_EQ(ConfigToYaml(again), ConfigToYaml(c));
+  EXPECT_TRUE(LoadConfig(kDefaultConfig).receiver.other_types.empty());
+}
+
+TEST(ConfigRejects, OtherReceiverTypesBadReceiversOrProbes) {
+  const std::string tracked = "node: {receiver_ids: [2, 3, 4]}\n";
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [5]}]}",
+                 {"receiver.other_types[0].ids[0] = 5", "must be one of node.receiver_ids"});
+  ExpectRejected(
+      tracked + "receiver: {other_types: [{ids: [3]}, {ids: [4, 3]}]}",
+      {"receiver.other_types[1].ids[1] = 3", "already has a type", "receiver.other_types[0]"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3, 3]}]}",
+                 {"receiver.other_types[0].ids[1] = 3", "already has a type"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: []}]}",
+                 {"receiver.other_types[0].ids is empty"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3], probe_axis: [0, 0, 0]}]}",
+                 {"receiver.other_types[0].probe_axis = [0, 0, 0]", "must not be the zero vector"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3], probe_shaft_radius_m: 0.05}]}",
+                 {"receiver.other_types[0].probe_shaft_radius_m = 0.05 m",
+                  "<= receiver.other_types[0].probe_tip_radius_m"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3], probe_tip_radius_m: 0.05}]}",
+                 {"docking.basket.capture_radius_m",
+                  "docking.basket.throat_radius_m - receiver.other_types[0].probe_tip_radius_m"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3], probe_tip_m: [90, 0, 0]}]}",
+                 {"receiver.other_types[0].probe_tip_m", "must be in [-50, 50] m"});
+  ExpectRejected(tracked + "receiver: {other_types: [{ids: [3], probe_tip_mm: [1, 0, 0]}]}",
+                 {"unknown key 'receiver.other_types[0].probe_tip_mm'"});
+  // at most seven other types
+  std::string eight =
+      "node: {receiver_ids: [1, 2, 3, 4, 5, 6, 7, 8], tanker_id: 9}\n"
+      "receiver: {other_types: [";
+  for (int i = 1; i <= 8; ++i)
+    eight += (i > 1 ? ", {ids: [" : "{ids: [") + std::to_string(i) + "]}";
+  ExpectRejected(eight + "]}", {"receiver.other_types has 8 entries", "at most 7"});
 }
 
 TEST(ConfigRejects, DockingKeysOutOfRange) {

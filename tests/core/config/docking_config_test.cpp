@@ -30,6 +30,27 @@ TEST(DockingConfig, DefaultFileGivesUsableParams) {
   EXPECT_EQ(probe.tip_R, Vec3(5.6, -0.7, -0.9));
 }
 
+TEST(DockingConfig, EachOtherReceiverTypeIsAProbeTypeOfItsReceivers) {
+  const Config c = test::TestConfig(
+      {"node.receiver_ids=[2, 3, 4, 6]",
+       "receiver.other_types=[{ids: [4]}, {ids: [6, 3], probe_tip_m: [7.2, 0.9, -1.1], "
+       "probe_axis: [2, 0, 0], probe_shaft_length_m: 1.2}]"});
+  const DockingParams p = DockingParamsFromConfig(c);
+  EXPECT_STREQ(CheckDockingParams(p), "");
+  ASSERT_EQ(p.contact.probe_type_count, 3);
+  EXPECT_EQ(ProbeTypeOf(p, 2), 0);
+  EXPECT_EQ(ProbeTypeOf(p, 4), 1);
+  EXPECT_EQ(ProbeTypeOf(p, 6), 2);
+  EXPECT_EQ(ProbeTypeOf(p, 3), 2);
+  // type 1 left every probe key out: the defaults; type 2 its own, the axis normalised
+  EXPECT_EQ(p.contact.probe_types[1].tip_R, Vec3(5.6, -0.7, -0.9));
+  const ProbeGeometry& g = p.contact.probe_types[2];
+  EXPECT_EQ(g.tip_R, Vec3(7.2, 0.9, -1.1));
+  EXPECT_EQ(g.axis_R, Vec3::UnitX());
+  EXPECT_EQ(g.shaft_length, 1.2);
+  EXPECT_EQ(g.tip_radius, c.receiver.probe_tip_radius_m);
+}
+
 TEST(DockingConfig, ReelTravelsFromFullTrailInwards) {
   const Config c = test::TestConfig({"hose.length_m=25", "docking.reel.travel_m=4"});
   const HoseReelParams r = HoseReelParamsFromConfig(c);

@@ -13,6 +13,7 @@
 #include "core/common/errors.hpp"
 #include "core/common/units.hpp"
 #include "core/config/input_file.hpp"
+#include "core/sim/scenario.hpp"
 #include "tests/support/test_files.hpp"
 
 namespace aar {
@@ -34,6 +35,35 @@ TEST(ScenarioFile, LoadsAShippedScenario) {
   const Scenario sc = LoadScenario(kScenarioDir + "/approach.yaml");
   EXPECT_EQ(sc.source, kScenarioDir + "/approach.yaml");
   EXPECT_EQ(sc.plan.starts.size(), sc.segments.size() + 1);
+}
+
+TEST(ScenarioFile, AReceiverOfAnotherTypeFliesItsOwnProbeTipAlongThePath) {
+  // the scenario's receiver (id 2) with the probe of receiver.other_types: the tip keeps the
+  // path, the aircraft sits behind its own tip
+  constexpr double kRoundOff = 1e-9;  // [m] on positions of O(1e3) m
+  const Scenario scenario = LoadScenario(kScenarioDir + "/rim_hit.yaml");
+  const std::string config_path = std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml";
+  const Config plain = LoadConfigForScenario(config_path, scenario, {});
+  const Config typed = LoadConfigForScenario(
+      config_path, scenario, {"receiver.other_types=[{ids: [2], probe_tip_m: [7.2, 0.9, -1.1]}]"});
+  const ScenarioGeometry g0 = ScenarioGeometryFromConfig(plain);
+  const ScenarioGeometry g1 = ScenarioGeometryFromConfig(typed);
+  const Vec3 tip1(7.2, 0.9, -1.1);
+  EXPECT_EQ(g1.ProbeTipOf(2), tip1);
+  EXPECT_EQ(g1.ProbeTipOf(5), g0.probe_tip_R);
+  EXPECT_EQ(g0.ProbeTipOf(2), g0.probe_tip_R);
+  for (const double t : {0.0, 1.0, 2.5}) {
+    const SimInputs a = ScenarioInputsAt(scenario, g0, t);
+    const SimInputs b = ScenarioInputsAt(scenario, g1, t);
+    ASSERT_TRUE(a.receiver_present && b.receiver_present);
+    const Vec3 tip_a = a.receiver.p_WB + a.receiver.q_WB * g0.probe_tip_R;
+    const Vec3 tip_b = b.receiver.p_WB + b.receiver.q_WB * tip1;
+    EXPECT_LT((tip_a - tip_b).norm(), kRoundOff) << t;
+    EXPECT_LT(
+        ((a.receiver.p_WB - b.receiver.p_WB) - a.receiver.q_WB * (tip1 - g0.probe_tip_R)).norm(),
+        kRoundOff)
+        << t;
+  }
 }
 
 TEST(ScenarioFile, RefusesAnEmptyFile) {

@@ -302,5 +302,25 @@ TEST(Docking, StepsAllocateNothingThroughContactCaptureAndRelease) {
   EXPECT_TRUE(released);
 }
 
+TEST(CheckDockingParams, RefusesATypedReceiverOfAnUnknownTypeOrOfTwoTypes) {
+  // and ProbeTypeOf finds a typed receiver's type, 0 for every other
+  DockingParams params;
+  params.contact.probe_types[1] = params.contact.probe_types[0];
+  params.contact.probe_type_count = 2;
+  params.typed_receiver_ids[0] = 4;
+  params.typed_receiver_types[0] = 2;  // only types 0 and 1 are in use
+  EXPECT_STRNE(CheckDockingParams(params), "");
+  params.typed_receiver_types[0] = 0;  // type 0 is every untyped receiver's: not an entry
+  EXPECT_STRNE(CheckDockingParams(params), "");
+  params.typed_receiver_types[0] = 1;
+  EXPECT_STREQ(CheckDockingParams(params), "");
+  EXPECT_EQ(ProbeTypeOf(params, 4), 1);
+  EXPECT_EQ(ProbeTypeOf(params, 5), 0);
+  EXPECT_EQ(ProbeTypeOf(params, 0), 0);
+  params.typed_receiver_ids[3] = 4;
+  params.typed_receiver_types[3] = 1;
+  EXPECT_STRNE(CheckDockingParams(params), "");
+}
+
 }  // namespace
 }  // namespace aar

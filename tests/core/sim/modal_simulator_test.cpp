@@ -1073,6 +1073,23 @@ TEST_P(ModalDocking, OfTwoReceiversAtTheBasketTheFirstCaptureWinsTheOtherOnlyTou
       static_cast<unsigned long long>(run.sim().outputs().docking.missed_approaches));
 }
 
+TEST_P(ModalDocking, AReceiverOfAnotherTypeDocksWithItsOwnProbe) {
+  // the receiver (id 3) is of another type (receiver.other_types) whose probe is 1.9 m further
+  // forward, on the right side of the nose and 0.2 m lower: flown by that tip on the centred
+  // approach, it latches; the receiver section's probe on the same aircraft would pass 2.5 m
+  // from the basket, so a capture shows that the contact took the type's probe
+  DockingRun run(With({"node.receiver_ids=[2, 3, 5]",
+                       "receiver.other_types=[{type: right-side probe, ids: [3], "
+                       "probe_tip_m: [7.5, 0.9, -1.1], probe_axis: [1, 0, 0.05]}]"}));
+  ASSERT_EQ(ProbeTypeOf(run.params().docking, DockingRun::kReceiverId), 1);
+  EventLog log;
+  ASSERT_GE(Approach(run, log, 1.5, Vec3::Zero()), 0);
+  const DockingEvent* e = log.First(DockingEventKind::kCapture);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->receiver_id, DockingRun::kReceiverId);
+  EXPECT_EQ(run.sim().outputs().coupled_receiver_id, DockingRun::kReceiverId);
+}
+
 TEST_P(ModalDocking, ARimStrikeDeflectsTheBasketWithoutCapture) {
   // the tip aimed at the rim tube (rim radius across the axis) at 1.5 m/s
   DockingRun run(With());

@@ -337,6 +337,22 @@ TEST(ReferenceDocking, ACentredApproachCapturesAndABackOutDisconnects) {
               capture.time_s, capture.closure_speed_mps, release->time_s, release->force_N);
 }
 
+TEST(ReferenceDocking, AReceiverOfAnotherTypeDocksWithItsOwnProbe) {
+  // as ModalDocking.AReceiverOfAnotherTypeDocksWithItsOwnProbe: the type's probe is 2.5 m from
+  // where the receiver section's would be, so the capture is by the type's probe
+  test::DockingRun run(
+      {"reference.segments=" + std::to_string(kTestSegments), "node.receiver_ids=[2, 3, 5]",
+       "receiver.other_types=[{ids: [3], probe_tip_m: [7.5, 0.9, -1.1], "
+       "probe_axis: [1, 0, 0.05]}]"},
+      HoseModelKind::kReference);
+  ASSERT_EQ(ProbeTypeOf(run.params().docking, test::DockingRun::kReceiverId), 1);
+  test::EventLog log;
+  ASSERT_GE(test::Approach(run, log, 1.5, Vec3::Zero()), 0);
+  const DockingEvent* capture = log.First(DockingEventKind::kCapture);
+  ASSERT_NE(capture, nullptr);
+  EXPECT_EQ(capture->receiver_id, test::DockingRun::kReceiverId);
+}
+
 TEST(ReferenceDocking, AFastClosureWarnsAndShowsTheSlackWaveAndItsTensionSpike) {
   // fast_closure.yaml: 2.5 m/s, inside the latch window but beyond the reel's 1.5 m/s take-up,
   // the probe stopped 3 mm past the latch plane; the seat's impact sets the basket moving, and

@@ -150,6 +150,42 @@ TEST(ProbesInSlots, EightReceiversFillEverySlot) {
   EXPECT_FALSE(AnyReceiver(SimInputs{}));
 }
 
+TEST(ProbesInSlots, EachReceiverHasItsOwnTypesProbe) {
+  // receivers 4 and 9 of a second type whose probe is 2 m further forward and 1.5 m to the
+  // right, with its own axis; 7 has the configured type's
+  const HoseFrame frame = LevelFrame();
+  DockingParams params;
+  ProbeGeometry other = params.contact.probe_types[0];
+  other.tip_R += Vec3(2.0, 1.5, 0.0);
+  other.axis_R = Vec3(1.0, 0.0, 0.2).normalized();
+  params.contact.probe_types[1] = other;
+  params.contact.probe_type_count = 2;
+  params.typed_receiver_ids[0] = 4;
+  params.typed_receiver_types[0] = 1;
+  params.typed_receiver_ids[1] = 9;
+  params.typed_receiver_types[1] = 1;
+  ASSERT_STREQ(CheckDockingParams(params), "");
+  EXPECT_EQ(ProbeTypeOf(params, 7), 0);
+  EXPECT_EQ(ProbeTypeOf(params, 4), 1);
+  EXPECT_EQ(ProbeTypeOf(params, 9), 1);
+  EXPECT_EQ(ProbeTypeOf(params, 0), 0);
+  const std::array<std::uint32_t, kMaxDockingProbes> last{};
+  const CouplingLatchState latch;
+  DockingInputs di;
+  ASSERT_EQ(ProbesInSlots(ReceiversAt(frame, {7, 4, 9}), frame, params, last, latch, di), 3);
+  EXPECT_EQ(di.probes[0].type, 0);
+  EXPECT_EQ(di.probes[1].type, 1);
+  EXPECT_EQ(di.probes[2].type, 1);
+  // the tips: receiver j is 10 (j + 1) m behind the exit, each with its own type's tip
+  const Vec3 tip0 = params.contact.probe_types[0].tip_R;
+  EXPECT_LT((di.probes[0].p_AP - (Vec3(-10.0, 0.0, 0.0) + tip0)).norm(), kRoundOff);
+  EXPECT_LT((di.probes[1].p_AP - (Vec3(-20.0, 0.0, 0.0) + other.tip_R)).norm(), kRoundOff);
+  EXPECT_LT((di.probes[2].p_AP - (Vec3(-30.0, 0.0, 0.0) + other.tip_R)).norm(), kRoundOff);
+  EXPECT_LT((di.probes[1].axis_A - other.axis_R).norm(), kRoundOff);
+  EXPECT_LT((di.probes[0].axis_A - params.contact.probe_types[0].axis_R.normalized()).norm(),
+            kRoundOff);
+}
+
 TEST(CouplingStateOf, MapsEveryPhase) {
   EXPECT_EQ(CouplingStateOf(DockingPhase::kFree), CouplingState::kFree);
   EXPECT_EQ(CouplingStateOf(DockingPhase::kContact), CouplingState::kContact);
