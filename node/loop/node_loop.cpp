@@ -16,6 +16,10 @@ constexpr double kUsPerNs = 1e-3;
 constexpr std::int64_t kHealthPeriodNs = kNsPerS;          // NodeHealth at 1 Hz
 constexpr std::int64_t kTickWaitNs = 100'000'000;          // re-check stop while waiting [ns]
 constexpr std::int64_t kLockstepInputWaitNs = 50'000'000;  // wait for the frame's samples [ns]
+// free-running: the tanker's and a receiver's host times are taken as one clock when their
+// difference matches that of the arrivals to within this (transport jitter is milliseconds; two
+// hosts' unrelated clocks differ by far more) [s]
+constexpr double kSharedClockTolerance_s = 0.1;
 
 // voluntary context switches of the calling thread so far: one more means it blocked
 long VoluntarySwitches() noexcept {
@@ -280,6 +284,18 @@ double NodeLoop::AgeOf(const AircraftSample& s, double t_frame_s,
   return ns > 0 ? static_cast<double>(ns) * 1e-9 : 0.0;
 }
 
+double NodeLoop::ReceiverReckoning(const AircraftSample& r, const AircraftSample& tanker,
+                                   double tanker_age_s, double own_age_s) const noexcept {
+  if (timing_ == TimingMode::kLockstep) return own_age_s;
+  // free-running: each sample's age from its own arrival puts the two aircraft at instants that
+  // differ by the difference of their transport delays, and at 110 m/s each millisecond of it is
+  // 0.11 m of relative place (a coupled probe's spring turns that into kilonewtons); the host's
+  // times of the two samples tie the receiver to the tanker's instant instead, when they are one
+  // clock (they agree with the arrivals to within kSharedClockTolerance_s)
+  const double shared = tanker_age_s + (tanker.sim_time_s - r.sim_time_s);
+  return std::abs(shared - own_age_s) <= kSharedClockTolerance_s ? shared : own_age_s;
+}
+
 void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
   const std::int64_t t0 = MonotonicNowNs();
   if (t0 - last_wake_ns_ > 0 && frame_ > 0) period_.Record(t0 - last_wake_ns_);
@@ -312,8 +328,9 @@ void NodeLoop::Frame(double t_frame_s, std::int64_t frame_mono_ns) noexcept {
       const std::uint32_t id = receiver_ids_[static_cast<std::size_t>(i)];
       const AircraftSample* r = conditioner_.Latest(id);
       if (r == nullptr) continue;
-      const double age = AgeOf(*r, t_frame_s, frame_mono_ns);
-      if (age > input_timeout_s_) continue;
+      const double own_age = AgeOf(*r, t_frame_s, frame_mono_ns);
+      if (own_age > input_timeout_s_) continue;
+      const double age = ReceiverReckoning(*r, *tanker, tanker_age, own_age);
       if (i == nearest) {
         in.receiver_present = true;
         in.receiver_id = id;

@@ -160,6 +160,10 @@ class NodeLoop {
   void RunLockstep(const std::atomic<bool>& stop) noexcept;
   double AgeOf(const AircraftSample& s, double t_frame_s,
                std::int64_t frame_mono_ns) const noexcept;
+  // how far to dead-reckon receiver `r` so that it reaches the tanker's instant (the tanker
+  // sample's host time plus `tanker_age_s`) [s]; `own_age_s` its AgeOf
+  [[nodiscard]] double ReceiverReckoning(const AircraftSample& r, const AircraftSample& tanker,
+                                         double tanker_age_s, double own_age_s) const noexcept;
   void MaybeReportHealth(std::int64_t now_ns) noexcept;
 
   SimulatorHost& host_;

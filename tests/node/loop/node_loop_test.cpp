@@ -211,6 +211,59 @@ TEST(NodeLoop, EveryFreshReceiverReachesTheSimulatorTheNearestFirst) {
   }
 }
 
+/// The simulator inputs of the first frame of a free-running loop given the tanker sample and
+/// the receiver sample `receiver`, queued before the loop starts.
+SimInputs FirstFreeRunningInputs(const AircraftSample& tanker, const AircraftSample& receiver) {
+  Config config = LockstepConfig();
+  config.node.timing = TimingMode::kFree;
+  InputRecordingSimulator sim(kDt);
+  FixedSimulatorHost host(sim);
+  auto queues = std::make_unique<LoopQueues>();
+  NodeLoop loop(config, host, *queues);
+  EXPECT_TRUE(queues->PushInput(tanker, false));
+  EXPECT_TRUE(queues->PushInput(receiver, false));
+  std::atomic<bool> stop{false};
+  std::thread thread([&] { loop.Run(stop); });
+  const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
+  HoseStateRecord r;
+  while (!queues->states.TryPop(r) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  stop.store(true);
+  thread.join();
+  EXPECT_FALSE(sim.inputs().empty());
+  return sim.inputs().empty() ? SimInputs{} : sim.inputs().front();
+}
+
+TEST(NodeLoop, FreeRunningDeadReckonsTheReceiverToTheTankersInstant) {
+  // the host's tanker and receiver samples of one instant, the receiver's delivered 8 ms after
+  // the tanker's: each dead-reckoned by its own arrival, the receiver would be 110 m/s x 8 ms =
+  // 0.88 m behind its place relative to the tanker; tied to the tanker's instant it keeps it
+  constexpr double kRelative = 1e-9;  // round-off on positions of 3e3 m [m]
+  constexpr std::int64_t kLater_ns = 8'000'000;
+  const std::int64_t now = MonotonicNowNs();
+  AircraftSample tanker = Tanker(0.0);
+  tanker.received_ns = now - 20'000'000;
+  AircraftSample receiver = Tanker(0.0);
+  receiver.id = 2;
+  receiver.role = AircraftRole::kReceiver;
+  receiver.p_WB += Vec3(-30.0, 0.5, 5.0);
+  receiver.received_ns = tanker.received_ns + kLater_ns;
+  const SimInputs tied = FirstFreeRunningInputs(tanker, receiver);
+  ASSERT_TRUE(tied.receiver_present);
+  EXPECT_GT(tied.tanker.p_WB.x() - tanker.p_WB.x(), 110.0 * 0.02);  // reckoned >= 20 ms
+  EXPECT_LT(((tied.receiver.p_WB - tied.tanker.p_WB) - (receiver.p_WB - tanker.p_WB)).norm(),
+            kRelative);
+  // a receiver whose host time is another clock's (100 s apart) is reckoned by its arrival:
+  // 8 ms less far than the tanker
+  receiver.sim_time_s += 100.0;
+  const SimInputs own = FirstFreeRunningInputs(tanker, receiver);
+  ASSERT_TRUE(own.receiver_present);
+  const double tanker_dt = (own.tanker.p_WB.x() - tanker.p_WB.x()) / tanker.v_WB.x();
+  const double receiver_dt = (own.receiver.p_WB.x() - receiver.p_WB.x()) / receiver.v_WB.x();
+  EXPECT_NEAR(tanker_dt - receiver_dt, 1e-9 * static_cast<double>(kLater_ns), 1e-9);
+}
+
 TEST(NodeLoop, CountsTheFramesDuringWhoseWorkTheLoopThreadBlocked) {
   // a step that sleeps is a voluntary context switch of the loop thread: exactly those frames
   // are counted, and a step that never sleeps is never counted
