@@ -144,7 +144,7 @@ bool InputConditioner::Offer(const AircraftSample& s) noexcept {
 }
 
 void InputConditioner::UpdateRates(Slot& slot, const AircraftSample& previous,
-                                   bool continued) noexcept {
+                                   bool continued) const noexcept {
   const AircraftSample& s = slot.latest;
   if (continued) {
     slot.t_before[1] = slot.t_before[0];
@@ -179,6 +179,12 @@ void InputConditioner::UpdateRates(Slot& slot, const AircraftSample& previous,
         r.j_WB = 2.0 * f012;
       }
     }
+  }
+  // a jump in the velocity (or in the host's acceleration) is not carried on over the age
+  if (!(r.a_WB.norm() <= limits_.max_acceleration_mps2) ||
+      !(r.j_WB.norm() <= limits_.max_jerk_mps3)) {
+    r.a_WB = s.a_WB;
+    r.j_WB = Vec3::Zero();
   }
   slot.rates = r;
 }

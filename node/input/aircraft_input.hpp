@@ -14,9 +14,10 @@
 /// successive accelerations, or, for a host that has never sent a non-zero a_WB, acceleration and
 /// jerk from the quadratic through the last three velocities (Kinematics). A baseline shorter
 /// than kMinBaseline_s or longer than kMaxBaseline_s gives no rate (RVW as it is), so a burst of
-/// samples bunched by jitter cannot amplify rounding. Nothing a remote participant sends can make
-/// the returned state non-finite.
-/// Offer() and Extrapolate() are real-time safe (no allocation, noexcept).
+/// samples bunched by jitter cannot amplify rounding, and neither does a rate beyond the
+/// InputLimits (a velocity that jumps, as at a scenario's waypoint). Nothing a remote participant
+/// sends can make the returned state non-finite. Offer() and Extrapolate() are real-time safe (no
+/// allocation, noexcept).
 
 #include <array>
 #include <cstdint>
@@ -69,9 +70,14 @@ struct InputLimits {
   double max_abs_position_m = 5.0e6;     ///< |p_WB| components, within a local tangent plane [m]
   double max_speed_mps = 400.0;          ///< |v_WB| [m/s]
   double max_acceleration_mps2 = 150.0;  ///< |a_WB|, about 15 g [m/s^2]
-  double max_rate_radps = 6.0;           ///< |w_WB_B| [rad/s]
-  double min_true_airspeed_mps = 20.0;   ///< TAS, flight.true_airspeed_mps >= 20 [m/s]
-  double max_true_airspeed_mps = 340.0;  ///< TAS, flight.true_airspeed_mps <= 340 [m/s]
+  /// Largest rate of change of the acceleration that dead reckoning carries on [m/s^3]: about
+  /// 100 g/s, ten times a fighter's fastest pull-up. A rate estimated beyond this (or an
+  /// acceleration beyond max_acceleration_mps2) is a jump in the velocity, no motion an aircraft
+  /// flies, and is not carried on (RVW with the sample's own acceleration).
+  double max_jerk_mps3 = 1000.0;
+  double max_rate_radps = 6.0;                 ///< |w_WB_B| [rad/s]
+  double min_true_airspeed_mps = 20.0;         ///< TAS, flight.true_airspeed_mps >= 20 [m/s]
+  double max_true_airspeed_mps = 340.0;        ///< TAS, flight.true_airspeed_mps <= 340 [m/s]
   double min_alpha_rad = -10.0 * kDegToRad;    ///< flight.angle_of_attack_deg [rad]
   double max_alpha_rad = 20.0 * kDegToRad;     ///< [rad]
   double max_abs_beta_rad = 30.0 * kDegToRad;  ///< |flight.sideslip_deg| [rad]
@@ -178,7 +184,7 @@ class InputConditioner {
     bool host_acceleration = false;
     SampleRates rates;
   };
-  static void UpdateRates(Slot& slot, const AircraftSample& previous, bool continued) noexcept;
+  void UpdateRates(Slot& slot, const AircraftSample& previous, bool continued) const noexcept;
   enum class Verdict { kAccept, kRestart, kReject, kSecondWriter };
   struct Decision {
     Verdict verdict = Verdict::kReject;

@@ -199,6 +199,34 @@ TEST(InputConditioner, DeadReckoningBetween50And60HzJitteredSamplesGivesTheMotio
   }
 }
 
+TEST(InputConditioner, AJumpInTheVelocityIsNotCarriedOnOverTheAge) {
+  // samples at 100 Hz, no acceleration sent, the speed stepping from 110 to 108.5 m/s at one
+  // sample (a scenario's probe stopping at a waypoint): the quadratic through the velocities
+  // would make -225 m/s^2 and -1.5e4 m/s^3 of it, 1.3 m/s of speed within 5 ms; beyond the
+  // limits, the reckoning keeps the sample's velocity (RVW) until the steps are smooth again
+  constexpr double kDt = 0.01;    // [s]
+  constexpr double kAge = 0.005;  // [s]
+  InputConditioner c(kTracked, {});
+  double x = 0.0;
+  for (std::uint64_t k = 1; k <= 8; ++k) {
+    const double t = kDt * static_cast<double>(k);
+    const double v = k < 4 ? 110.0 : 108.5;
+    AircraftSample s = Good(kTanker, k, t);
+    s.p_WB = Vec3(x, 0.0, -3048.0);
+    s.v_WB = Vec3(v, 0.0, 0.0);
+    s.a_WB = Vec3::Zero();
+    ASSERT_TRUE(c.Offer(s));
+    x += v * kDt;
+    const Vec3 reckoned = c.Reckoned(kTanker, kAge).v_WB;
+    // exact: the velocity is constant on either side of the step
+    EXPECT_EQ(reckoned, s.v_WB) << "sample " << k;
+    EXPECT_EQ(c.Rates(kTanker).j_WB, Vec3::Zero()) << "sample " << k;
+  }
+  // a jerk within the limit is still carried on
+  InputLimits limits;
+  EXPECT_GT(limits.max_jerk_mps3, HeaveMotion::kAmplitude * std::pow(HeaveMotion::kOmega, 3));
+}
+
 TEST(InputConditioner, RatesNeedUsableBaselines) {
   // two samples 0.5 ms apart (a burst) and two 0.5 s apart (samples lost): no rate is made of
   // them, the sample's own acceleration is carried as RVW does
