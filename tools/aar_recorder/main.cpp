@@ -246,6 +246,7 @@ class Recorder : public fdds::DataReaderListener {
   void WriteHealth() {
     WriteHealthColumns(health_.get(), health_sample_);
     std::fprintf(health_.get(), "\n");
+    std::fflush(health_.get());  // 1 Hz: written through, so that the file can be followed live
     ++n_health_;
   }
 

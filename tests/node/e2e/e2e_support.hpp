@@ -5,6 +5,7 @@
 /// (straight and level flight, or whatever a test writes). Everything runs on the loopback-only
 /// profile; each test uses its own DDS domain so that tests cannot hear each other.
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -118,6 +120,21 @@ class Host {
   /// Writes one sample as given (a hostile host may put anything in any field).
   void WriteRaw(::aar::AircraftState& state) { writer_->write(&state); }
 
+  /// Waits up to `timeout_s` for a reader (the node's) to match the writer; false if none did.
+  /// On a DDS-Security network the match follows the participants' handshake and the crypto
+  /// tokens of both endpoints, which can take seconds on a loaded machine.
+  bool WaitForReader(double timeout_s) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+      eprosima::fastdds::dds::PublicationMatchedStatus status;
+      writer_->get_publication_matched_status(status);
+      if (status.current_count > 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+
   /// The participant (for more entities).
   node::Participant& participant() { return participant_; }
 
@@ -126,6 +143,19 @@ class Host {
   eprosima::fastdds::dds::DataWriter* writer_;
   ::aar::AircraftState state_;
 };
+
+/// Waits up to `timeout_s` for a writer to match `reader`; false if none did (see
+/// Host::WaitForReader).
+inline bool WaitForWriter(eprosima::fastdds::dds::DataReader* reader, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader->get_subscription_matched_status(status);
+    if (status.current_count > 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
 
 /// The tanker of the default configuration in straight and level flight at time t [s]:
 /// heading north at the configured true airspeed, pitched by the angle of attack.

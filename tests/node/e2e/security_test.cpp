@@ -29,6 +29,7 @@ constexpr double kStopWait_s = 5.0;     // only bounds a failing run
 constexpr double kHostRate_hz = 50.0;   // the hosts' rate of AircraftState
 constexpr double kFly_s = 2.0;          // each host flies this long [s]
 constexpr double kHealthWait_s = 10.0;  // a NodeHealth report (1 Hz) within this, or a failure
+constexpr double kMatchWait_s = 30.0;   // a secure host's writer matched within this (bounds only)
 constexpr int kCommandWait_s = 20;      // aar_control's run, its 5 s timeout included
 constexpr int kStatusWaiting = 4;       // ModelStatus MODEL_WAITING of the IDL
 
@@ -37,8 +38,10 @@ node::SecurityFiles Files(const std::filesystem::path& dir, const char* identity
   return node::SecurityFilesFor(SecurityConfig{true, dir.string(), ""}, identity);
 }
 
-// Straight and level tanker states at kHostRate_hz for kFly_s of wall time, from sequence `seq`.
+// Straight and level tanker states at kHostRate_hz for kFly_s of wall time, from sequence `seq`,
+// once the node's reader has matched the host's writer (its handshakes done; bounded)
 void Fly(Host& host, std::uint64_t& seq) {
+  EXPECT_TRUE(host.WaitForReader(kMatchWait_s)) << "the node's reader never matched the host";
   const auto start = std::chrono::steady_clock::now();
   const auto n = static_cast<int>(kFly_s * kHostRate_hz);
   for (int k = 0; k < n; ++k) {
@@ -317,6 +320,10 @@ TEST(Security, AnImpostorsHoseStateReachesNoImageGeneratorOfTheNetwork) {
     text << i.sample_identity.writer_guid().guidPrefix;
     return text.str();
   };
+  // the network's host heard by the node and the node's HoseState by the image generator, their
+  // handshakes done (the impostors' writers never match a reader of the network)
+  ASSERT_TRUE(host.WaitForReader(kMatchWait_s)) << node.Log();
+  ASSERT_TRUE(WaitForWriter(states, kMatchWait_s)) << node.Log();
   std::uint64_t seq = 0;
   const auto frames = static_cast<int>(2.0 * kFly_s * kHostRate_hz);
   for (int k = 0; k < frames; ++k) {
@@ -361,9 +368,24 @@ TEST(Security, TheLockStepRunsWithTheNetworksIdentities) {
   for (const std::string& s : secure) recorder_argv = Plus(recorder_argv, {"--set", s});
   ChildProcess recorder(recorder_argv, (n.dir / "recorder.log").string());
   // the recorder's handshakes with the node (authentication, then the crypto tokens of each
-  // endpoint) before the run, which takes only two seconds
-  constexpr double kHandshake_s = 3.0;
-  std::this_thread::sleep_for(std::chrono::duration<double>(kHandshake_s));
+  // endpoint) before the run, which takes only two seconds: the node reports NodeHealth at 1 Hz
+  // while it waits, and the recorder writes each report through to health.csv at once
+  const auto handshaken = [&] {
+    std::ifstream health(n.dir / "rec" / "health.csv");
+    std::string line;
+    int lines = 0;
+    while (std::getline(health, line)) ++lines;
+    return lines >= 2;  // the header and a report
+  };
+  const auto handshake_deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kMatchWait_s);
+  while (!handshaken() && std::chrono::steady_clock::now() < handshake_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(handshaken()) << "no NodeHealth reached the recorder: " << recorder.Log();
+  // the other endpoints' crypto tokens follow within a few heartbeats
+  constexpr double kEndpointsSettle_s = 1.0;
+  std::this_thread::sleep_for(std::chrono::duration<double>(kEndpointsSettle_s));
   std::vector<std::string> player_argv = {
       AAR_PLAYER_EXE,
       "--config",
