@@ -160,7 +160,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
                  static_cast<unsigned long long>(c.blocked_frames.load()),
                  static_cast<unsigned long long>(c.skipped_slots.load()),
                  static_cast<unsigned long long>(c.faults.load()),
-                 static_cast<unsigned long long>(v.health.samples_accepted),
+                 static_cast<unsigned long long>(loop->samples_accepted()),
                  static_cast<unsigned long long>(v.health_written));
     std::fprintf(stderr, "aar_node: %llu re-linearisations (%llu refused), HoseModel revision %u\n",
                  static_cast<unsigned long long>(host.relinearisations()),

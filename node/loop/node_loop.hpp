@@ -144,6 +144,9 @@ class NodeLoop {
 
   /// Counters (thread-safe reads).
   [[nodiscard]] const LoopCounters& counters() const noexcept { return counters_; }
+  /// Aircraft samples the conditioner accepted [-]; read only while Run() is not running (its
+  /// thread joined), e.g. for a run's summary.
+  [[nodiscard]] std::uint64_t samples_accepted() const noexcept { return conditioner_.accepted(); }
 
   /// Frame step [s].
   [[nodiscard]] double dt() const noexcept { return dt_s_; }
