@@ -108,6 +108,7 @@ int RunNode(const Config& config, const NodeRunOptions& options, const std::atom
     PlayerOptions po;
     po.rate_hz = config.node.rate_hz;
     po.lockstep = config.node.timing == TimingMode::kLockstep;
+    po.lockstep_pacing = true;  // a demo is watched: in real time in either mode
     if (options.duration_s > 0.0) po.duration_s = options.duration_s;
     player = std::make_unique<ScenarioPlayer>(*player_participant, config, *scenario, po);
     player_thread = std::jthread([&] {

@@ -129,7 +129,8 @@ PlayerReport ScenarioPlayer::Run(const std::atomic<bool>& stop) {
       m.tick.sim_time_s(t);
       m.tick_writer->write(&m.tick);
       if (!m.WaitForAck(t, stop)) ++report.ack_timeouts;
-    } else if (m.options.realtime_pacing) {
+    }
+    if (m.options.lockstep ? m.options.lockstep_pacing : m.options.realtime_pacing) {
       deadline += period_ns;
       SleepUntil(deadline, &stop);
     }

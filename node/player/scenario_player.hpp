@@ -25,6 +25,9 @@ struct PlayerOptions {
   double ack_timeout_s = 2.0;         ///< lock-step: longest wait for a frame's HoseState [s]
   double discovery_timeout_s = 10.0;  ///< longest wait for the node's readers [s]
   bool realtime_pacing = true;  ///< free mode: one frame per 1/rate of wall time (else flat out)
+  /// Lock-step: also keep each frame to its slot of wall time, as a host running in real time
+  /// does (else the next frame follows the node's answer at once).
+  bool lockstep_pacing = false;
 };
 
 /// What a run did.

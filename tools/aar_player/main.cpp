@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
       ->type_name("HZ");
   app.add_flag("--lockstep", options.lockstep,
                "publish FrameTick after each frame and wait for the node's HoseState");
+  app.add_flag("--paced", options.lockstep_pacing,
+               "with --lockstep: keep each frame to its slot of wall time, as a real-time host "
+               "does (else the next frame follows the node's answer at once)");
   app.add_option("--duration", options.duration_s,
                  "scenario seconds to play (default: the scenario's duration)")
       ->check(aar::cli::FiniteNumber())

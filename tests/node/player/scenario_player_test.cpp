@@ -102,5 +102,30 @@ TEST(ScenarioPlayer, WithoutANodeEveryLockStepFrameTimesOutAndIsCounted) {
   EXPECT_EQ(report.ack_timeouts, report.frames);
 }
 
+TEST(ScenarioPlayer, APacedLockStepKeepsEachFrameToItsSlot) {
+  // no node: each frame's wait for its answer ends at the 1 ms timeout; paced, frame k is not
+  // written before k slots of 1/rate have passed, so 11 frames take at least 10 slots (a lower
+  // bound: the sleeps cannot end early), unpaced about 11 timeouts
+  const Config config = test::TestConfig();
+  const Scenario scenario = LoadScenario(test::ScenarioPath("straight"));
+  Participant host(DefaultQosProfileFile(), test::TestDomain(46));
+  PlayerOptions options;
+  options.rate_hz = 100.0;
+  options.duration_s = 0.1;
+  options.lockstep = true;
+  options.lockstep_pacing = true;
+  options.ack_timeout_s = 0.001;
+  options.discovery_timeout_s = 0.01;
+  ScenarioPlayer player(host, config, scenario, options);
+  const std::atomic<bool> stop{false};
+  const auto start = std::chrono::steady_clock::now();
+  const PlayerReport report = player.Run(stop);
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(report.frames, 11u);
+  const double slots_s = static_cast<double>(report.frames - 1) / options.rate_hz;
+  EXPECT_GE(elapsed_s, slots_s + options.discovery_timeout_s);
+}
+
 }  // namespace
 }  // namespace aar::node
