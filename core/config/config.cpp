@@ -34,7 +34,7 @@ using schema::Rule;
 /// Writes the structs back out as YAML, every key present.
 class Writer {
  public:
-  explicit Writer(YAML::Node node) : node_(std::move(node)) {}
+  explicit Writer(const YAML::Node& node) : node_(node) {}
   void Number(const char* key, double& field, const char*, Rule, double scale = 1.0) {
     node_[key] = field / scale;
   }
@@ -485,30 +485,35 @@ void ValidateDocking(const Config& c, const Origin& origin) {
     }
   };
   check_probe(c.receiver, "receiver.");
-  // the other types' receivers: tracked ones, each of one type only
+  // the other types' receivers: tracked ones, each of one type only; `at` the type's prefix, k
+  // the id's index
+  const auto fail_id = [&](const std::string& at, std::size_t k, int id, const std::string& rule) {
+    throw ConfigError(where(at + "ids") + ": " + at + "ids[" + std::to_string(k) +
+                      "] = " + std::to_string(id) + ": " + rule);
+  };
+  const auto fail_empty = [&](const std::string& at) {
+    throw ConfigError(where(at + "ids") + ": " + at +
+                      "ids is empty: must name at least one receiver");
+  };
   const std::vector<ReceiverTypeConfig>& types = c.receiver.other_types;
   for (std::size_t i = 0; i < types.size(); ++i) {
     const std::string at = "receiver.other_types[" + std::to_string(i) + "].";
     check_probe(types[i], at);
     if (types[i].ids.empty()) {
-      throw ConfigError(where(at + "ids") + ": " + at +
-                        "ids is empty: must name at least one receiver");
+      fail_empty(at);
     }
     for (std::size_t k = 0; k < types[i].ids.size(); ++k) {
       const int id = types[i].ids[k];
-      const std::string key = at + "ids[" + std::to_string(k) + "]";
       const std::vector<int>& tracked = c.node.receiver_ids;
       if (std::find(tracked.begin(), tracked.end(), id) == tracked.end()) {
-        throw ConfigError(where(at + "ids") + ": " + key + " = " + std::to_string(id) +
-                          ": must be one of node.receiver_ids");
+        fail_id(at, k, id, "must be one of node.receiver_ids");
       }
       for (std::size_t j = 0; j <= i; ++j) {
         const std::vector<int>& before = types[j].ids;
         const auto end = j == i ? before.begin() + static_cast<std::ptrdiff_t>(k) : before.end();
         if (std::find(before.begin(), end, id) != end) {
-          throw ConfigError(where(at + "ids") + ": " + key + " = " + std::to_string(id) +
-                            ": already has a type (receiver.other_types[" + std::to_string(j) +
-                            "])");
+          fail_id(at, k, id,
+                  "already has a type (receiver.other_types[" + std::to_string(j) + "])");
         }
       }
     }

@@ -54,7 +54,8 @@ void PrintStatus(const PublishedView& v, const LoopCounters& c, bool final_line)
                CouplingText(o, coupling, sizeof coupling),
                static_cast<unsigned long long>(d.contacts),
                static_cast<unsigned long long>(d.captures),
-               static_cast<unsigned long long>(d.disconnects + d.breakaways),
+               static_cast<unsigned long long>(d.disconnects) +
+                   static_cast<unsigned long long>(d.breakaways),
                static_cast<unsigned long long>(d.whip_warnings),
                static_cast<unsigned long long>(d.missed_approaches), v.health.compute_p99_us,
                static_cast<unsigned long long>(c.overruns.load()),

@@ -14,7 +14,9 @@
 #include "node/dds/participant.hpp"
 #include "node/player/scenario_player.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   const std::atomic<bool>& stop = aar::node::InstallStopSignals();
   CLI::App app{"aar_player: publishes a scenario's aircraft states over DDS", "aar_player"};
   aar::cli::ConfigOptions config_options;
@@ -70,3 +72,7 @@ int main(int argc, char** argv) {
     return static_cast<int>(aar::kExitOk);
   });
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return aar::RunProgramMain("aar_player", Main, argc, argv); }

@@ -390,7 +390,7 @@ std::string LoadConfigError(const std::string& path) {
     (void)LoadConfig(path);
     ADD_FAILURE() << "accepted " << path;
   } catch (const ConfigError& e) {
-    const std::string message = e.what();
+    std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
     return message;
   }

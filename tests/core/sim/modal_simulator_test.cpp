@@ -430,7 +430,8 @@ TEST(ModalSimulator, MonolithicBasketCouplingIsStableWhereExplicitExchangeDiverg
   const Eigen::MatrixXd m_hose = m_full - e.basket_mass * e.end_rows * e.end_rows.transpose();
   e.hose_mass_inverse = m_hose.inverse();
   auto first_order = [&](const Eigen::MatrixXd& m) {
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n_n, 2 * n_n);
+    const Eigen::Index size = 2 * static_cast<Eigen::Index>(n_n);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(size, size);
     a.topRightCorner(n_n, n_n).setIdentity();
     a.bottomLeftCorner(n_n, n_n) = -m.inverse() * k_block;
     a.bottomRightCorner(n_n, n_n) = -m.inverse() * c_block;
@@ -459,8 +460,9 @@ TEST(ModalSimulator, MonolithicBasketCouplingIsStableWhereExplicitExchangeDiverg
         // the hose end's acceleration of this step, handed to the basket for the next
         double v_before = 0.0, v_after = 0.0;
         for (int k = 0; k < n_n; ++k) {
-          v_before += e.end_rows(k) * before[static_cast<std::size_t>(n_n + k)];
-          v_after += e.end_rows(k) * y_exch[static_cast<std::size_t>(n_n + k)];
+          const std::size_t rate = static_cast<std::size_t>(n_n) + static_cast<std::size_t>(k);
+          v_before += e.end_rows(k) * before[rate];
+          v_after += e.end_rows(k) * y_exch[rate];
         }
         e.end_acceleration = (v_after - v_before) / dt;
         exchanged_peak = std::max(exchanged_peak, end_position(y_exch));
@@ -651,7 +653,7 @@ TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheT
     for (int j = 1; j + 1 < kSamples; ++j) {
       const double s = config.hose.length_m * j / (kSamples - 1);
       const Vec3 chord =
-          shape_a[static_cast<std::size_t>(j + 1)] - shape_a[static_cast<std::size_t>(j - 1)];
+          shape_a[static_cast<std::size_t>(j) + 1] - shape_a[static_cast<std::size_t>(j) - 1];
       const double c = std::clamp(chord.normalized().dot(b.model().FrameVector(0, s)), -1.0, 1.0);
       axial_shift += (1.0 - c) * config.hose.length_m / (kSamples - 1);
     }
@@ -784,7 +786,7 @@ TEST(ModalSimulatorRelinearisation, ADifferentLengthCarriesTheCoefficientsInU) {
   // hose coordinates and their rates: (q, q dot) without the two basket rotations each
   for (int j = 0; j < 2 * n; ++j) {
     if (j % n >= n - 2) continue;
-    EXPECT_EQ(sb.y[static_cast<std::size_t>(j)], sa.y[static_cast<std::size_t>(j)]) << j;
+    EXPECT_EQ(sb.y(j), sa.y(j)) << j;
   }
   EXPECT_EQ(b.outputs().hose_length_m, 28.0);
   EXPECT_EQ(b.description().length_m, 28.0);

@@ -34,7 +34,8 @@ AircraftSample Good(std::uint32_t id, std::uint64_t seq, double t) {
 }
 
 /// Expects `s` to be rejected for `reason` (after `before` was accepted, if given).
-void ExpectRejected(AircraftSample s, RejectReason reason, const AircraftSample* before = nullptr) {
+void ExpectRejected(const AircraftSample& s, RejectReason reason,
+                    const AircraftSample* before = nullptr) {
   InputConditioner c(kTracked, {});
   if (before != nullptr) {
     ASSERT_TRUE(c.Offer(*before));
