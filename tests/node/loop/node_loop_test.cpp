@@ -216,6 +216,9 @@ TEST(NodeLoop, EveryFreshReceiverReachesTheSimulatorTheNearestFirst) {
 SimInputs FirstFreeRunningInputs(const AircraftSample& tanker, const AircraftSample& receiver) {
   Config config = LockstepConfig();
   config.node.timing = TimingMode::kFree;
+  // the samples stay fresh through any stall of the machine before the first frame
+  config.node.input_timeout_s = 30.0;
+  config.node.freeze_after_s = 60.0;
   InputRecordingSimulator sim(kDt);
   FixedSimulatorHost host(sim);
   auto queues = std::make_unique<LoopQueues>();
