@@ -99,6 +99,17 @@ inline Csv ReadCsv(const std::filesystem::path& path) {
   return csv;
 }
 
+/// Polls `done` every 10 ms until it holds or `timeout_s` [s] has passed; whether it held.
+template <class Predicate>
+bool WaitUntil(double timeout_s, Predicate done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 /// A host simulator in the test process: writes AircraftState samples on `domain`.
 class Host {
  public:
@@ -124,15 +135,11 @@ class Host {
   /// On a DDS-Security network the match follows the participants' handshake and the crypto
   /// tokens of both endpoints, which can take seconds on a loaded machine.
   bool WaitForReader(double timeout_s) {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < deadline) {
+    return WaitUntil(timeout_s, [this] {
       eprosima::fastdds::dds::PublicationMatchedStatus status;
       writer_->get_publication_matched_status(status);
-      if (status.current_count > 0) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return false;
+      return status.current_count > 0;
+    });
   }
 
   /// The participant (for more entities).
@@ -147,14 +154,11 @@ class Host {
 /// Waits up to `timeout_s` for a writer to match `reader`; false if none did (see
 /// Host::WaitForReader).
 inline bool WaitForWriter(eprosima::fastdds::dds::DataReader* reader, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
+  return WaitUntil(timeout_s, [reader] {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
     reader->get_subscription_matched_status(status);
-    if (status.current_count > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
+    return status.current_count > 0;
+  });
 }
 
 /// The tanker of the default configuration in straight and level flight at time t [s]:

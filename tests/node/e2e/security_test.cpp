@@ -377,12 +377,8 @@ TEST(Security, TheLockStepRunsWithTheNetworksIdentities) {
     while (std::getline(health, line)) ++lines;
     return lines >= 2;  // the header and a report
   };
-  const auto handshake_deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(kMatchWait_s);
-  while (!handshaken() && std::chrono::steady_clock::now() < handshake_deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  ASSERT_TRUE(handshaken()) << "no NodeHealth reached the recorder: " << recorder.Log();
+  ASSERT_TRUE(WaitUntil(kMatchWait_s, handshaken))
+      << "no NodeHealth reached the recorder: " << recorder.Log();
   // the other endpoints' crypto tokens follow within a few heartbeats
   constexpr double kEndpointsSettle_s = 1.0;
   std::this_thread::sleep_for(std::chrono::duration<double>(kEndpointsSettle_s));

@@ -84,19 +84,28 @@ TEST(ScenarioPlayer, FrameKCarriesTheScenariosStatesAtKOverTheRate) {
   EXPECT_LE(tanker, 51);
 }
 
-TEST(ScenarioPlayer, WithoutANodeEveryLockStepFrameTimesOutAndIsCounted) {
+/// Frame rate of the lock-step plays without a node [Hz].
+constexpr double kLockstepRate_hz = 100.0;
+
+/// Plays the straight scenario in lock-step at kLockstepRate_hz with no node on the domain, with
+/// the durations and timeouts of `options`.
+PlayerReport PlayLockstepWithoutANode(PlayerOptions options) {
   const Config config = test::TestConfig();
   const Scenario scenario = LoadScenario(test::ScenarioPath("straight"));
   Participant host(DefaultQosProfileFile(), test::TestDomain(46));
-  PlayerOptions options;
-  options.rate_hz = 100.0;
-  options.duration_s = 0.05;
+  options.rate_hz = kLockstepRate_hz;
   options.lockstep = true;
-  options.ack_timeout_s = 0.01;
-  options.discovery_timeout_s = 0.1;
   ScenarioPlayer player(host, config, scenario, options);
   const std::atomic<bool> stop{false};
-  const PlayerReport report = player.Run(stop);
+  return player.Run(stop);
+}
+
+TEST(ScenarioPlayer, WithoutANodeEveryLockStepFrameTimesOutAndIsCounted) {
+  PlayerOptions options;
+  options.duration_s = 0.05;
+  options.ack_timeout_s = 0.01;
+  options.discovery_timeout_s = 0.1;
+  const PlayerReport report = PlayLockstepWithoutANode(options);
   EXPECT_FALSE(report.matched);
   EXPECT_EQ(report.frames, 6u);
   EXPECT_EQ(report.ack_timeouts, report.frames);
@@ -106,24 +115,17 @@ TEST(ScenarioPlayer, APacedLockStepKeepsEachFrameToItsSlot) {
   // no node: each frame's wait for its answer ends at the 1 ms timeout; paced, frame k is not
   // written before k slots of 1/rate have passed, so 11 frames take at least 10 slots (a lower
   // bound: the sleeps cannot end early), unpaced about 11 timeouts
-  const Config config = test::TestConfig();
-  const Scenario scenario = LoadScenario(test::ScenarioPath("straight"));
-  Participant host(DefaultQosProfileFile(), test::TestDomain(46));
   PlayerOptions options;
-  options.rate_hz = 100.0;
   options.duration_s = 0.1;
-  options.lockstep = true;
   options.lockstep_pacing = true;
   options.ack_timeout_s = 0.001;
   options.discovery_timeout_s = 0.01;
-  ScenarioPlayer player(host, config, scenario, options);
-  const std::atomic<bool> stop{false};
   const auto start = std::chrono::steady_clock::now();
-  const PlayerReport report = player.Run(stop);
+  const PlayerReport report = PlayLockstepWithoutANode(options);
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(report.frames, 11u);
-  const double slots_s = static_cast<double>(report.frames - 1) / options.rate_hz;
+  const double slots_s = static_cast<double>(report.frames - 1) / kLockstepRate_hz;
   EXPECT_GE(elapsed_s, slots_s + options.discovery_timeout_s);
 }
 
