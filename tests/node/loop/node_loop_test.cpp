@@ -302,40 +302,52 @@ TEST(NodeLoop, LockstepDeadReckonsASampleOlderThanTheFrame) {
 
 TEST(NodeLoop, LockstepSleepsUntilASampleThatComesAfterItsTickAndUsesIt) {
   // frame 0 normal; frame 1's tick first, its sample later (another topic, another reader
-  // thread): the loop must wake on the sample and step with it, not dead-reckon frame 0's
+  // thread): the loop must wake on the sample and step with it, not dead-reckon frame 0's.
+  // The loop waits at most 50 ms for a frame's samples (node_loop.cpp), so an attempt in which
+  // this thread itself took longer than kConclusive from the tick to the late sample (a stall
+  // of a loaded machine) proves nothing and is run again, up to kAttempts times.
+  constexpr auto kLate = std::chrono::milliseconds(5);  // asleep by then, well inside the wait
+  constexpr auto kConclusive = std::chrono::milliseconds(40);
+  constexpr int kAttempts = 5;
   const Config config = LockstepConfig();
-  InputRecordingSimulator sim(kDt);
-  FixedSimulatorHost host(sim);
-  auto queues = std::make_unique<LoopQueues>();
-  NodeLoop loop(config, host, *queues);
-  std::atomic<bool> stop{false};
-  std::thread thread([&] { loop.Run(stop); });
-  ASSERT_TRUE(queues->PushInput(Tanker(0.0), true));
-  ASSERT_TRUE(queues->ticks.TryPush(TickRecord{0, 0.0}));
-  sem_post(&queues->tick_posted);
-  ASSERT_TRUE(queues->ticks.TryPush(TickRecord{1, kDt}));
-  sem_post(&queues->tick_posted);
-  // well inside the loop's bounded wait (50 ms), long enough for it to be asleep by then
-  constexpr auto kLate = std::chrono::milliseconds(5);
-  std::this_thread::sleep_for(kLate);
-  const AircraftSample late = Tanker(kDt);
-  ASSERT_TRUE(queues->PushInput(late, true));
-  std::vector<HoseStateRecord> records;
-  const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
-  while (records.size() < 2 && std::chrono::steady_clock::now() < deadline) {
-    HoseStateRecord r;
-    if (queues->states.TryPop(r)) {
-      records.push_back(r);
-    } else {
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
+  int conclusive = 0;
+  for (int attempt = 0; attempt < kAttempts && conclusive == 0; ++attempt) {
+    InputRecordingSimulator sim(kDt);
+    FixedSimulatorHost host(sim);
+    auto queues = std::make_unique<LoopQueues>();
+    NodeLoop loop(config, host, *queues);
+    std::atomic<bool> stop{false};
+    std::thread thread([&] { loop.Run(stop); });
+    ASSERT_TRUE(queues->PushInput(Tanker(0.0), true));
+    ASSERT_TRUE(queues->ticks.TryPush(TickRecord{0, 0.0}));
+    sem_post(&queues->tick_posted);
+    ASSERT_TRUE(queues->ticks.TryPush(TickRecord{1, kDt}));
+    const auto tick_posted = std::chrono::steady_clock::now();
+    sem_post(&queues->tick_posted);
+    std::this_thread::sleep_for(kLate);
+    const AircraftSample late = Tanker(kDt);
+    ASSERT_TRUE(queues->PushInput(late, true));
+    const bool in_time = std::chrono::steady_clock::now() - tick_posted < kConclusive;
+    std::vector<HoseStateRecord> records;
+    const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
+    while (records.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+      HoseStateRecord r;
+      if (queues->states.TryPop(r)) {
+        records.push_back(r);
+      } else {
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
     }
+    stop.store(true);
+    thread.join();
+    ASSERT_EQ(records.size(), 2u);
+    ASSERT_EQ(sim.inputs().size(), 2u);
+    if (!in_time) continue;
+    ++conclusive;
+    EXPECT_EQ(sim.inputs()[1].tanker.p_WB, late.p_WB);  // the sample itself, bit for bit
+    EXPECT_EQ(records[1].tanker.sequence, late.sequence);
   }
-  stop.store(true);
-  thread.join();
-  ASSERT_EQ(records.size(), 2u);
-  ASSERT_EQ(sim.inputs().size(), 2u);
-  EXPECT_EQ(sim.inputs()[1].tanker.p_WB, late.p_WB);  // the sample itself, bit for bit
-  EXPECT_EQ(records[1].tanker.sequence, late.sequence);
+  EXPECT_EQ(conclusive, 1) << "every attempt was stalled past the loop's wait";
 }
 
 TEST(NodeLoop, PushInputPostsOnlyWhenAskedAndCountsARefusedSample) {
