@@ -13,8 +13,9 @@ namespace {
 /// Newton steps of the scalar normal-impulse equation at most [-]: each halves the bracket at
 /// worst (bisection fallback), so 80 steps resolve any impulse to round-off.
 constexpr int kNormalIterations = 80;
-/// Gauss-Seidel sweeps over the contacts of a sub-step at most [-]: one contact converges in two
-/// (normal and friction), a few coupled ones in a handful.
+/// Gauss-Seidel sweeps over the contacts of a sub-step at most [-]: one sliding contact converges
+/// to round-off in three (the friction folded into the normal equation from the second on, the
+/// third confirming), a few coupled ones in a handful.
 constexpr int kGaussSeidelSweeps = 8;
 /// Relative change of every impulse below which the sweeps stop [-]: a few ulps.
 constexpr double kGaussSeidelTolerance = 1e-14;
@@ -80,15 +81,17 @@ struct NormalStep {
   }
 };
 
-/// Solves p = Impulse(s0 - w p / 2) for the normal impulse p >= 0 (monotone: unique).
-double SolveNormalImpulse(const NormalStep& law, double s0, double w) noexcept {
+/// Solves p = Impulse(s0 - w p / 2) for the normal impulse p >= 0 (monotone: unique), by a
+/// safeguarded Newton iteration from `guess` (the previous sweep's impulse: later sweeps change
+/// it little, so it converges in a step or two).
+double SolveNormalImpulse(const NormalStep& law, double s0, double w, double guess) noexcept {
   double slope = 0.0;
   const double hi0 = law.Impulse(s0, slope);
   if (!(hi0 > 0.0)) return 0.0;
   if (!(w > 0.0)) return hi0;  // both sides kinematic: the rate does not respond
   double lo = 0.0;
   double hi = hi0;
-  double p = 0.0;
+  double p = guess > 0.0 && guess < hi0 ? guess : 0.0;
   for (int i = 0; i < kNormalIterations; ++i) {
     const double f = p - law.Impulse(s0 - 0.5 * w * p, slope);
     if (f < 0.0) {
@@ -375,11 +378,31 @@ int SolveImpulses(const DockingContactParams& params, const Bodies& b, double h,
       const Vec3& n = cp.normal_A;
       const Mat3& w = cp.w_self;
       const Vec3 friction_old = old - n.dot(old) * n;
-      // normal: the discrete-gradient law at the midpoint approach rate
-      const double s0 = -n.dot(base + 0.5 * w * friction_old);
+      // normal: the discrete-gradient law at the midpoint approach rate. Sliding (at the last
+      // sweep's normal impulse), the friction is -mu p_n t along the slip direction t and moves
+      // the normal rate by -mu (n . W t) p_n / 2: folded into the normal equation, the sweeps
+      // are left only t's weak dependence on p_n to converge (with the last sweep's friction
+      // held, their contraction was ~0.1 per sweep)
       const double w_n = n.dot(w * n);
       const NormalStep law{cp.stiffness, params.damping, h, cp.depth};
-      const double p_n = SolveNormalImpulse(law, s0, w_n);
+      double s0 = -n.dot(base + 0.5 * w * friction_old);
+      double w_normal = w_n;
+      if (cp.normal_impulse > 0.0) {
+        const Vec3 v_last = base + 0.5 * w * (cp.normal_impulse * n);
+        const Vec3 slip_last = v_last - n.dot(v_last) * n;
+        const double slip_speed_last = slip_last.norm();
+        const double limit_last = params.friction_coefficient * cp.normal_impulse;
+        if (slip_speed_last > 0.0 && limit_last > 0.0) {
+          const Vec3 t = slip_last / slip_speed_last;
+          const double w_t = std::max(0.0, t.dot(w * t));
+          const double w_folded = w_n - params.friction_coefficient * n.dot(w * t);
+          if (slip_speed_last - 0.5 * w_t * limit_last >= params.friction_speed && w_folded > 0.0) {
+            s0 = -n.dot(base);
+            w_normal = w_folded;
+          }
+        }
+      }
+      const double p_n = SolveNormalImpulse(law, s0, w_normal, cp.normal_impulse);
       // friction: regularised Coulomb against the midpoint slip, never reversing it
       Vec3 p_t = Vec3::Zero();
       const Vec3 v = base + 0.5 * w * (p_n * n);
@@ -686,7 +709,7 @@ DockingContactStatus StepDockingContact(const DockingContactParams& params,
       const ProbeGeometry& g = params.probe_types[static_cast<std::size_t>(p.type)];
       const Vec3 c0 = ProbePose(b.basket, p, g).c_D;
       in_throat = c0.x() < 0.0 && c0.x() > -(params.basket.throat_depth + g.tip_radius) &&
-                  std::hypot(c0.y(), c0.z()) <= params.basket.throat_radius;
+                  c0.tail<2>().norm() <= params.basket.throat_radius;
     }
     if (in_throat) {
       Bodies next = b;
@@ -701,7 +724,7 @@ DockingContactStatus StepDockingContact(const DockingContactParams& params,
         if (!(c0.x() < 0.0 && c1.x() >= 0.0)) continue;
         const double f = c0.x() / (c0.x() - c1.x());
         const Vec3 cf = c0 + f * (c1 - c0);
-        const double offset = std::hypot(cf.y(), cf.z());
+        const double offset = cf.tail<2>().norm();
         if (offset > params.basket.throat_radius) continue;  // not inside the coupling
         ProbeContactReport& rep = out.probes[ii];
         const double closure = (c1.x() - c0.x()) / h;

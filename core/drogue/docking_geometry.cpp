@@ -10,13 +10,21 @@ namespace {
 /// Radial distance below which a point counts as on the axis (its radial direction is then
 /// taken as y_D) [m]: far below every length of the geometry.
 constexpr double kOnAxis = 1e-12;
-/// Samples of the shaft's parameter before the golden-section refinement of its distance to
+/// Samples of the shaft's parameter before the Newton refinement of its distance to
 /// the rim circle [-]: 1/8 of the shaft between samples keeps one minimum per bracket for a shaft
 /// up to a few rim radii long.
 constexpr int kShaftSamples = 9;
-/// Golden-section steps refining the shaft parameter [-]: 0.618^20 of a 1/4 bracket is 1.6e-5
-/// of the shaft, and the distance error at a minimum is second order in it.
-constexpr int kGoldenSteps = 20;
+/// Newton steps refining the shaft parameter at most [-]: from the best sample the safeguarded
+/// iteration converges quadratically in three or four; a bisection of the bracket takes over
+/// where a step would leave it, so 12 halve any bracket of 1/4 below 1e-4 at worst.
+constexpr int kNewtonSteps = 12;
+/// Change of the shaft parameter below which the Newton iteration stops [-]: the distance error
+/// at a minimum is second order in it.
+constexpr double kParameterTolerance = 1e-12;
+
+/// sqrt(a^2 + b^2) without the overflow guard of std::hypot, which the geometry's lengths (metres)
+/// do not need and which costs several times the root.
+double Norm2(double a, double b) noexcept { return std::sqrt(a * a + b * b); }
 
 /// A point of D in the meridional half-plane (x, rho) with its radial direction.
 struct Meridional {
@@ -28,7 +36,7 @@ struct Meridional {
 Meridional ToMeridional(const Vec3& p_D) noexcept {
   Meridional m;
   m.x = p_D.x();
-  m.rho = std::hypot(p_D.y(), p_D.z());
+  m.rho = Norm2(p_D.y(), p_D.z());
   if (m.rho > kOnAxis) m.e_rho = Vec3(0.0, p_D.y() / m.rho, p_D.z() / m.rho);
   return m;
 }
@@ -52,7 +60,7 @@ struct CircleDistance {
 CircleDistance DistanceToRimCircle(const BasketGeometry& b, const Vec3& p_D) noexcept {
   const Meridional m = ToMeridional(p_D);
   CircleDistance out;
-  out.distance = std::hypot(m.x - b.rim_x(), m.rho - b.rim_radius);
+  out.distance = Norm2(m.x - b.rim_x(), m.rho - b.rim_radius);
   out.circle_point_D = FromMeridional(b.rim_x(), b.rim_radius, m.e_rho);
   return out;
 }
@@ -65,7 +73,7 @@ FeatureProximity SegmentRimProximity(const BasketGeometry& b, double radius, con
   auto distance = [&](double t) { return DistanceToRimCircle(b, point(t)).distance; };
   double t_best = 0.0;
   if (ab.squaredNorm() > 0.0) {
-    // samples, then golden-section refinement in the bracket around the best sample
+    // samples, then a Newton refinement in the bracket around the best sample
     double d_best = std::numeric_limits<double>::infinity();
     int i_best = 0;
     for (int i = 0; i < kShaftSamples; ++i) {
@@ -75,29 +83,37 @@ FeatureProximity SegmentRimProximity(const BasketGeometry& b, double radius, con
         i_best = i;
       }
     }
+    // safeguarded Newton on g(t) = d(t)^2 / 2 in the bracket around the best sample: with p(t)
+    // = a + t ab, rho its distance from the axis, g' = (x - x_r) ab_x + (rho - R) rho' and
+    // g'' = ab_x^2 + rho'^2 + (rho - R) rho'', rho' = (y ab_y + z ab_z) / rho,
+    // rho'' = (ab_y^2 + ab_z^2 - rho'^2) / rho; a step that leaves the bracket (or a point on the
+    // axis, or g'' <= 0) bisects it on the sign of g'
     double lo = std::max(0.0, static_cast<double>(i_best - 1) / (kShaftSamples - 1));
     double hi = std::min(1.0, static_cast<double>(i_best + 1) / (kShaftSamples - 1));
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double t1 = hi - g * (hi - lo);
-    double t2 = lo + g * (hi - lo);
-    double f1 = distance(t1);
-    double f2 = distance(t2);
-    for (int k = 0; k < kGoldenSteps; ++k) {
-      if (f1 < f2) {
-        hi = t2;
-        t2 = t1;
-        f2 = f1;
-        t1 = hi - g * (hi - lo);
-        f1 = distance(t1);
-      } else {
-        lo = t1;
-        t1 = t2;
-        f1 = f2;
-        t2 = lo + g * (hi - lo);
-        f2 = distance(t2);
+    double t = static_cast<double>(i_best) / (kShaftSamples - 1);
+    const double ab_radial2 = ab.y() * ab.y() + ab.z() * ab.z();
+    for (int k = 0; k < kNewtonSteps; ++k) {
+      const Vec3 p = point(t);
+      const double rho = Norm2(p.y(), p.z());
+      double next = 0.5 * (lo + hi);
+      if (rho > kOnAxis) {
+        const double rho1 = (p.y() * ab.y() + p.z() * ab.z()) / rho;
+        const double rho2 = (ab_radial2 - rho1 * rho1) / rho;
+        const double g1 = (p.x() - b.rim_x()) * ab.x() + (rho - b.rim_radius) * rho1;
+        const double g2 = ab.x() * ab.x() + rho1 * rho1 + (rho - b.rim_radius) * rho2;
+        if (g1 > 0.0) {
+          hi = t;
+        } else {
+          lo = t;
+        }
+        const double newton = g2 > 0.0 ? t - g1 / g2 : next;
+        next = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
       }
+      const bool converged = std::abs(next - t) <= kParameterTolerance;
+      t = next;
+      if (converged || !(hi - lo > kParameterTolerance)) break;
     }
-    t_best = 0.5 * (lo + hi);
+    t_best = t;
     // the sampled minimum may sit at an end of [0, 1], which the bracket keeps
     for (const double t_end : {0.0, 1.0}) {
       if (distance(t_end) < distance(t_best)) t_best = t_end;
@@ -208,7 +224,7 @@ TipShellCandidates TipShellProximity(const BasketGeometry& b, double r_p, const 
     const double arho = b.throat_radius;
     const double full_dx = b.rim_x() - ax;
     const double full_drho = b.rim_radius - arho;
-    const double full = std::hypot(full_dx, full_drho);
+    const double full = Norm2(full_dx, full_drho);
     const double shorten = 1.0 - b.rim_tube_radius / full;
     const double dx = shorten * full_dx;
     const double drho = shorten * full_drho;
@@ -237,7 +253,7 @@ TipShellCandidates TipShellProximity(const BasketGeometry& b, double r_p, const 
       // beyond an end: the distance to the edge circle (a rounded edge)
       const double ex = m.x - qx;
       const double erho = m.rho - qrho;
-      const double d = std::hypot(ex, erho);
+      const double d = Norm2(ex, erho);
       f.gap = d - r_p;
       f.normal_D = d > kOnAxis ? DirectionFromMeridional(ex / d, erho / d, m.e_rho)
                                : DirectionFromMeridional(side * n_x, side * n_rho, m.e_rho);

@@ -317,8 +317,9 @@ void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
   CouplingOffsetAt(ds.coupling_offset_A, t_end - ds.capture_time_s, offset, rate);
   const Vec3 hold_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt + offset;
   const Vec3 hold_velocity_end = probe.v_AP + probe.a_AP * dt + rate;
+  // the coupling point is linear in q: x_0 = x_0,steady + Phi_t q, as its rate is Phi_t q dot
   const auto phi_t = model.basket_jacobian().topRows<3>();
-  const Vec3 x_free = model.hose().PointAt(ws.y_next.data(), model.hose().length());
+  const Vec3 x_free = model.hose().steady().p_drogue_A + phi_t * ws.y_next.head(n);
   const Vec3 v_free = phi_t * ws.y_next.tail(n);
   const Mat3 g_tt = model.mobility().topLeftCorner<3, 3>();
   const Vec3 force = ImplicitCouplingForce(

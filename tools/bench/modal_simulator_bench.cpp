@@ -10,9 +10,18 @@
 /// BM_ModalStepInMatVecs times the step and a bare dense mat-vec of the state's size (2n x 2n,
 /// Eigen, double) alternately in one loop, in the thread's processor time, so that both see the
 /// same machine: its counter matvecs_per_step is the step's cost in mat-vecs of its own size.
+///
+/// BM_ModalStepDocking times docking frames of the shipped scenarios at node.rate_hz range(1)
+/// (default configuration, held method): range(0) 1 the first frame of the tip's strike on the
+/// rim (rim_hit.yaml), 2 its frame of largest contact force, 3 a coupled frame (dock.yaml, 1 s
+/// after the capture), 0 the free frame of rim_hit at 0.25 s (the probe 2 m behind the basket).
+/// Each is stepped from its snapshot, alternating in blocks with the free frame stepped the same
+/// way, both in the thread's processor time: ratio_to_free is the frame's cost over the free one.
 
+#include <cmath>
 #include <ctime>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,6 +34,7 @@
 #include "core/hose/modal_model.hpp"
 #include "core/sim/modal_simulator.hpp"
 #include "core/sim/scenario.hpp"
+#include "core/sim/sim_io.hpp"
 
 namespace {
 
@@ -153,5 +163,99 @@ void BM_ModalStepInMatVecs(benchmark::State& state) {
   state.counters["matvecs_per_step"] = kMatVecs * step_s / matvec_s;
 }
 BENCHMARK(BM_ModalStepInMatVecs)->ArgsProduct({{0, 1, 2}, {12, 24}})->Unit(benchmark::kMicrosecond);
+
+/// A frame of a scenario to step again and again: the state before it and its inputs.
+struct FrameAt {
+  aar::ModalSimState before;
+  aar::SimInputs inputs;
+};
+
+/// The scenario `name` (config/scenarios) on the default configuration at `rate_hz` [Hz], run once
+/// to pick its frames: the free one at 0.25 s and that of docking case `which` (see above).
+struct DockingSetup {
+  DockingSetup(const std::string& name, int which, long rate_hz) {
+    config = aar::LoadConfig(kSource + "/config/c130_gripen.yaml",
+                             {"node.rate_hz=" + std::to_string(rate_hz),
+                              "node.publish_rate_hz=" + std::to_string(rate_hz)});
+    const aar::Scenario scenario = aar::LoadScenario(kSource + "/config/scenarios/" + name);
+    const aar::ScenarioGeometry geometry = aar::ScenarioGeometryFromConfig(config);
+    sim = std::make_unique<aar::ModalSimulator>(aar::HoseSimParamsFromConfig(config));
+    const auto frames = static_cast<long>(scenario.duration_s / sim->dt());
+    const auto free_frame = std::lround(0.25 / sim->dt());
+    const long coupled_after = std::lround(1.0 / sim->dt());
+    free_step.before = sim->MakeState();
+    chosen.before = sim->MakeState();
+    aar::ModalSimState before = sim->MakeState();
+    double peak_N = -1.0;
+    long first_coupled = -1;
+    bool found = false;
+    for (long k = 0; k < frames; ++k) {
+      const aar::SimInputs in =
+          aar::ScenarioInputsAt(scenario, geometry, sim->dt() * static_cast<double>(k));
+      sim->Snapshot(before);
+      sim->Step(in);
+      const aar::SimOutputs& o = sim->outputs();
+      if (k == free_frame) free_step = {before, in};
+      const bool contact = o.coupling == aar::CouplingState::kContact;
+      if (which == 1 && contact && !found) {
+        chosen = {before, in};
+        found = true;
+      }
+      if (which == 2 && contact && o.contact_force_A.norm() > peak_N) {
+        peak_N = o.contact_force_A.norm();
+        chosen = {before, in};
+        found = true;
+      }
+      if (which == 3 && o.coupling == aar::CouplingState::kCoupled) {
+        if (first_coupled < 0) first_coupled = k;
+        if (k == first_coupled + coupled_after) {
+          chosen = {before, in};
+          found = true;
+        }
+      }
+    }
+    if (which == 0) {
+      chosen = free_step;
+      found = true;
+    }
+    if (!found) throw std::runtime_error(name + ": the docking frame was not reached");
+  }
+  aar::Config config;
+  std::unique_ptr<aar::ModalSimulator> sim;
+  FrameAt free_step;
+  FrameAt chosen;
+};
+
+void BM_ModalStepDocking(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  DockingSetup s(which == 3 ? "dock.yaml" : "rim_hit.yaml", which, state.range(1));
+  constexpr int kSteps = 16;
+  double frame_s = 0.0;
+  double free_s = 0.0;
+  for (auto _ : state) {
+    const double t0 = ThreadCpuSeconds();
+    for (int j = 0; j < kSteps; ++j) {
+      s.sim->Restore(s.chosen.before);
+      benchmark::DoNotOptimize(s.sim->Step(s.chosen.inputs));
+    }
+    benchmark::ClobberMemory();
+    const double t1 = ThreadCpuSeconds();
+    for (int j = 0; j < kSteps; ++j) {
+      s.sim->Restore(s.free_step.before);
+      benchmark::DoNotOptimize(s.sim->Step(s.free_step.inputs));
+    }
+    benchmark::ClobberMemory();
+    const double t2 = ThreadCpuSeconds();
+    frame_s += t1 - t0;
+    free_s += t2 - t1;
+  }
+  const auto steps = static_cast<double>(state.iterations()) * kSteps;
+  state.counters["frame_us"] = 1e6 * frame_s / steps;
+  state.counters["free_us"] = 1e6 * free_s / steps;
+  state.counters["ratio_to_free"] = frame_s / free_s;
+}
+BENCHMARK(BM_ModalStepDocking)
+    ->ArgsProduct({{0, 1, 2, 3}, {50, 100, 1000}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
