@@ -3,6 +3,8 @@
 # at the pull-out force (docking.latch.disconnect_force_N). The modal model keeps its length while
 # coupled, so the probe stops 3 mm past the latch plane instead of pushing in (a probe that goes on
 # pushing takes the basket along; stopped a frame later, the basket's rebound breaks away) (docs/docking.md).
+# It holds at node.rate_hz 50 and 100; at 200 Hz and above the frames between the crossing and the
+# stop see the closure against the coupling spring and break away (docs/docking.md, "What is not built").
 # Format: docs/scenario_format.md.
 # The default steady basket (aar_sim run prints steady_trail_m/drop; tests/core/sim's docking
 # runs print the axis): coupling point at (trail, lateral, drop) = (28.2692, 0.6721, 10.1241) m,
