@@ -22,6 +22,6 @@ receiver:
   waypoints:
     - {time_s: 0.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}    # 2 m behind, on the axis
     - {time_s: 1.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}
-    - {time_s: 2.3353, probe_tld_m: [28.2662, 0.6720, 10.1241]} # 1.5 m/s to 3 mm past the latch plane: capture
-    - {time_s: 5.3, probe_tld_m: [28.2662, 0.6720, 10.1241]}    # coupled, holding
+    - {time_s: 2.3335, probe_tld_m: [28.2689, 0.67205, 10.12413]} # 1.5 m/s to 0.3 mm past the latch plane: capture
+    - {time_s: 5.3, probe_tld_m: [28.2689, 0.67205, 10.12413]}    # coupled, holding
     - {time_s: 6.8, probe_tld_m: [29.0162, 2.9220, 10.1241]}    # 0.5 m/s aft and 1.5 m/s right

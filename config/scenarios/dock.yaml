@@ -1,10 +1,11 @@
 # A stabilised approach along the basket axis at 1.5 m/s (mid latch window, 1.0 to 2.6 m/s),
 # contact and capture, 5 s coupled holding the capture position, and a back-out that disconnects
 # at the pull-out force (docking.latch.disconnect_force_N). The modal model keeps its length while
-# coupled, so the probe stops 3 mm past the latch plane instead of pushing in (a probe that goes on
+# coupled, so the probe stops 0.3 mm past the latch plane instead of pushing in (a probe that goes on
 # pushing takes the basket along; stopped a frame later, the basket's rebound breaks away) (docs/docking.md).
-# It holds at node.rate_hz 50 and 100; at 200 Hz and above the frames between the crossing and the
-# stop see the closure against the coupling spring and break away (docs/docking.md, "What is not built").
+# The stop comes 0.2 ms after the crossing, inside the capture frame at every node.rate_hz up to
+# 1000: the same sequence at 50 to 1000 Hz (stopped 3 mm past, 2 ms after it, the latch broke away at
+# 200 Hz and above; docs/docking.md, "What is not built").
 # Format: docs/scenario_format.md.
 # The default steady basket (aar_sim run prints steady_trail_m/drop; tests/core/sim's docking
 # runs print the axis): coupling point at (trail, lateral, drop) = (28.2692, 0.6721, 10.1241) m,
@@ -25,7 +26,7 @@ receiver:
   waypoints:
     - {time_s: 0.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}    # 2 m behind, on the axis
     - {time_s: 1.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}
-    - {time_s: 2.3353, probe_tld_m: [28.2662, 0.6720, 10.1241]} # 1.5 m/s to 3 mm past the latch plane: capture
-    - {time_s: 7.0, probe_tld_m: [28.2662, 0.6720, 10.1241]}    # coupled, holding
+    - {time_s: 2.3335, probe_tld_m: [28.2689, 0.67205, 10.12413]} # 1.5 m/s to 0.3 mm past the latch plane: capture
+    - {time_s: 7.0, probe_tld_m: [28.2689, 0.67205, 10.12413]}    # coupled, holding
     - {time_s: 8.0, probe_tld_m: [28.3542, 0.6736, 10.1251]}    # backing out at 0.1 m/s, then 0.5 m/s
     - {time_s: 11.83, probe_tld_m: [30.2688, 0.7085, 10.1475]}

@@ -1136,5 +1136,64 @@ TEST_P(ModalDocking, ContactCaptureAndReleaseAllocateNothing) {
   EXPECT_EQ(counter.count(), 0u);
 }
 
+TEST(ModalDockingScenario, TheDockScenarioGivesOneSequenceAtEveryFrameRate) {
+  // config/scenarios/dock.yaml on the shipped configuration at each node rate the node allows:
+  // one capture at the latch-plane crossing, no breakaway, and the back-out's disconnect at the
+  // pull-out force. The crossing is one instant of the scenario (within a frame of the 1000 Hz
+  // run at every rate: the contact step ends the frame's capture at it); the disconnect's time
+  // and force follow the coupled hose, whose frame-rate error at the back-out (0.1 then 0.5 m/s)
+  // moves the crossing of the pull-out force by at most a few frames of the 1000 Hz run, so the
+  // rate's own two frames bound it, and its force is the threshold plus at most the rise of the
+  // pull over one frame (checked against the threshold below and 1.15 x it above)
+  const Scenario scenario = LoadScenario(kScenarios + "dock.yaml");
+  struct Sequence {
+    int captures = 0, disconnects = 0, breakaways = 0;
+    double capture_s = 0.0, disconnect_s = 0.0, disconnect_N = 0.0, dt = 0.0;
+  };
+  auto fly = [&](int rate_hz) {
+    const std::string rate = std::to_string(rate_hz);
+    const Config config = LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml",
+                                     {"node.rate_hz=" + rate, "node.publish_rate_hz=" + rate});
+    ModalSimulator sim(HoseSimParamsFromConfig(config));
+    Sequence q;
+    q.dt = sim.dt();
+    const ScenarioRunSummary summary = RunScenario(
+        sim, scenario, ScenarioGeometryFromConfig(config),
+        [&](std::int64_t, const SimInputs&, const SimOutputs& o) {
+          for (int i = 0; i < o.coupling_events.count; ++i) {
+            const DockingEvent& e = o.coupling_events.events[static_cast<std::size_t>(i)];
+            if (e.kind == DockingEventKind::kCapture) {
+              ++q.captures;
+              q.capture_s = e.time_s;
+            } else if (e.kind == DockingEventKind::kDisconnect) {
+              ++q.disconnects;
+              q.disconnect_s = e.time_s;
+              q.disconnect_N = e.force_N;
+            } else if (e.kind == DockingEventKind::kBreakaway) {
+              ++q.breakaways;
+            }
+          }
+        });
+    EXPECT_EQ(summary.rejected, 0) << rate_hz << " Hz";
+    return q;
+  };
+  const Config shipped = LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml");
+  const double pull_out_N = shipped.docking.latch.disconnect_force_N;
+  constexpr double kForceOvershoot = 1.15;
+  const Sequence fine = fly(1000);
+  for (const int rate_hz : {50, 100, 200, 500, 1000}) {
+    const Sequence q = rate_hz == 1000 ? fine : fly(rate_hz);
+    EXPECT_EQ(q.captures, 1) << rate_hz << " Hz";
+    EXPECT_EQ(q.breakaways, 0) << rate_hz << " Hz";
+    EXPECT_EQ(q.disconnects, 1) << rate_hz << " Hz";
+    EXPECT_NEAR(q.capture_s, fine.capture_s, fine.dt) << rate_hz << " Hz";
+    EXPECT_NEAR(q.disconnect_s, fine.disconnect_s, 2.0 * q.dt) << rate_hz << " Hz";
+    EXPECT_GE(q.disconnect_N, pull_out_N) << rate_hz << " Hz";
+    EXPECT_LE(q.disconnect_N, kForceOvershoot * pull_out_N) << rate_hz << " Hz";
+    std::printf("[measured] dock.yaml at %d Hz: capture %.6f s, disconnect %.4f s at %.0f N\n",
+                rate_hz, q.capture_s, q.disconnect_s, q.disconnect_N);
+  }
+}
+
 }  // namespace
 }  // namespace aar
