@@ -138,7 +138,7 @@ FeatureProximity SegmentRimProximity(const BasketGeometry& b, double radius, con
 /// The rim against the tip sphere about c and the shaft capsule from c to rear: the nearer.
 FeatureProximity ProbeSegmentRim(const BasketGeometry& b, const ProbeGeometry& probe,
                                  const Vec3& c_D, const Vec3& rear_D) noexcept {
-  const FeatureProximity tip = SegmentRimProximity(b, probe.tip_radius, c_D, c_D, ProbePart::kTip);
+  FeatureProximity tip = SegmentRimProximity(b, probe.tip_radius, c_D, c_D, ProbePart::kTip);
   // the shaft only when it can come nearer than the tip: its distance changes by at most half
   // its length from its midpoint (a distance is 1-Lipschitz)
   const Vec3 mid = 0.5 * (c_D + rear_D);

@@ -30,7 +30,7 @@ void ModalRhs(double, const double* y, double* g, void* user) noexcept {
   const ModalModel& hose = ws->model().hose();
   const int n = hose.size();
   hose.Remainder(y, y + n, ws->loads, ws->shape, ws->remainder.data());
-  Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
+  Eigen::Map<Eigen::VectorXd> out(g, 2 * Eigen::Index{n});
   out.head(n).setZero();
   out.tail(n).noalias() = hose.mass_inverse() * ws->remainder.head(n);
 }
@@ -47,7 +47,7 @@ void OnePassRhs(double, const double* y, double* g, void* user) noexcept {
   remainder.AddLinearPart(y, y + n, r);
   Eigen::Map<Eigen::VectorXd> rv(r, n);
   rv += ws->loads.frame_forces.head(n);
-  Eigen::Map<Eigen::VectorXd> out(g, 2 * n);
+  Eigen::Map<Eigen::VectorXd> out(g, 2 * Eigen::Index{n});
   out.head(n).setZero();
   out.tail(n).noalias() = model.hose().mass_inverse() * rv;
 }
@@ -579,7 +579,7 @@ void ModalSimModel::MeasureWrenchResponse() {
     return ModalStateVector(ws.y_next);
   };
   const ModalStateVector at_rest = end_under(Eigen::Matrix<double, 6, 1>::Zero());
-  wrench_response_ = WrenchResponse::Zero(2 * n_, 6);
+  wrench_response_ = WrenchResponse::Zero(2 * Eigen::Index{n_}, 6);
   for (int i = 0; i < 6; ++i) {
     Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
     wrench(i) = kProbeLoad;
@@ -628,7 +628,7 @@ ModalSimState ModalSimModel::MakeState() const { return MakeState(turbulence_see
 
 ModalSimState ModalSimModel::MakeState(std::uint64_t turbulence_seed) const {
   ModalSimState s;
-  s.y = ModalStateVector::Zero(2 * n_);
+  s.y = ModalStateVector::Zero(2 * Eigen::Index{n_});
   s.environment = environment_.MakeState(turbulence_seed);
   s.filter = FilterAt(*this);
   s.frame_A = HoseFrame{};  // no step yet: the outputs place the hose in A's axes at the origin
@@ -688,7 +688,7 @@ std::vector<LinearMode> ModalSimModel::Modes() const {
 }
 
 ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
-    : y_next(ModalStateVector::Zero(2 * model.size())),
+    : y_next(ModalStateVector::Zero(2 * Eigen::Index{model.size()})),
       remainder(CoordinateVector::Zero(kMaxModalCoordinates)),
       published(CoordinateVector::Zero(kMaxModalCoordinates)),
       published_rate(CoordinateVector::Zero(kMaxModalCoordinates)),
@@ -773,7 +773,7 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
 SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& ws,
                     const SimInputs& in) noexcept {
   const RealTimeSection real_time;
-  if (&ws.model() != &model || state.y.size() != 2 * model.size()) {
+  if (&ws.model() != &model || state.y.size() != 2 * Eigen::Index{model.size()}) {
     state.status = SimStatus::kBadInput;
     return state.status;
   }
@@ -870,7 +870,7 @@ ModalSimulator::ModalSimulator(const HoseSimParams& params, const LinearisationP
                                std::uint32_t revision)
     : ModalSimulator(std::make_shared<const ModalSimModel>(params, point, revision)) {}
 
-ModalSimulator::ModalSimulator(std::shared_ptr<const ModalSimModel> model)
+ModalSimulator::ModalSimulator(const std::shared_ptr<const ModalSimModel>& model)
     : ModalSimulator(model, model->turbulence_seed()) {}
 
 ModalSimulator::ModalSimulator(std::shared_ptr<const ModalSimModel> model,

@@ -290,7 +290,7 @@ class ModalSimulator final : public RealTimeSimulator {
                  std::uint32_t revision = 1);
   /// Steps its own state and workspace against `model`, which it shares. Throws. Not real-time
   /// safe.
-  explicit ModalSimulator(std::shared_ptr<const ModalSimModel> model);
+  explicit ModalSimulator(const std::shared_ptr<const ModalSimModel>& model);
   /// The same with the turbulence drawn from `turbulence_seed` (ModalSimModel::MakeState(seed)),
   /// also after Reset(). Throws. Not real-time safe.
   ModalSimulator(std::shared_ptr<const ModalSimModel> model, std::uint64_t turbulence_seed);

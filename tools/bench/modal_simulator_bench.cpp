@@ -130,7 +130,7 @@ double ThreadCpuSeconds() {
 void BM_ModalStepInMatVecs(benchmark::State& state) {
   const int method = static_cast<int>(state.range(0));
   StepSetup s({"hose.modes.lateral=" + std::to_string(state.range(1)), Method(method)});
-  const auto size = static_cast<Eigen::Index>(2 * s.sim->model().size());
+  const Eigen::Index size = 2 * Eigen::Index{s.sim->model().size()};
   const Eigen::MatrixXd a = Eigen::MatrixXd::Random(size, size);
   Eigen::VectorXd x = Eigen::VectorXd::Random(size);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(size);
