@@ -1144,7 +1144,8 @@ TEST(ModalDockingScenario, TheDockScenarioGivesOneSequenceAtEveryFrameRate) {
   // and force follow the coupled hose, whose frame-rate error at the back-out (0.1 then 0.5 m/s)
   // moves the crossing of the pull-out force by at most a few frames of the 1000 Hz run, so the
   // rate's own two frames bound it, and its force is the threshold plus at most the rise of the
-  // pull over one frame (checked against the threshold below and 1.15 x it above)
+  // pull over one frame: at most 283 N at 50 Hz for this back-out (1683 to 1966 N over the frame
+  // of the crossing, docs/validation.md section 7), 0.16 of the 1800 N threshold
   const Scenario scenario = LoadScenario(kScenarios + "dock.yaml");
   struct Sequence {
     int captures = 0, disconnects = 0, breakaways = 0;
@@ -1179,7 +1180,7 @@ TEST(ModalDockingScenario, TheDockScenarioGivesOneSequenceAtEveryFrameRate) {
   };
   const Config shipped = LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml");
   const double pull_out_N = shipped.docking.latch.disconnect_force_N;
-  constexpr double kForceOvershoot = 1.15;
+  constexpr double kForceOvershoot = 1.16;  // 1 + 283 N / 1800 N, the one-frame rise above
   const Sequence fine = fly(1000);
   for (const int rate_hz : {50, 100, 200, 500, 1000}) {
     const Sequence q = rate_hz == 1000 ? fine : fly(rate_hz);

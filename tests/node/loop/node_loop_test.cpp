@@ -55,6 +55,21 @@ constexpr double kDt = 1.0 / kRate;
 // the loop waits for the frame's samples in lock-step; the test waits for the loop's records
 constexpr auto kWaitLimit = std::chrono::seconds(20);
 
+/// The loop's HoseState records as they come, until `count` are in or kWaitLimit has passed.
+std::vector<HoseStateRecord> PopRecords(LoopQueues& queues, std::size_t count) {
+  std::vector<HoseStateRecord> records;
+  const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
+  while (records.size() < count && std::chrono::steady_clock::now() < deadline) {
+    HoseStateRecord r;
+    if (queues.states.TryPop(r)) {
+      records.push_back(r);
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+  }
+  return records;
+}
+
 Config LockstepConfig() {
   Config c;
   c.node.rate_hz = kRate;
@@ -328,16 +343,7 @@ TEST(NodeLoop, LockstepSleepsUntilASampleThatComesAfterItsTickAndUsesIt) {
     const AircraftSample late = Tanker(kDt);
     ASSERT_TRUE(queues->PushInput(late, true));
     const bool in_time = std::chrono::steady_clock::now() - tick_posted < kConclusive;
-    std::vector<HoseStateRecord> records;
-    const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
-    while (records.size() < 2 && std::chrono::steady_clock::now() < deadline) {
-      HoseStateRecord r;
-      if (queues->states.TryPop(r)) {
-        records.push_back(r);
-      } else {
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
-      }
-    }
+    const std::vector<HoseStateRecord> records = PopRecords(*queues, 2);
     stop.store(true);
     thread.join();
     ASSERT_EQ(records.size(), 2u);
@@ -545,16 +551,7 @@ TEST(NodeLoop, AbsurdFrameTicksAreIgnoredAndCannotLockOutTheHost) {
     ASSERT_TRUE(queues->ticks.TryPush(TickRecord{k, ticks[k]}));
     sem_post(&queues->tick_posted);
   }
-  std::vector<HoseStateRecord> records;
-  const auto deadline = std::chrono::steady_clock::now() + kWaitLimit;
-  while (records.size() < ticks.size() - kIgnored && std::chrono::steady_clock::now() < deadline) {
-    HoseStateRecord r;
-    if (queues->states.TryPop(r)) {
-      records.push_back(r);
-    } else {
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
-    }
-  }
+  const std::vector<HoseStateRecord> records = PopRecords(*queues, ticks.size() - kIgnored);
   stop.store(true);
   thread.join();
   ASSERT_EQ(records.size(), ticks.size() - kIgnored);
