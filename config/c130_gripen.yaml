@@ -120,7 +120,8 @@ docking:                        # probe-and-drogue docking (DESIGN §4.11, docs/
     min_closure_speed_mps: 1.0  # ASSUMPTION: ~2 kn, the low end of the 2-5 kn closure usually recommended for probe-drogue contacts; slower does not latch
     max_closure_speed_mps: 2.6  # ASSUMPTION: ~5 kn, the high end; faster latches with a hose whip risk
     disconnect_force_N: 1800.0  # ASSUMPTION: ~400 lbf, the order of a reception coupling's pull-out load (a break-away tester exists for it: MIL-T-26561)
-    breakaway_force_N: 4500.0   # ASSUMPTION: ~1000 lbf, the probe tip's weak link ("made to break off when the loads become too large", Forsvarsmakten 2013)
+    breakaway_force_N: 4500.0   # ASSUMPTION: ~1000 lbf, the probe tip's weak link ("made to break off when the loads become too large", Forsvarsmakten 2013);
+                                # a pull, or a push's lateral part: the coupling's seat takes a push along the axis
     breakaway_cone_deg: 30.0    # ASSUMPTION: a pull more than 30 deg off the coupling axis levers the nozzle out: a breakaway, not a disconnect
   approach_radius_m: 1.5        # ASSUMPTION: a tip within ~2 basket diameters of the rim centre is on an approach; leaving without a capture is a missed approach
   reel:                         # constant-tension hose reel (core/hose/hose_reel.hpp)

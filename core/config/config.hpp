@@ -162,10 +162,10 @@ struct DockingContactConfig {
 
 /// The latch (core/drogue/coupling_latch.hpp).
 struct DockingLatchConfig {
-  double min_closure_speed_mps = 1.0;              ///< slowest closure that latches [m/s]
-  double max_closure_speed_mps = 2.6;              ///< fastest closure without a whip risk [m/s]
-  double disconnect_force_N = 1800.0;              ///< pull-out force of a back-out [N]
-  double breakaway_force_N = 4500.0;               ///< force of any direction that breaks away [N]
+  double min_closure_speed_mps = 1.0;  ///< slowest closure that latches [m/s]
+  double max_closure_speed_mps = 2.6;  ///< fastest closure without a whip risk [m/s]
+  double disconnect_force_N = 1800.0;  ///< pull-out force of a back-out [N]
+  double breakaway_force_N = 4500.0;   ///< pull, or a push's lateral part, that breaks away [N]
   double breakaway_cone_rad = 0.5235987755982988;  ///< largest disconnect pull angle (key _deg)
 };
 

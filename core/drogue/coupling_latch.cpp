@@ -95,10 +95,10 @@ LatchRelease CheckLatchRelease(const CouplingLatchParams& p, CouplingLatchState&
   state.has_force = true;
   LatchRelease kind = LatchRelease::kNone;
   double fraction = 1.0;
-  if (now.magnitude >= p.breakaway_force) {
+  if (now.angled >= p.breakaway_force) {
     kind = LatchRelease::kBreakaway;
-    fraction = CrossingFraction(before.magnitude - p.breakaway_force,
-                                now.magnitude - p.breakaway_force, has_prev);
+    fraction = CrossingFraction(before.angled - p.breakaway_force, now.angled - p.breakaway_force,
+                                has_prev);
   } else if (now.angled >= p.disconnect_force && now.angle > p.breakaway_cone) {
     kind = LatchRelease::kBreakaway;
     fraction = CrossingFraction(before.angled - p.disconnect_force, now.angled - p.disconnect_force,

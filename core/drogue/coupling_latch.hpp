@@ -13,10 +13,12 @@
 /// Release (evaluated every frame while coupled, with the force F the coupling exerts on the
 /// probe; x_D the basket axis, F_a = F . x_D the pull-out force, \theta the pull's angle from
 /// x_D):
-///   breakaway   if |F| >= F_breakaway (an excessive force, any direction),
-///               or F_angled >= F_disconnect and \theta > \theta_cone (a pull at an angle;
-///               F_angled = |F| for a pull, F_a >= 0, and its lateral part for a push, so that
-///               pushing the basket along the axis never releases it);
+///   breakaway   if F_angled >= F_breakaway (an excessive force on the weak link),
+///               or F_angled >= F_disconnect and \theta > \theta_cone (a pull at an angle);
+///               F_angled = |F| for a pull, F_a >= 0, and its lateral part for a push: the
+///               coupling's seat takes the probe's push along the axis (as in a push-in or the
+///               closure left at a capture) and the nozzle's weak link fails in shear and
+///               bending, so pushing the basket along the axis never releases it;
 ///   disconnect  if F_a >= F_disconnect and \theta <= \theta_cone (a back-out).
 /// The release happens in the frame whose force first crosses the threshold; its event time is
 /// where the linear interpolation of the force between the last two frames crosses it.
@@ -39,7 +41,7 @@ struct CouplingLatchParams {
   double min_closure_speed = 1.0;    ///< slowest closure into the coupling that latches [m/s]
   double max_closure_speed = 2.6;    ///< fastest closure without a whip risk [m/s]
   double disconnect_force = 1800.0;  ///< pull-out force of a normal disconnect [N]
-  double breakaway_force = 4500.0;   ///< force of any direction that breaks away [N]
+  double breakaway_force = 4500.0;   ///< pull, or a push's lateral part, that breaks away [N]
   double breakaway_cone = 0.5235987755982988;  ///< largest pull angle of a disconnect [rad]
 };
 

@@ -129,12 +129,27 @@ TEST(CouplingLatch, PullInsideTheConeDisconnectsOnItsAxialPart) {
   EXPECT_NEAR(r.event.time_s, p.disconnect_force / (ramp * std::cos(angle)), kTimeTol);
 }
 
-TEST(CouplingLatch, ExcessiveForceBreaksAwayInAnyDirection) {
+TEST(CouplingLatch, ExcessiveForceBreaksAwayInAnyDirectionButAPushAlongTheAxis) {
   const CouplingLatchParams p;
-  // a push along -x (into the coupling) never disconnects, but the weak link still fails
+  // a pull along the axis beyond the breakaway force in one frame: a breakaway, not a disconnect
+  {
+    CouplingLatchState s = Coupled();
+    DockingEventBuffer events;
+    ReleaseInputs in;
+    in.dt = 0.02;
+    in.force_on_probe_A = Vec3(1.5 * p.breakaway_force, 0.0, 0.0);
+    EXPECT_EQ(CheckLatchRelease(p, s, in, events), LatchRelease::kBreakaway);
+  }
+  // a push along -x (into the coupling's seat) never releases, at any force: the seat takes it,
+  // the weak link fails in shear and bending (the ramp runs to 4e7 N)
   const RampResult r = Ramp(p, -Vec3::UnitX(), 2.0e4, 0.02);
-  EXPECT_EQ(r.kind, LatchRelease::kBreakaway);
-  EXPECT_NEAR(r.event.time_s, p.breakaway_force / 2.0e4, kTimeTol);
+  EXPECT_EQ(r.kind, LatchRelease::kNone);
+  // a push 10 deg off the axis levers the nozzle out once its lateral part reaches the pull-out
+  // force (the angled rule; a push's angle from the axis is beyond any cone)
+  const double tilt = 10.0 * kDeg;
+  const RampResult pushed = Ramp(p, Vec3(-std::cos(tilt), std::sin(tilt), 0.0), 2.0e4, 0.02);
+  EXPECT_EQ(pushed.kind, LatchRelease::kBreakaway);
+  EXPECT_NEAR(pushed.event.time_s, p.disconnect_force / (2.0e4 * std::sin(tilt)), kTimeTol);
   // a push at 135 deg levers the probe out once its lateral part reaches the pull-out force
   const double ramp = 5.0e3;
   const RampResult side = Ramp(p, Vec3(-std::sqrt(0.5), std::sqrt(0.5), 0.0), ramp, 0.01);
