@@ -63,13 +63,26 @@ HoseFrame FrameAfter(const HoseFrame& frame, double dt) noexcept {
   return f;
 }
 
+HoseFrame RootFrame(const HoseFrame& exit_frame, const Vec3& offset_A, const Vec3& rate_A,
+                    const Vec3& acceleration_A) noexcept {
+  HoseFrame f = exit_frame;
+  const Vec3& w = exit_frame.w_A;
+  f.p_WH += exit_frame.R_WA * offset_A;
+  f.v_WH += exit_frame.R_WA * (rate_A + w.cross(offset_A));
+  f.a_WH += exit_frame.R_WA * (acceleration_A + 2.0 * w.cross(rate_A) +
+                               exit_frame.dw_A.cross(offset_A) + w.cross(w.cross(offset_A)));
+  f.root_offset_A = exit_frame.root_offset_A + offset_A;
+  return f;
+}
+
 bool HoseEnvironment::Air(const SimInputs& inputs, const HoseFrame& frame,
                           const EnvironmentState& state, EnvironmentWorkspace& workspace,
                           std::span<const Vec3> p_A, std::span<Vec3> air_A,
                           bool with_gusts) const noexcept {
   const std::size_t n = p_A.size();
   if (n > workspace.p_T.size() || air_A.size() != n) return false;
-  for (std::size_t i = 0; i < n; ++i) workspace.p_T[i] = params_.exit_T + frame.R_TA * p_A[i];
+  for (std::size_t i = 0; i < n; ++i)
+    workspace.p_T[i] = params_.exit_T + frame.R_TA * (frame.root_offset_A + p_A[i]);
   FlowFieldInputs in;
   const AircraftKinematics& t = inputs.tanker;
   in.alpha = t.alpha_rad;

@@ -37,6 +37,9 @@ struct HoseFrame {
   Vec3 dw_A = Vec3::Zero();      ///< its rate, in A [rad/s^2]
   Vec3 w_WT_W = Vec3::Zero();    ///< tanker angular velocity in W [rad/s]
   double heading_rate = 0.0;     ///< psi_dot [rad/s]
+  /// The hose's root less the exit, in A: zero, or the retraction of a reel that has taken hose
+  /// in (RootFrame); p_WH, v_WH and a_WH are then the root's [m]
+  Vec3 root_offset_A = Vec3::Zero();
 };
 
 /// What the environment integrates or remembers from frame to frame (a copyable value).
@@ -71,7 +74,8 @@ class HoseEnvironment {
   [[nodiscard]] HoseFrame Frame(const AircraftKinematics& tanker,
                                 const EnvironmentState& state) const noexcept;
 
-  /// Air velocity relative to A's translating origin, in A [m/s], at `p_A` [m] (at most
+  /// Air velocity relative to A's translating origin, in A [m/s], at `p_A` [m] from it (the
+  /// exit, moved by frame.root_offset_A) (at most
   /// kMaxFlowPoints); `with_gusts` false leaves the turbulence out (the mean field, for steady
   /// states). Returns false (and writes zeros) on a flow-field failure. Real-time safe.
   bool Air(const SimInputs& inputs, const HoseFrame& frame, const EnvironmentState& state,
@@ -100,6 +104,15 @@ class HoseEnvironment {
 /// the motion a step integrates the hose in. The outputs of a step place the hose in it, so that
 /// every world quantity of a step is at its end. Real-time safe.
 [[nodiscard]] HoseFrame FrameAfter(const HoseFrame& frame, double dt) noexcept;
+
+/// `exit_frame` (origin at the exit) with its origin moved to the hose's root at `offset_A` [m]
+/// from the exit, moving relative to A at `rate_A` [m/s] with `acceleration_A` [m/s^2] (a reel
+/// that takes hose in retracts the root along the exit tangent, core/sim/modal_simulator.hpp):
+///   p = p_WH + R_WA d,  v = v_WH + R_WA (d' + w x d),
+///   a = a_WH + R_WA (d'' + 2 w x d' + w' x d + w x (w x d)),
+/// with A's axes and rates unchanged and root_offset_A = d. Real-time safe.
+[[nodiscard]] HoseFrame RootFrame(const HoseFrame& exit_frame, const Vec3& offset_A,
+                                  const Vec3& rate_A, const Vec3& acceleration_A) noexcept;
 
 /// True when every value of `k` is finite (a step's input check). Real-time safe.
 bool KinematicsFinite(const AircraftKinematics& k) noexcept;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -329,6 +330,124 @@ void CouplingSpringStage(const ModalSimModel& model, const ModalSimState& state,
   wrench.head<3>() += force;
 }
 
+/// The hose's root less the exit for a reel at `reel`.length: the root retracted along the
+/// steady root tangent by the hose taken in (zero at the model's length) [m].
+Vec3 RootOffsetA(const ModalSimModel& model, const HoseReelState& reel) noexcept {
+  return (reel.length - model.hose().length()) * model.root_tangent_A();
+}
+
+/// The frame the step integrates in: the exit's, or with the reel in the loop the root's, moving
+/// at the reel's rate at the frame start (its change over the frame is ReelStage's).
+HoseFrame StepFrame(const ModalSimModel& model, const ModalSimState& state,
+                    const HoseFrame& exit_frame) noexcept {
+  const ModalDockingState& ds = state.docking;
+  if (!ds.reel_in_loop) return exit_frame;
+  return RootFrame(exit_frame, RootOffsetA(model, ds.reel), ds.reel.rate * model.root_tangent_A(),
+                   Vec3::Zero());
+}
+
+/// The root tension at the state `y` [N] on the outputs' rule (EndRootTension) with the force
+/// `force_A` [N] on the basket at the coupling point; leaves that hose's shape in ws.shape.
+double TensionAt(const ModalSimModel& model, ModalSimWorkspace& ws, const ModalStateVector& y,
+                 const Vec3& force_A) noexcept {
+  const ModalHeldStep* held = model.held();
+  const ModalModel& tension_model = held != nullptr ? held->remainder_model() : model.hose();
+  ModalLoadsInput& loads = held != nullptr ? ws.held->loads : ws.loads;
+  TensionShape(model, ws, y.data(), y.data() + model.size());
+  loads.contact_force_A = force_A;
+  const double tension = tension_model.RootTension(ws.shape, y.data(), loads);
+  loads.contact_force_A.setZero();
+  return tension;
+}
+
+/// The reel's rate at the frame's end [m/s] after ReelStage.
+struct ReelStep {
+  double rate_end = 0.0;    ///< L dot at the frame's end, + paying out [m/s]
+  double length_end = 0.0;  ///< L there [m]
+  /// the root tension there, to first order in the reel's and the spring's loads about the
+  /// tension of the frame without them (NaN: not computed) [N]
+  double tension_end_N = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// With the reel in the loop, in place of CouplingSpringStage: the reel's law (HoseReelRate) met
+/// at the frame's end together with the coupling spring's (while latched). Over the frame the
+/// reel's rate goes linearly from L dot_0 to L dot_1 = L dot_0 + beta, so the root accelerates
+/// at beta / dt along its tangent, and the end state is
+///   y = y_free + W F + r beta / dt
+/// (W the wrench response's force columns, r the root's acceleration response); the hold point,
+/// in the root's frame, moves by -(beta dt / 2) t_0 and its velocity by -beta t_0. The spring law
+/// at the end gives F = F_0 - beta F_1 (ImplicitCouplingForce's system), the root tension at the
+/// end is linear in (F, beta) by the model's sensitivities about the tension of y_free,
+/// T = T_0' + s beta, and HoseReelRate solves L dot_1 = clamp(g (T - T_s)) with that
+/// instantaneous response (a = -s >= 0). Both laws hold at the frame's end (backward Euler on the
+/// integrator's own map), so the loop is stable for the stiff response of a held hose to its
+/// root (the coupling spring in series with the axial modes) at every frame rate. Adds F and
+/// the root's extra acceleration to y_next, F to `wrench`, and the acceleration to the loads
+/// the end's tension is read in.
+ReelStep ReelStage(const ModalSimModel& model, const ModalSimState& state, ModalSimWorkspace& ws,
+                   Wrench& wrench) noexcept {
+  const ModalDockingState& ds = state.docking;
+  const DockingOutputs& out = ws.docking_out;
+  const ProbeMotion* latched = LatchedProbe(ws);
+  const bool spring =
+      out.phase == DockingPhase::kCoupled && !out.captured && latched != nullptr && latched->active;
+  const int n = model.size();
+  const double dt = model.dt();
+  const Vec3& t0 = model.root_tangent_A();
+  const RootTensionSensitivity& ts = model.tension_sensitivity();
+  const ModalStateVector& r = model.root_acceleration_response();
+  const auto w_force = model.wrench_response().leftCols<3>();
+  const auto phi_t = model.basket_jacobian().topRows<3>();
+  // the tension's response to the spring's force through the state and directly
+  const Eigen::Matrix<double, 1, 3> per_force =
+      ts.per_state.transpose() * w_force + ts.per_force.transpose();
+  const double per_beta_direct = (ts.per_state.dot(r) + ts.per_root_acceleration) / dt;
+  const double t_free = TensionAt(model, ws, ws.y_next, Vec3::Zero());
+  Vec3 f0 = Vec3::Zero();
+  Vec3 f1 = Vec3::Zero();
+  if (spring) {
+    const ProbeMotion& probe = *latched;
+    const double t_end = state.time_s + dt;
+    Vec3 offset, rate;
+    CouplingOffsetAt(ds.coupling_offset_A, t_end - ds.capture_time_s, offset, rate);
+    const Vec3 hold_end = probe.p_AP + probe.v_AP * dt + 0.5 * probe.a_AP * dt * dt + offset;
+    const Vec3 hold_velocity_end = probe.v_AP + probe.a_AP * dt + rate;
+    const Vec3 x_free = model.hose().steady().p_drogue_A + phi_t * ws.y_next.head(n);
+    const Vec3 v_free = phi_t * ws.y_next.tail(n);
+    const Mat3 g_tt = model.mobility().topLeftCorner<3, 3>();
+    const CouplingSpring cs = CouplingSpringFor(model.docking(), g_tt);
+    f0 = ImplicitCouplingForce(cs, model.force_response_x(), model.force_response_v(), x_free,
+                               v_free, hold_end, hold_velocity_end, ds.coupling_preload_A);
+    // per unit beta: the hold point's shift less the coupling point's, into the same system
+    const Vec3 x_shift = 0.5 * dt * t0 + phi_t * r.head(n) / dt;
+    const Vec3 v_shift = t0 + phi_t * r.tail(n) / dt;
+    const Mat3 lhs = Mat3::Identity() + cs.stiffness * model.force_response_x() +
+                     cs.damping * model.force_response_v();
+    f1 = lhs.partialPivLu().solve(cs.stiffness * x_shift + cs.damping * v_shift);
+  }
+  const double t0_prime = t_free + per_force * f0;
+  const double s = per_beta_direct - per_force * f1;
+  const HoseReelState& reel = ds.reel;
+  const double rate_end =
+      HoseReelRate(model.params().reel, reel.length, t0_prime - s * reel.rate, std::max(0.0, -s));
+  const double beta = rate_end - reel.rate;
+  const Vec3 force = f0 - beta * f1;
+  ws.y_next += r * (beta / dt);
+  if (spring) {
+    ws.y_next.noalias() += w_force * force;
+    wrench.head<3>() += force;
+  }
+  ModalLoadsInput& loads = model.held() != nullptr ? ws.held->loads : ws.loads;
+  loads.a_origin_A += (beta / dt) * t0;
+  const HoseReelParams& rp = model.params().reel;
+  ReelStep step;
+  step.rate_end = rate_end;
+  step.length_end =
+      std::clamp(reel.length + 0.5 * (reel.rate + rate_end) * dt, rp.min_length, rp.max_length);
+  step.tension_end_N = t0_prime + s * beta;
+  return step;
+}
+
 /// Takes the docking step's results into `state` after an accepted step; `shape` is the hose at
 /// the frame's end, `wrench` the loads the step applied.
 void CommitDocking(const ModalSimModel& model, ModalSimState& state, const ModalSimWorkspace& ws,
@@ -367,23 +486,60 @@ void CommitDocking(const ModalSimModel& model, ModalSimState& state, const Modal
   }
 }
 
+/// The reel's length within which of the model's length it leaves the loop uncoupled [m] (the
+/// root then steps by at most this).
+constexpr double kReelHomeTolerance_m = 1e-6;
+
+/// After CommitDocking: the reel's length and rate of `step` while it is in the loop; it joins
+/// at a capture (from the next frame, at rest) and leaves uncoupled once back at the model's
+/// length.
+void ReelAfter(const ModalSimModel& model, ModalSimState& state, const ModalSimWorkspace& ws,
+               const ReelStep& step) noexcept {
+  ModalDockingState& ds = state.docking;
+  HoseReelState& reel = ds.reel;
+  if (ds.reel_in_loop) {
+    reel.length = step.length_end;
+    reel.rate = step.rate_end;
+  }
+  if (ws.docking_out.captured) {
+    if (!ds.reel_in_loop) reel.rate = 0.0;
+    ds.reel_in_loop = true;
+  } else if (ds.reel_in_loop && ds.report.phase != DockingPhase::kCoupled &&
+             reel.length >= model.hose().length() - kReelHomeTolerance_m) {
+    ds.reel_in_loop = false;
+    reel.length = model.hose().length();
+    reel.rate = 0.0;
+  }
+}
+
 /// While coupled, after CommitDocking: the hose-whip monitor (MonitorCoupledSlack) on the root
 /// tension at the frame's end (EndRootTension; the coupling's force in the balance) and the latched
-/// probe's push-in rate along the steady end tangent.
-void SlackStage(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& ws) noexcept {
+/// probe's push-in rate along the steady end tangent, relative to the exit (`root_velocity_A` [m/s]
+/// the velocity of the frame's root relative to the exit over the frame); with the reel in the
+/// loop the tension is ReelStage's first-order `tension_end_N` [N] (NaN: evaluated here).
+void SlackStage(const ModalSimModel& model, ModalSimState& state, ModalSimWorkspace& ws,
+                const Vec3& root_velocity_A, double tension_end_N) noexcept {
   ModalDockingState& ds = state.docking;
   if (ds.report.phase != DockingPhase::kCoupled && !ds.reel.coupled) return;
   const ModalModel& hose = model.hose();
   const double dt = model.dt();
+  const int n = model.size();
   const ProbeMotion* latched = LatchedProbe(ws);
   SlackMonitorInputs si;
   si.time_s = state.time_s + dt;
-  si.tension_root_N = EndRootTension(model, state, ws);
+  if (std::isnan(tension_end_N)) {
+    si.tension_root_N = EndRootTension(model, state, ws);
+    si.p_coupling_A = ws.shape.x0;
+  } else {
+    si.tension_root_N = tension_end_N;
+    si.p_coupling_A =
+        model.hose().steady().p_drogue_A + model.basket_jacobian().topRows<3>() * state.y.head(n);
+  }
   // released this frame: the monitor closes the episode, no probe pushes in
-  si.push_in_rate_mps = latched != nullptr ? PushInRate(latched->v_AP + latched->a_AP * dt,
-                                                        hose.FrameVector(0, hose.length()))
-                                           : 0.0;
-  si.p_coupling_A = ws.shape.x0;
+  si.push_in_rate_mps = latched != nullptr
+                            ? PushInRate(latched->v_AP + latched->a_AP * dt + root_velocity_A,
+                                         hose.FrameVector(0, hose.length()))
+                            : 0.0;
   MonitorCoupledSlack(model.params().reel, ds.reel, si, ds.report, ds.docking.counters);
   ds.report.counters = ds.docking.counters;
 }
@@ -535,6 +691,7 @@ ModalSimModel::ModalSimModel(const HoseSimParams& params, const LinearisationPoi
   }
   BuildBasketResponse();
   MeasureWrenchResponse();
+  MeasureReelResponse();
 }
 
 void ModalSimModel::BuildBasketResponse() {
@@ -558,36 +715,88 @@ void ModalSimModel::BuildBasketResponse() {
       mobility_.bottomRightCorner<3, 3>() - g_rt * g_tt.inverse() * g_rt.transpose();
 }
 
+ModalStateVector ModalSimModel::EndFromRest(ModalSimWorkspace& ws,
+                                            const Eigen::Matrix<double, 6, 1>& wrench,
+                                            const Vec3& a_origin_A) const {
+  // one frame of this model's method from rest in steady air under a constant generalised load:
+  // `wrench` at the coupling point and the frame acceleration `a_origin_A` (the held step takes
+  // the latter itself, the others as generalised loads at the rest shape)
+  ModalLoadsInput& loads = ws.loads;
+  loads = hose_.steady_air();
+  loads.a_origin_A = a_origin_A;
+  loads.frame_forces.head(n_).setZero();
+  if (!held_ && a_origin_A.squaredNorm() > 0.0) {
+    const CoordinateVector zero = CoordinateVector::Zero(n_);
+    hose_.Shape(zero.data(), zero.data(), ws.shape, false);
+    hose_.FrameAndContactForces(ws.shape, loads, loads.frame_forces.data());
+  }
+  loads.frame_forces.head(n_) += phi_.transpose() * wrench;
+  ws.y_next.setZero();
+  const SimStatus st = held_ ? held_->StepInSteadyAir(*ws.held, loads, ws.y_next.data())
+                             : StageStep(*this, ws, 0.0, ws.y_next.data());
+  if (st != SimStatus::kOk) {
+    throw std::runtime_error("the modal integrator failed on a unit response at rest");
+  }
+  return ModalStateVector(ws.y_next);
+}
+
 void ModalSimModel::MeasureWrenchResponse() {
-  // one frame of this model's method from rest in steady air per direction, under a constant
-  // force (moment) at the coupling point; the remainder is of second order in a displacement
-  // this small, so the response is the linear model's discrete one
+  // per direction, under a constant force (moment) at the coupling point; the remainder is of
+  // second order in a displacement this small, so the response is the linear model's discrete
+  // one (the state at rest is zero but for round-off, which the difference removes)
   constexpr double kProbeLoad = 100.0;  // [N or N m]
   ModalSimWorkspace ws(*this);
-  ModalLoadsInput& loads = ws.loads;
-  // the frame's end from rest under the generalised load `wrench` (zero at rest in steady air
-  // but for round-off, which the difference below removes)
-  const auto end_under = [&](const Eigen::Matrix<double, 6, 1>& wrench) {
-    loads = hose_.steady_air();
-    loads.frame_forces.head(n_) = phi_.transpose() * wrench;
-    ws.y_next.setZero();
-    const SimStatus st = held_ ? held_->StepInSteadyAir(*ws.held, loads, ws.y_next.data())
-                               : StageStep(*this, ws, 0.0, ws.y_next.data());
-    if (st != SimStatus::kOk) {
-      throw std::runtime_error("the modal integrator failed on the coupling's unit response");
-    }
-    return ModalStateVector(ws.y_next);
-  };
-  const ModalStateVector at_rest = end_under(Eigen::Matrix<double, 6, 1>::Zero());
+  const ModalStateVector at_rest = EndFromRest(ws, Wrench::Zero(), Vec3::Zero());
   wrench_response_ = WrenchResponse::Zero(2 * Eigen::Index{n_}, 6);
   for (int i = 0; i < 6; ++i) {
-    Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+    Wrench wrench = Wrench::Zero();
     wrench(i) = kProbeLoad;
-    wrench_response_.col(i) = (end_under(wrench) - at_rest) / kProbeLoad;
+    wrench_response_.col(i) = (EndFromRest(ws, wrench, Vec3::Zero()) - at_rest) / kProbeLoad;
   }
   const auto phi_t = phi_.topRows<3>();
   force_response_x_ = phi_t * wrench_response_.topLeftCorner(n_, 3);
   force_response_v_ = phi_t * wrench_response_.bottomLeftCorner(n_, 3);
+}
+
+void ModalSimModel::MeasureReelResponse() {
+  root_tangent_A_ = hose_.FrameVector(0, 0.0).normalized();
+  ModalSimWorkspace ws(*this);
+  constexpr double kProbeAcceleration = 1.0;  // [m/s^2]
+  const ModalStateVector at_rest = EndFromRest(ws, Wrench::Zero(), Vec3::Zero());
+  root_acceleration_response_ =
+      (EndFromRest(ws, Wrench::Zero(), kProbeAcceleration * root_tangent_A_) - at_rest) /
+      kProbeAcceleration;
+  // the root tension on the outputs' rule in steady air, by central differences (the force
+  // balance is linear in the force and the acceleration, smooth in the state)
+  const ModalModel& tension_model = held_ ? held_->remainder_model() : hose_;
+  ModalLoadsInput& loads = held_ ? ws.held->loads : ws.loads;
+  const auto tension = [&](const ModalStateVector& y, const Vec3& force, double a) {
+    loads = tension_model.steady_air();
+    loads.a_origin_A = a * root_tangent_A_;
+    loads.contact_force_A = force;
+    TensionShape(*this, ws, y.data(), y.data() + n_);
+    return tension_model.RootTension(ws.shape, y.data(), loads);
+  };
+  constexpr double kStateStep = 1e-5;  // [m, rad, m/s, rad/s]
+  constexpr double kForceStep = 10.0;  // [N]
+  const ModalStateVector zero = ModalStateVector::Zero(2 * Eigen::Index{n_});
+  RootTensionSensitivity& ts = tension_sensitivity_;
+  ts.per_state = zero;
+  for (Eigen::Index j = 0; j < zero.size(); ++j) {
+    ModalStateVector plus = zero;
+    ModalStateVector minus = zero;
+    plus(j) = kStateStep;
+    minus(j) = -kStateStep;
+    ts.per_state(j) =
+        (tension(plus, Vec3::Zero(), 0.0) - tension(minus, Vec3::Zero(), 0.0)) / (2.0 * kStateStep);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 step = kForceStep * Vec3::Unit(i);
+    ts.per_force(i) = (tension(zero, step, 0.0) - tension(zero, -step, 0.0)) / (2.0 * kForceStep);
+  }
+  ts.per_root_acceleration = (tension(zero, Vec3::Zero(), kProbeAcceleration) -
+                              tension(zero, Vec3::Zero(), -kProbeAcceleration)) /
+                             (2.0 * kProbeAcceleration);
 }
 
 ModalSimModel::~ModalSimModel() = default;
@@ -632,6 +841,7 @@ ModalSimState ModalSimModel::MakeState(std::uint64_t turbulence_seed) const {
   s.environment = environment_.MakeState(turbulence_seed);
   s.filter = FilterAt(*this);
   s.frame_A = HoseFrame{};  // no step yet: the outputs place the hose in A's axes at the origin
+  s.docking.reel = HoseReelAtTrail(params_.reel);
   return s;
 }
 
@@ -757,12 +967,13 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   const Mat3 turn =
       angle > 0.0 ? Mat3(Eigen::AngleAxisd(angle, theta / angle)) : Mat3(Mat3::Identity());
   const Mat3 R_WD = frame.R_WA * turn * R_AD0;
-  o.p_AD = shape.x0;
+  o.p_AD = frame.root_offset_A + shape.x0;  // from the exit (the hose's coordinates: the root)
   o.p_WD = frame.p_WH + frame.R_WA * shape.x0;
   o.v_WD = frame.v_WH + frame.R_WA * (shape.x0_dot + frame.w_A.cross(shape.x0));
   o.q_WD = Quat(R_WD);
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
-  o.hose_length_m = hose.params().steady.length;
+  o.hose_length_m =
+      state.docking.reel_in_loop ? state.docking.reel.length : hose.params().steady.length;
   // the axial force balance at the end of the step, in the air and frame motion of the step
   o.tension_root_N = CoupledRootTension(tension_model, shape, q, loads, state);
   o.least_tension_N = o.tension_root_N;  // no tension along the hose is computed per frame
@@ -784,7 +995,8 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
   const ModalModel& hose = model.hose();
   const HoseEnvironment& environment = model.environment();
   const int n = model.size();
-  const HoseFrame frame = environment.Frame(in.tanker, state.environment);
+  const HoseFrame exit_frame = environment.Frame(in.tanker, state.environment);
+  const HoseFrame frame = StepFrame(model, state, exit_frame);
   if (!in.freeze) {
     Wrench wrench, moments;
     bool docking_loads = false;
@@ -823,7 +1035,17 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
       }
     }
     if (docking_loads) ImpulseTiming(model, ws, moments);
-    CouplingSpringStage(model, state, ws, wrench);
+    ReelStep reel_step;
+    // the root's velocity relative to the exit, in A: what a probe's velocity relative to the
+    // root lacks of its velocity relative to the exit
+    const Vec3 root_velocity_A = state.docking.reel_in_loop
+                                     ? Vec3(state.docking.reel.rate * model.root_tangent_A())
+                                     : Vec3::Zero();
+    if (state.docking.reel_in_loop) {
+      reel_step = ReelStage(model, state, ws, wrench);
+    } else {
+      CouplingSpringStage(model, state, ws, wrench);
+    }
     BasketShape(model, ws, ws.y_next.data(), ws.y_next.data() + n);
     const double excursion = (ws.shape.x0 - hose.steady().p_drogue_A).norm();
     const double rotation = std::hypot(ws.y_next(n - 2), ws.y_next(n - 1));
@@ -834,16 +1056,17 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
     }
     state.y = ws.y_next;
     CommitDocking(model, state, ws, ws.shape, wrench);
-    SlackStage(model, state, ws);
+    ReelAfter(model, state, ws, reel_step);
+    SlackStage(model, state, ws, root_velocity_A, reel_step.tension_end_N);
   } else {
     state.docking.report.events.Clear();
   }
-  environment.Advance(frame, state.environment);
-  UpdateFilter(model, in.tanker, frame, state.filter);
+  environment.Advance(exit_frame, state.environment);
+  UpdateFilter(model, in.tanker, exit_frame, state.filter);
   state.time_s += model.dt();
   ++state.frame;
   // the outputs place the hose in frame A at the end of the step, the instant they are stamped
-  state.frame_A = FrameAfter(frame, model.dt());
+  state.frame_A = StepFrame(model, state, FrameAfter(exit_frame, model.dt()));
   state.status = SimStatus::kOk;
   return state.status;
 }
@@ -857,6 +1080,9 @@ void AdoptModalState(const ModalSimModel& to_model, ModalSimState& to, ModalSimW
   to.frame_A = from.frame_A;
   to.status = from.status;
   to.docking = from.docking;
+  // a model of another length (a hose-extension command) keeps the reel's retraction: the
+  // deployed length moves with the modelled one
+  to.docking.reel.length += to_model.hose().length() - from_model.hose().length();
   const double* y_prev = from.y.data();
   double* y = to.y.data();
   to_model.hose().AdoptCoordinates(from_model.hose(), y_prev, y_prev + from_model.size(), y,
@@ -905,11 +1131,16 @@ void ModalSimulator::Restore(const ModalSimState& state) noexcept {
 }
 
 void ModalSimulator::ShapeA(int count, Vec3* points_A) const {
+  // the deployed hose, from the exit to the coupling: with the reel in the loop the first
+  // (L_model - L) of the modelled hose lies behind the exit, along the root tangent
   const ModalModel& hose = model_->hose();
   const double length = hose.params().steady.length;
+  const Vec3 offset = RootOffsetA(*model_, state_.docking.reel);
+  const double inside = state_.docking.reel_in_loop ? length - state_.docking.reel.length : 0.0;
   for (int i = 0; i < count; ++i) {
-    const double s = count > 1 ? length * i / (count - 1) : 0.0;
-    points_A[i] = hose.PointAt(state_.y.data(), s);
+    const double s = count > 1 ? inside + (length - inside) * i / (count - 1) : inside;
+    points_A[i] =
+        (state_.docking.reel_in_loop ? offset : Vec3::Zero()) + hose.PointAt(state_.y.data(), s);
   }
 }
 

@@ -39,6 +39,7 @@ namespace aar {
 class ImexIntegrator;
 class LinearRkOperators;
 struct LinearRkWorkspace;
+class ModalSimWorkspace;
 
 /// The steady state at the flight condition of `tanker` (LinearisationTanker): the free stream at
 /// its TAS, alpha and beta, the mean field of `environment` (vortices, slipstreams; turbulence
@@ -83,7 +84,10 @@ struct ModalDockingState {
   Vec3 coupling_force_on_probe_A = Vec3::Zero();  ///< the spring's pull on the probe, last step [N]
   Vec3 coupling_preload_A =
       Vec3::Zero();    ///< the coupling spring's preload (CouplingPreloadAfter) [N]
-  HoseReelState reel;  ///< slack monitor (MonitorCoupledSlack)
+  HoseReelState reel;  ///< the reel's length and rate, and the slack monitor (MonitorCoupledSlack)
+  /// the reel moves the hose's root (ModalStep): from the frame after a capture until the hose
+  /// is back at its full length uncoupled
+  bool reel_in_loop = false;
 };
 
 /// The whole integrated state: a copyable value. Its sizes are fixed by the model that made it
@@ -98,6 +102,14 @@ struct ModalSimState {
   HoseFrame frame_A;
   SimStatus status = SimStatus::kOk;  ///< outcome of the last step
   ModalDockingState docking;          ///< probe contact and coupling
+};
+
+/// The root tension's first-order response at rest in steady air (on the rule the outputs take it
+/// on, ModalOutputs), for the reel's implicit law (ModalStep).
+struct RootTensionSensitivity {
+  ModalStateVector per_state;          ///< to the state (q, q dot) (2n) [N per unit]
+  Vec3 per_force = Vec3::Zero();       ///< to a force on the basket at the coupling point [-]
+  double per_root_acceleration = 0.0;  ///< to the root's acceleration along its tangent [N s^2/m]
 };
 
 /// The immutable part of a modal simulator (see the file comment), with the operators of its
@@ -159,6 +171,19 @@ class ModalSimModel {
   [[nodiscard]] const Mat3& force_response_x() const noexcept { return force_response_x_; }
   /// D_v: its velocity after one frame per unit force [m/(s N)].
   [[nodiscard]] const Mat3& force_response_v() const noexcept { return force_response_v_; }
+  /// The steady hose's unit tangent at the root, in A: a reel that has taken hose in retracts
+  /// the root against it (ModalStep) [-].
+  [[nodiscard]] const Vec3& root_tangent_A() const noexcept { return root_tangent_A_; }
+  /// The state's one-frame response to a constant unit acceleration of the root along
+  /// root_tangent_A() (2n), measured like wrench_response() [m, m/s per m/s^2].
+  [[nodiscard]] const ModalStateVector& root_acceleration_response() const noexcept {
+    return root_acceleration_response_;
+  }
+  /// The root tension's first-order response at rest (central differences at the model's
+  /// construction).
+  [[nodiscard]] const RootTensionSensitivity& tension_sensitivity() const noexcept {
+    return tension_sensitivity_;
+  }
   /// How a frame is integrated (params().integrator.method).
   [[nodiscard]] ModalIntegratorMethod method() const noexcept { return params_.integrator.method; }
   /// The precomputed stage operators of the stages method (null for the others).
@@ -191,6 +216,10 @@ class ModalSimModel {
   void BuildDescription(std::uint32_t revision);
   void BuildBasketResponse();
   void MeasureWrenchResponse();
+  void MeasureReelResponse();
+  [[nodiscard]] ModalStateVector EndFromRest(ModalSimWorkspace& workspace,
+                                             const Eigen::Matrix<double, 6, 1>& wrench,
+                                             const Vec3& a_origin_A) const;
 
   HoseSimParams params_;
   LinearisationPoint point_;
@@ -208,6 +237,9 @@ class ModalSimModel {
   WrenchResponse wrench_response_;
   Mat3 force_response_x_ = Mat3::Zero();
   Mat3 force_response_v_ = Mat3::Zero();
+  Vec3 root_tangent_A_ = Vec3::UnitX();
+  ModalStateVector root_acceleration_response_;
+  RootTensionSensitivity tension_sensitivity_;
   std::unique_ptr<const LinearRkOperators> stages_;  // stages method
   std::unique_ptr<const ModalRemainder> remainder_;  // stages method
   std::unique_ptr<const ModalHeldStep> held_;        // held method

@@ -145,7 +145,8 @@ struct SlackMonitorInputs {
   Vec3 p_coupling_A = Vec3::Zero();  ///< the coupling point there [m]
 };
 
-/// The hose-whip monitor of a hose model that keeps its length (the reel is not in the loop):
+/// The hose-whip monitor of a hose model whose reel moves the length itself (both simulators
+/// integrate the reel with the hose; MonitorHoseSlack leaves the length alone):
 /// MonitorHoseSlack (core/hose/hose_reel.hpp) on the frame's report and `in`. The hose is slack
 /// when the root tension falls below the reel's slack tension or the probe pushes in faster than
 /// the reel's take-up rate; the first slack frame of a coupled episode appends a

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -319,6 +321,99 @@ inline void PrintEquilibrium(const char* model, const EquilibriumProbe& probe,
       "%.2f N\n",
       model, probe.name, e.position_error_m() * 1e3, e.held.probe_force_A.norm(), e.tension_root_N,
       e.held.tension_root, e.tension_error() * 1e2, e.drift_m * 1e3, e.tension_swing_N);
+}
+
+/// Closure speed of the captures the push-in runs start from [m/s].
+inline constexpr double kPushInCapture_mps = 1.5;
+
+/// A receiver's push-in after a centred capture at kPushInCapture_mps: the probe goes on along
+/// the basket axis without stopping, its speed eased by cosine ramps of `ramp_s` from the capture's
+/// to `speed` [m/s] and, `distance` [m] after the capture, back to rest, then holds for `hold_s`
+/// (a receiver of some tonnes changes its closure speed over a second or so: the ramps' peak
+/// deceleration pi speed / (2 ramp_s) is 0.24 g at 1.5 m/s over 1 s). Per frame: the root
+/// tension, the reel's length, the coupling point's step against the probe's and the node count.
+struct PushInRun {
+  std::vector<double> tension_N, least_N, length_m, time_s;
+  std::vector<int> segments;
+  std::vector<double> step_excess_m;   // per frame |step x0| - |step probe| [m]
+  double worst_merge_excess_m = -1.0;  // its largest over the frames that changed the node count
+  double peak_N = 0.0;                 // coupled_peak_tension_N at the end [N]
+  double hold_start_s = 0.0;           // the end of the push-in [s]
+  EventLog log;
+  bool coupled = true;  // coupled all along
+};
+
+/// The probe's speed [m/s] along the axis at `t` [s] after the capture, and whether it still moves:
+/// a cosine ramp from `v0` to `v1` over `ramp_s`, `v1` until the last ramp, which brings it to rest
+/// `distance` [m] after the capture.
+struct PushProfile {
+  double v0, v1, distance, ramp_s;
+  [[nodiscard]] double cruise_end_s() const {
+    // the ramps cover (v0 + v1) ramp / 2 and v1 ramp / 2
+    const double ramps_m = 0.5 * (v0 + v1) * ramp_s + 0.5 * v1 * ramp_s;
+    return ramp_s + std::max(0.0, distance - ramps_m) / v1;
+  }
+  [[nodiscard]] double end_s() const { return cruise_end_s() + ramp_s; }
+  [[nodiscard]] double SpeedAt(double t) const {
+    const double pi = std::numbers::pi;
+    if (t < ramp_s) return v0 + (v1 - v0) * 0.5 * (1.0 - std::cos(pi * t / ramp_s));
+    if (t < cruise_end_s()) return v1;
+    if (t < end_s()) return v1 * 0.5 * (1.0 + std::cos(pi * (t - cruise_end_s()) / ramp_s));
+    return 0.0;
+  }
+};
+
+/// The push-in of PushProfile on `run` (`speed` [m/s], `distance` [m], then `hold_s` [s]) after a
+/// centred capture at kPushInCapture_mps; `segments` gives the model's node count (a reference's;
+/// empty: 0).
+inline PushInRun RunPushIn(DockingRun& run, double speed, double distance, double hold_s,
+                           double ramp_s = 1.0, const std::function<int()>& segments_of = {}) {
+  PushInRun r;
+  EXPECT_GE(Approach(run, r.log, kPushInCapture_mps, Vec3::Zero()), 0);
+  const auto count = [&segments_of] { return segments_of ? segments_of() : 0; };
+  const double dt = run.dt();
+  const PushProfile profile{kPushInCapture_mps, speed, distance, ramp_s};
+  const std::int64_t pushing = std::lround(profile.end_s() / dt);
+  const std::int64_t frames = pushing + std::lround(hold_s / dt);
+  Vec3 tip = run.tip_A() + kPushInCapture_mps * run.axis_A() * dt;  // where the capture left it
+  Vec3 x0 = run.sim().outputs().p_AD;
+  int segments = count();
+  for (std::int64_t k = 0; k < frames; ++k) {
+    // the speed at the frame's end, the position by the trapezoid over the frame
+    const double t0 = static_cast<double>(k) * dt;
+    const double u = profile.SpeedAt(t0 + dt);
+    const Vec3 next = tip + 0.5 * (profile.SpeedAt(t0) + u) * dt * run.axis_A();
+    EXPECT_EQ(run.Step(next, u * run.axis_A()), SimStatus::kOk) << k;
+    const SimOutputs& o = run.sim().outputs();
+    r.log.Take(o, k);
+    r.coupled = r.coupled && o.coupling == CouplingState::kCoupled;
+    const double excess = (o.p_AD - x0).norm() - (next - tip).norm();
+    r.step_excess_m.push_back(excess);
+    if (count() != segments) {
+      r.worst_merge_excess_m = std::max(r.worst_merge_excess_m, excess);
+    }
+    segments = count();
+    r.tension_N.push_back(o.tension_root_N);
+    r.least_N.push_back(o.least_tension_N);
+    r.length_m.push_back(o.hose_length_m);
+    r.time_s.push_back(o.sim_time_s);
+    r.segments.push_back(segments);
+    r.peak_N = o.coupled_peak_tension_N;
+    if (k == pushing - 1) r.hold_start_s = o.sim_time_s;
+    if (!r.coupled) break;  // released: this frame is the last
+    tip = next;
+    x0 = o.p_AD;
+  }
+  return r;
+}
+
+/// The largest of `values` [-] over the frames of `r` from `from_s` [s] on (-inf: none).
+inline double LargestFrom(const PushInRun& r, const std::vector<double>& values, double from_s) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (r.time_s[k] >= from_s) worst = std::max(worst, values[k]);
+  }
+  return worst;
 }
 
 }  // namespace aar::test

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_config.hpp"
+
 namespace aar {
 namespace {
 
@@ -94,6 +96,76 @@ TEST(HoseEnvironment, AChangeOfRateIsDifferencedOverOneFrameAfterTheFirst) {
   in.tanker.w_WB_B = Vec3(0.0, 0.0, kYawRate_rad_s);
   const HoseFrame second = env.Frame(in.tanker, state);
   EXPECT_NEAR(second.dw_A.z(), kYawRate_rad_s / kDt_s, 16.0 * kEps * kYawRate_rad_s / kDt_s);
+}
+
+/// A frame yawing at `w` [rad/s] about the vertical through `centre_W` [m] at time `t_s` [s]: the
+/// exit at `exit0_W` [m] from the centre at t = 0, A turning with it (the kinematics of a turn).
+HoseFrame TurningFrame(double w, const Vec3& centre_W, const Vec3& exit0_W, double t_s) {
+  HoseFrame f;
+  const Mat3 turn(Eigen::AngleAxisd(w * t_s, Vec3::UnitZ()));
+  const Vec3 r = turn * exit0_W;
+  const Vec3 wz = w * Vec3::UnitZ();
+  f.R_WA = turn;
+  f.p_WH = centre_W + r;
+  f.v_WH = wz.cross(r);
+  f.a_WH = wz.cross(wz.cross(r));
+  f.w_A = wz;
+  return f;
+}
+
+TEST(HoseEnvironment, TheRootFrameMovesWithTheRootAsItRetractsInATurn) {
+  // a root at d(t) = d0 + u t + alpha t^2 / 2 in A, A yawing: the root's position in W,
+  // p_WH(t) + R_WA(t) d(t), differenced at +-h about t0 gives the root frame's velocity and
+  // acceleration; the central differences' error is h^2/6 of the third derivative (w^3 |d|
+  // and its kin, ~1e-9 of the values here) plus the rounding of p / h^2
+  constexpr double kW = 0.05;  // [rad/s]
+  const Vec3 centre(1000.0, -200.0, -3000.0);
+  const Vec3 exit0(-3.0, 2.0, 1.0);
+  const Vec3 d0(-1.2, 0.1, -0.3), u(-0.9, 0.05, -0.2), alpha(0.4, -0.1, 0.05);
+  const double t0 = 0.7;
+  const double h = 1e-3;
+  const auto root_W = [&](double t) {
+    const double s = t - t0;
+    const HoseFrame f = TurningFrame(kW, centre, exit0, t);
+    return Vec3(f.p_WH + f.R_WA * (d0 + u * s + 0.5 * alpha * s * s));
+  };
+  const HoseFrame root = RootFrame(TurningFrame(kW, centre, exit0, t0), d0, u, alpha);
+  const Vec3 v = (root_W(t0 + h) - root_W(t0 - h)) / (2.0 * h);
+  const Vec3 a = (root_W(t0 + h) - 2.0 * root_W(t0) + root_W(t0 - h)) / (h * h);
+  constexpr double kVelocity = 1e-7;      // [m/s]
+  constexpr double kAcceleration = 1e-3;  // [m/s^2]: rounding of 3e3 m over h^2
+  EXPECT_NEAR((root.p_WH - root_W(t0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((root.v_WH - v).norm(), 0.0, kVelocity);
+  EXPECT_NEAR((root.a_WH - a).norm(), 0.0, kAcceleration);
+  EXPECT_EQ(root.root_offset_A, d0);
+  EXPECT_EQ(root.R_WA, TurningFrame(kW, centre, exit0, t0).R_WA);  // the axes stay A's
+}
+
+TEST(HoseEnvironment, TheAirFromTheRootIsTheAirAtThoseExitPointsLessTheRootsMotion) {
+  // the configured flow field (wake, slipstreams: the air varies along the hose): the air at
+  // p_A from a root at d moving at u relative to A equals the air at p_A + d from the exit less u
+  const HoseEnvironment env(test::TestSimParams().environment);
+  const SimInputs in = SteadyFlightInputs(FlightCondition{});
+  const EnvironmentState state = env.MakeState();
+  const HoseFrame exit_frame = env.Frame(in.tanker, state);
+  const Vec3 d(-1.4, 0.02, -0.25), u(-1.0, 0.01, -0.18);
+  const HoseFrame root = RootFrame(exit_frame, d, u, Vec3::Zero());
+  const std::array<Vec3, 3> p_A = {Vec3(-5.0, 0.1, 1.0), Vec3(-15.0, 0.4, 4.0),
+                                   Vec3(-27.0, 0.7, 9.5)};
+  std::array<Vec3, 3> at_exit_A{};
+  for (std::size_t i = 0; i < p_A.size(); ++i) at_exit_A[i] = p_A[i] + d;
+  std::array<Vec3, 3> air_root{}, air_exit{};
+  EnvironmentWorkspace workspace;
+  ASSERT_TRUE(env.Air(in, root, state, workspace, p_A, air_root));
+  ASSERT_TRUE(env.Air(in, exit_frame, state, workspace, at_exit_A, air_exit));
+  constexpr double kAir = 1e-12;  // [m/s] rounding of ~110 m/s
+  for (std::size_t i = 0; i < p_A.size(); ++i) {
+    EXPECT_NEAR((air_root[i] - (air_exit[i] - u)).norm(), 0.0, kAir) << i;
+  }
+  // and the points are where the flow varies: the same points from the exit see other air
+  std::array<Vec3, 3> air_unmoved{};
+  ASSERT_TRUE(env.Air(in, exit_frame, state, workspace, p_A, air_unmoved));
+  EXPECT_GT((air_unmoved[2] - air_exit[2]).norm(), 1e-6);
 }
 
 TEST(HoseEnvironment, NonFiniteKinematicsAreFound) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -438,94 +439,10 @@ TEST(ReferenceDocking, TheCoupledSteadyStateIsTheHeldEndSteadyState) {
 
 // ---- the reel in the loop: a push-in changes the hose's length ----
 
-/// Closure speed of the captures the push-in runs start from [m/s].
-constexpr double kPushInCapture_mps = 1.5;
-
-/// A receiver's push-in after a centred capture at kPushInCapture_mps: the probe goes on along
-/// the basket axis without stopping, its speed eased by cosine ramps of `ramp_s` from the capture's
-/// to `speed` [m/s] and, `distance` [m] after the capture, back to rest, then holds for `hold_s`
-/// (a receiver of some tonnes changes its closure speed over a second or so: the ramps' peak
-/// deceleration pi speed / (2 ramp_s) is 0.24 g at 1.5 m/s over 1 s). Per frame: the root
-/// tension, the reel's length, the coupling point's step against the probe's and the node count.
-struct PushInRun {
-  std::vector<double> tension_N, least_N, length_m, time_s;
-  std::vector<int> segments;
-  std::vector<double> step_excess_m;   // per frame |step x0| - |step probe| [m]
-  double worst_merge_excess_m = -1.0;  // its largest over the frames that changed the node count
-  double peak_N = 0.0;                 // coupled_peak_tension_N at the end [N]
-  double hold_start_s = 0.0;           // the end of the push-in [s]
-  test::EventLog log;
-  bool coupled = true;  // coupled all along
-};
-
-/// The probe's speed [m/s] along the axis at `t` [s] after the capture, and whether it still moves:
-/// a cosine ramp from `v0` to `v1` over `ramp_s`, `v1` until the last ramp, which brings it to rest
-/// `distance` [m] after the capture.
-struct PushProfile {
-  double v0, v1, distance, ramp_s;
-  [[nodiscard]] double cruise_end_s() const {
-    // the ramps cover (v0 + v1) ramp / 2 and v1 ramp / 2
-    const double ramps_m = 0.5 * (v0 + v1) * ramp_s + 0.5 * v1 * ramp_s;
-    return ramp_s + std::max(0.0, distance - ramps_m) / v1;
-  }
-  [[nodiscard]] double end_s() const { return cruise_end_s() + ramp_s; }
-  [[nodiscard]] double SpeedAt(double t) const {
-    const double pi = std::numbers::pi;
-    if (t < ramp_s) return v0 + (v1 - v0) * 0.5 * (1.0 - std::cos(pi * t / ramp_s));
-    if (t < cruise_end_s()) return v1;
-    if (t < end_s()) return v1 * 0.5 * (1.0 + std::cos(pi * (t - cruise_end_s()) / ramp_s));
-    return 0.0;
-  }
-};
-
-PushInRun RunPushIn(test::DockingRun& run, double speed, double distance, double hold_s,
-                    double ramp_s = 1.0) {
-  PushInRun r;
-  EXPECT_GE(test::Approach(run, r.log, kPushInCapture_mps, Vec3::Zero()), 0);
+/// The reference's node count, for the push-in runs (test::RunPushIn).
+std::function<int()> SegmentsOf(const test::DockingRun& run) {
   const auto& ref = dynamic_cast<const ReferenceSimulator&>(run.sim());
-  const double dt = run.dt();
-  const PushProfile profile{kPushInCapture_mps, speed, distance, ramp_s};
-  const std::int64_t pushing = std::lround(profile.end_s() / dt);
-  const std::int64_t frames = pushing + std::lround(hold_s / dt);
-  Vec3 tip = run.tip_A() + kPushInCapture_mps * run.axis_A() * dt;  // where the capture left it
-  Vec3 x0 = run.sim().outputs().p_AD;
-  int segments = ref.model().segments();
-  for (std::int64_t k = 0; k < frames; ++k) {
-    // the speed at the frame's end, the position by the trapezoid over the frame
-    const double t0 = static_cast<double>(k) * dt;
-    const double u = profile.SpeedAt(t0 + dt);
-    const Vec3 next = tip + 0.5 * (profile.SpeedAt(t0) + u) * dt * run.axis_A();
-    EXPECT_EQ(run.Step(next, u * run.axis_A()), SimStatus::kOk) << k;
-    const SimOutputs& o = run.sim().outputs();
-    r.log.Take(o, k);
-    r.coupled = r.coupled && o.coupling == CouplingState::kCoupled;
-    const double excess = (o.p_AD - x0).norm() - (next - tip).norm();
-    r.step_excess_m.push_back(excess);
-    if (ref.model().segments() != segments) {
-      r.worst_merge_excess_m = std::max(r.worst_merge_excess_m, excess);
-    }
-    segments = ref.model().segments();
-    r.tension_N.push_back(o.tension_root_N);
-    r.least_N.push_back(o.least_tension_N);
-    r.length_m.push_back(o.hose_length_m);
-    r.time_s.push_back(o.sim_time_s);
-    r.segments.push_back(segments);
-    r.peak_N = o.coupled_peak_tension_N;
-    if (k == pushing - 1) r.hold_start_s = o.sim_time_s;
-    if (!r.coupled) break;  // released: this frame is the last
-    tip = next;
-    x0 = o.p_AD;
-  }
-  return r;
-}
-
-/// The largest of `values` [-] over the frames of `r` from `from_s` [s] on (-inf: none).
-double LargestFrom(const PushInRun& r, const std::vector<double>& values, double from_s) {
-  double worst = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < values.size(); ++k) {
-    if (r.time_s[k] >= from_s) worst = std::max(worst, values[k]);
-  }
-  return worst;
+  return [&ref] { return ref.model().segments(); };
 }
 
 TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWithoutSteps) {
@@ -543,7 +460,7 @@ TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWitho
   constexpr double kRamp = 1.0;           // [s]
   test::DockingRun run = ReferenceDockingRun();
   const HoseReelParams& reel = run.params().reel;
-  const PushInRun r = RunPushIn(run, 1.0, 3.0, 0.5, kRamp);
+  const test::PushInRun r = test::RunPushIn(run, 1.0, 3.0, 0.5, kRamp, SegmentsOf(run));
   ASSERT_TRUE(r.coupled) << r.log.Count(DockingEventKind::kDisconnect) << " disconnects, "
                          << r.log.Count(DockingEventKind::kBreakaway) << " breakaways";
   const double captured = r.time_s.front() - run.dt();
@@ -551,8 +468,8 @@ TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWitho
   for (std::size_t k = 0; k < error.size(); ++k) {
     error[k] = std::abs(r.tension_N[k] - reel.set_tension) / reel.set_tension;
   }
-  const double worst_tension = LargestFrom(r, error, captured + kRamp);
-  const double worst_step = LargestFrom(r, r.step_excess_m, captured + kCaptureSettle);
+  const double worst_tension = test::LargestFrom(r, error, captured + kRamp);
+  const double worst_step = test::LargestFrom(r, r.step_excess_m, captured + kCaptureSettle);
   std::printf(
       "[measured] reference push-in 3 m at 1 m/s: %d -> %d segments, reel %.3f m, root tension "
       "within %.2f %% of %.0f N from the push's speed on, worst basket step beyond the probe's "
@@ -560,7 +477,7 @@ TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWitho
       "warnings (the first %.3f s after the capture)\n",
       r.segments.front(), r.segments.back(), run.params().modal.steady.length - r.length_m.back(),
       worst_tension * 1e2, reel.set_tension, worst_step * 1e3, r.worst_merge_excess_m * 1e3,
-      LargestFrom(r, r.step_excess_m, captured) * 1e3,
+      test::LargestFrom(r, r.step_excess_m, captured) * 1e3,
       r.log.Count(DockingEventKind::kHoseWhipWarning),
       r.log.First(DockingEventKind::kHoseWhipWarning) != nullptr
           ? r.log.First(DockingEventKind::kHoseWhipWarning)->time_s - captured
@@ -580,7 +497,7 @@ TEST(ReferenceReel, APushInFasterThanTheReelWarnsGoesSlackAndSnapsTaut) {
   constexpr double kRamp = 0.5;  // [s]
   test::DockingRun run = ReferenceDockingRun();
   const HoseReelParams& reel = run.params().reel;
-  const PushInRun r = RunPushIn(run, 2.5, 3.5, 2.0, kRamp);
+  const test::PushInRun r = test::RunPushIn(run, 2.5, 3.5, 2.0, kRamp, SegmentsOf(run));
   const double captured = r.time_s.front() - run.dt();
   // the least tension along the hose once at speed, and the root's highest after it
   double slack_at = -1.0;
@@ -593,7 +510,7 @@ TEST(ReferenceReel, APushInFasterThanTheReelWarnsGoesSlackAndSnapsTaut) {
     }
   }
   const DockingEvent* released = r.log.First(DockingEventKind::kBreakaway);
-  const double snap = std::max(LargestFrom(r, r.tension_N, slack_at),
+  const double snap = std::max(test::LargestFrom(r, r.tension_N, slack_at),
                                released != nullptr ? released->force_N : 0.0);
   std::printf(
       "[measured] reference push-in 3.5 m at 2.5 m/s: %d whip warnings, least segment tension "
