@@ -113,7 +113,9 @@ Command AddRunCommand(CLI::App& root) {
                   "coefficients.csv, summary.json")
       ->required()
       ->type_name("DIR");
-  app->add_flag("--plot", options->plot, "also draw fig12.png (basket lateral, receiver)");
+  app->add_flag("--plot", options->plot,
+                "also draw fig12.png (basket lateral, receiver) and, when a receiver flies, "
+                "docking.png (three views, push-in, reel travel, root tension, the events)");
   app->add_option("--model", options->model,
                   "hose model: modal (real time) or reference (nonlinear lumped mass, adaptive)")
       ->check(CLI::IsMember({"modal", "reference"}))

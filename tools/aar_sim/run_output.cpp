@@ -59,6 +59,59 @@ void WritePlot(const std::string& dir, const std::string& title, bool receiver) 
                             {"panels", receiver ? "2" : "1"}});
 }
 
+/// The docking picture of a run with a receiver (docking.png): the basket's coupling point and the
+/// probe tip in three views (side: trail-drop, top: trail-lateral, from behind: lateral-drop), the
+/// push-in (the probe's trail from the exit), the reel's travel (the length taken in) and the root
+/// tension against time, every docking event of events.csv a labelled vertical line in the last
+/// three. The files and the title reach gnuplot as ARG1..ARG4, the number of events as ARG5.
+void WriteDockingPlot(const std::string& dir, const std::string& title, std::int64_t events) {
+  static const char* const kScript =
+      "set terminal pngcairo size 1500,900 font 'sans,10'\nset output ARG1\n"
+      "set datafile separator ','\nset grid\nset key autotitle columnhead\n"
+      "set multiplot layout 2,3 title ARG4 noenhanced\n"
+      "basket = \"lw 2 lc rgb '#1f4e9c' title 'basket (coupling point)'\"\n"
+      "probe = \"lw 1 dt 2 lc rgb '#c0392b' title 'probe tip'\"\n"
+      "set title 'side view'\nset xlabel 'trail [m]'\nset ylabel 'drop [m]'\nset yrange [*:*] "
+      "reverse\n"
+      "plot ARG2 using 3:5 with lines @basket, ARG2 using 15:17 with lines @probe\n"
+      "set title 'top view'\nset xlabel 'trail [m]'\nset ylabel 'lateral [m]'\nset yrange [*:*] "
+      "noreverse\n"
+      "plot ARG2 using 3:4 with lines @basket, ARG2 using 15:16 with lines @probe\n"
+      "set title 'from behind'\nset xlabel 'lateral [m]'\nset ylabel 'drop [m]'\nset yrange [*:*] "
+      "reverse\n"
+      "plot ARG2 using 4:5 with lines @basket, ARG2 using 16:17 with lines @probe\n"
+      "set yrange [*:*] noreverse\nset xlabel 'time [s]'\n"
+      "events = int(ARG5) > 0\n"
+      "stats ARG2 using 21 nooutput\nL0 = STATS_max\n"
+      "do for [panel = 1:3] {\n"
+      "  if (panel == 1) { set title 'push-in: probe trail from the exit'; set ylabel 'trail [m]'; "
+      "c = 15 }\n"
+      "  if (panel == 2) { set title 'reel travel: hose taken in'; set ylabel 'taken in [m]'; c = "
+      "21 }\n"
+      "  if (panel == 3) { set title 'root tension'; set ylabel 'tension [N]'; c = 12 }\n"
+      "  set yrange [*:*]\n"
+      "  stats ARG2 using (panel == 2 ? L0 - column(c) : column(c)) nooutput\n"
+      "  lo = STATS_min; hi = STATS_max; if (hi <= lo) { hi = lo + 1 }\n"
+      "  set yrange [lo - 0.05 * (hi - lo):hi + 0.15 * (hi - lo)]\n"
+      "  if (events) {\n"
+      "    plot ARG2 using 1:(panel == 2 ? L0 - column(c) : column(c)) with lines lw 2 lc rgb "
+      "'#1f4e9c' notitle, \\\n"
+      "         ARG3 using 1:(lo - 0.05 * (hi - lo)):(0):(1.1 * (hi - lo)) with vectors nohead lc "
+      "rgb '#888888' notitle, \\\n"
+      "         ARG3 using 1:(hi + 0.05 * (hi - lo)):2 with labels rotate left font ',8' notitle\n"
+      "  } else {\n"
+      "    plot ARG2 using 1:(panel == 2 ? L0 - column(c) : column(c)) with lines lw 2 lc rgb "
+      "'#1f4e9c' notitle\n"
+      "  }\n"
+      "}\n"
+      "unset multiplot\nset output\n";
+  cli::RunGnuplot(kScript, {{"--out", dir + "/docking.png"},
+                            {"--out", dir + "/history.csv"},
+                            {"--out", dir + "/events.csv"},
+                            {"scenario description", title},
+                            {"events", std::to_string(events)}});
+}
+
 /// The header of coefficients.csv: time, every c_k, every rate (names by direction t, n, b).
 void WriteCoefficientHeader(std::ostream& out, const SimOutputs& first) {
   out << "time_s";
@@ -287,7 +340,16 @@ nlohmann::json RunAndWrite(HoseSimulator& sim, const Scenario& scenario, const C
   j["events"] = counts;
   j["missed_approaches"] = sim.outputs().docking.missed_approaches;
   std::ofstream(options.out + "/summary.json") << j.dump(2) << "\n";
-  if (options.plot) WritePlot(options.out, scenario.description, any_receiver);
+  if (options.plot) {
+    WritePlot(options.out, scenario.description, any_receiver);
+    if (any_receiver) {
+      std::int64_t all_events = 0;
+      for (const std::int64_t c : event_counts) all_events += c;
+      events.flush();
+      history.flush();
+      WriteDockingPlot(options.out, scenario.description, all_events);
+    }
+  }
   return j;
 }
 

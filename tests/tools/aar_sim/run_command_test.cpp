@@ -33,8 +33,26 @@ TEST(AarSimRun, ApproachWritesHistoriesSummaryAndPlot) {
   // seed Fig. 12: the bow wave moves the basket sideways by centimetres
   EXPECT_GT(j["basket_lateral_peak_to_peak_m"].get<double>(), 0.01);
   EXPECT_TRUE(std::ifstream(dir + "/fig12.png").good());
+  // a receiver flies: the docking picture too, without events
+  EXPECT_TRUE(std::ifstream(dir + "/docking.png").good());
   EXPECT_TRUE(std::ifstream(dir + "/coefficients.csv").good());
   EXPECT_NE(r.err.find("100%"), std::string::npos);  // the progress bar ran to the end
+}
+
+TEST(AarSimRun, ADockingRunDrawsItsViewsPushInReelAndTensionWithTheEvents) {
+  // issue: --plot draws the approach in three views, push-in, reel travel and tension with the
+  // events marked (docking.png, beside fig12.png); dock.yaml has a capture and a disconnect
+  const std::string dir = std::string(AAR_BINARY_DIR) + "/run_dock_plot";
+  const auto r = test::RunCommand(kSim + " run --config " + kDefault + " --scenario " + kScenarios +
+                                  "dock.yaml --out " + dir + " --plot");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = Summary(dir);
+  EXPECT_EQ(j["events"]["capture"].get<int>(), 1);
+  EXPECT_LT(j["hose_length_min_m"].get<double>(), j["hose_length_final_m"].get<double>() - 1.0);
+  EXPECT_TRUE(std::ifstream(dir + "/fig12.png").good());
+  const auto png = std::filesystem::path(dir) / "docking.png";
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_GT(std::filesystem::file_size(png), 10000U);  // six panels, not an empty canvas
 }
 
 TEST(AarSimRun, TheSameRunTwiceEndsInTheSameState) {
