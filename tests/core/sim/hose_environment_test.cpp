@@ -59,7 +59,7 @@ TEST(HoseEnvironment, ALevelTurnGivesTheHeadingRateAndTheCentripetalAcceleration
   HoseFrame f = env.Frame(in.tanker, state);
   env.Advance(f, state);
   f = env.Frame(in.tanker, state);  // the second frame: rates differenced, constant: zero
-  const Vec3 r = env.exit_T();
+  const Vec3& r = env.exit_T();
   const double rounding = 16.0 * kEps;
   EXPECT_NEAR(f.heading_rate, kYawRate_rad_s, rounding * kYawRate_rad_s);
   EXPECT_EQ(f.dw_A, Vec3::Zero());

@@ -59,8 +59,14 @@ TEST(AarSimRun, TheSameRunTwiceEndsInTheSameState) {
   const std::string a = std::string(AAR_BINARY_DIR) + "/run_gust_a";
   const std::string b = std::string(AAR_BINARY_DIR) + "/run_gust_b";
   for (const auto& dir : {a, b}) {
-    const auto r = test::RunCommand(kSim + " run --config " + kDefault + " --scenario " +
-                                    kScenarios + "gust.yaml --out " + dir);
+    std::string command = kSim;
+    command += " run --config ";
+    command += kDefault;
+    command += " --scenario ";
+    command += kScenarios;
+    command += "gust.yaml --out ";
+    command += dir;
+    const auto r = test::RunCommand(command);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_EQ(Summary(a)["final_state_hash"], Summary(b)["final_state_hash"]);
