@@ -416,4 +416,14 @@ inline double LargestFrom(const PushInRun& r, const std::vector<double>& values,
   return worst;
 }
 
+/// The largest |T_root - T_set| / T_set [-] over the frames of `r` from `from_s` [s] on, for the
+/// reel's set tension `set_tension_N` [N].
+inline double LargestTensionErrorFrom(const PushInRun& r, double set_tension_N, double from_s) {
+  std::vector<double> error(r.tension_N.size());
+  for (std::size_t k = 0; k < error.size(); ++k) {
+    error[k] = std::abs(r.tension_N[k] - set_tension_N) / set_tension_N;
+  }
+  return LargestFrom(r, error, from_s);
+}
+
 }  // namespace aar::test

@@ -1055,11 +1055,8 @@ TEST_P(ModalDocking, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWith
       continue;
     }
     const double captured = r.time_s.front() - run.dt();
-    std::vector<double> error(r.tension_N.size());
-    for (std::size_t k = 0; k < error.size(); ++k) {
-      error[k] = std::abs(r.tension_N[k] - reel.set_tension) / reel.set_tension;
-    }
-    const double worst_tension = test::LargestFrom(r, error, captured + kRamp);
+    const double worst_tension =
+        test::LargestTensionErrorFrom(r, reel.set_tension, captured + kRamp);
     const double worst_step = test::LargestFrom(r, r.step_excess_m, captured + kCaptureSettle);
     const double reeled = run.params().modal.steady.length - r.length_m.back();
     std::printf(

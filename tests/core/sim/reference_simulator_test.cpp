@@ -464,11 +464,7 @@ TEST(ReferenceReel, APushInTheReelCanFollowHoldsItsTensionAndMovesTheBasketWitho
   ASSERT_TRUE(r.coupled) << r.log.Count(DockingEventKind::kDisconnect) << " disconnects, "
                          << r.log.Count(DockingEventKind::kBreakaway) << " breakaways";
   const double captured = r.time_s.front() - run.dt();
-  std::vector<double> error(r.tension_N.size());
-  for (std::size_t k = 0; k < error.size(); ++k) {
-    error[k] = std::abs(r.tension_N[k] - reel.set_tension) / reel.set_tension;
-  }
-  const double worst_tension = test::LargestFrom(r, error, captured + kRamp);
+  const double worst_tension = test::LargestTensionErrorFrom(r, reel.set_tension, captured + kRamp);
   const double worst_step = test::LargestFrom(r, r.step_excess_m, captured + kCaptureSettle);
   std::printf(
       "[measured] reference push-in 3 m at 1 m/s: %d -> %d segments, reel %.3f m, root tension "
