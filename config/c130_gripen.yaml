@@ -56,6 +56,7 @@ hose:
     release_fraction: 0.5       # ASSUMPTION: hysteresis: the trigger disarms below half a threshold, so a residue swinging across a threshold and back never swaps
     hold_s: 1.0                 # ASSUMPTION: the trigger stays armed 1 s before a swap: longer than the half period (0.5 s at 1 Hz) of a residue that crosses a threshold
     min_interval_s: 1.0         # ASSUMPTION: a rebuild costs ~30 ms off the real-time thread; at most one per second
+    blend_s: 0.5                # the outputs fade a swap's strain fit in over 0.5 s (0 = at once): the fit moves the hose along its tangent, up to 4 cm at the basket in a turn's roll-in, which an image generator would show as a one-frame step (docs/validation.md §5)
 
 drogue:
   mass_kg: 29.5                 # ASSUMPTION: 65 lb, typical of pod drogues with coupling

@@ -140,6 +140,7 @@ void Visit(V& v, Config& c) {
       m.Number("release_fraction", r.release_fraction, "(fraction)", {0.0, 1.0, false, true});
       m.Number("hold_s", r.hold_s, "s", Closed(0.0, 600.0));
       m.Number("min_interval_s", r.min_interval_s, "s", Closed(0.0, 3600.0));
+      m.Number("blend_s", r.blend_s, "s", Closed(0.0, 10.0));
     });
   });
   v.Section("drogue", [&](auto& s) {

@@ -162,6 +162,7 @@ RelinearisationParams RelinearisationParamsFromConfig(const Config& config) {
   r.release_fraction = c.release_fraction;
   r.hold_s = c.hold_s;
   r.min_interval_s = c.min_interval_s;
+  r.blend_s = c.blend_s;
   return r;
 }
 

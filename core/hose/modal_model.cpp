@@ -798,10 +798,11 @@ void ModalModel::ProjectTranslation(const Vec3* field_A, const Vec3& end_A,
 
 void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_prev,
                                   const double* v_prev, double* q_out, double* v_out,
-                                  ModalShape& scratch) const noexcept {
+                                  ModalShape& scratch, double* fit_out) const noexcept {
   // a length counts as the same up to round-off of its arithmetic
   constexpr double kSameLengthRel = 1e-9;
   const int nt = n_ - 2;
+  if (fit_out != nullptr) std::fill(fit_out, fit_out + 2 * n_, 0.0);
   previous.Shape(q_prev, v_prev, scratch, false);
   const Vec3 axis_prev = scratch.axis_D;
   const Vec3 omega_prev = scratch.omega_D;
@@ -834,8 +835,14 @@ void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_pr
       const int na = n_dir_[0];
       strain_prev -= strain;
       rate_prev -= rate;
-      Eigen::Map<Eigen::VectorXd>(q_out + offset_[0], na).noalias() += strain_fit_ * strain_prev;
-      Eigen::Map<Eigen::VectorXd>(v_out + offset_[0], na).noalias() += strain_fit_ * rate_prev;
+      CoordinateVector fit_q = strain_fit_ * strain_prev;
+      CoordinateVector fit_v = strain_fit_ * rate_prev;
+      Eigen::Map<Eigen::VectorXd>(q_out + offset_[0], na) += fit_q;
+      Eigen::Map<Eigen::VectorXd>(v_out + offset_[0], na) += fit_v;
+      if (fit_out != nullptr) {
+        Eigen::Map<Eigen::VectorXd>(fit_out + offset_[0], na) = fit_q;
+        Eigen::Map<Eigen::VectorXd>(fit_out + n_ + offset_[0], na) = fit_v;
+      }
     }
   } else {
     std::copy(q_prev, q_prev + nt, q_out);

@@ -302,9 +302,12 @@ class ModalModel {
   /// the strain only in their tiny axial part, and the tension and the axial modes would feel
   /// its residue as EA times it. A different length: the hose coefficients are carried over
   /// unchanged in u = s/L (a physical projection would force the strain Delta L / L into the
-  /// hose), the basket as above. `scratch` is overwritten. Real-time safe (no allocation).
+  /// hose), the basket as above. `scratch` is overwritten. `fit_out`, when given (2n), receives
+  /// what the strain fit added to (q, q dot): zero but for the axial coefficients, and zero for
+  /// a different length. Real-time safe (no allocation).
   void AdoptCoordinates(const ModalModel& previous, const double* q_prev, const double* v_prev,
-                        double* q_out, double* v_out, ModalShape& scratch) const noexcept;
+                        double* q_out, double* v_out, ModalShape& scratch,
+                        double* fit_out = nullptr) const noexcept;
   /// The linear model's axial strain t_0 . r' - 1 and its rate t_0 . (r dot)' at the quadrature
   /// points (n_quad) for (q, q dot) [-, 1/s] (t_0 the steady tangent: the strain whose EA times
   /// is the model's axial force). `scratch` is overwritten. Real-time safe.

@@ -838,6 +838,7 @@ ModalSimState ModalSimModel::MakeState() const { return MakeState(turbulence_see
 ModalSimState ModalSimModel::MakeState(std::uint64_t turbulence_seed) const {
   ModalSimState s;
   s.y = ModalStateVector::Zero(2 * Eigen::Index{n_});
+  s.display_offset = ModalStateVector::Zero(2 * Eigen::Index{n_});
   s.environment = environment_.MakeState(turbulence_seed);
   s.filter = FilterAt(*this);
   s.frame_A = HoseFrame{};  // no step yet: the outputs place the hose in A's axes at the origin
@@ -902,6 +903,7 @@ ModalSimWorkspace::ModalSimWorkspace(const ModalSimModel& model)
       remainder(CoordinateVector::Zero(kMaxModalCoordinates)),
       published(CoordinateVector::Zero(kMaxModalCoordinates)),
       published_rate(CoordinateVector::Zero(kMaxModalCoordinates)),
+      y_display(ModalStateVector::Zero(2 * Eigen::Index{model.size()})),
       acceleration(CoordinateVector::Zero(kMaxModalCoordinates)),
       model_(&model) {
   // the loads of steady flight, so that the integrator's first (throw-away) step is at rest
@@ -941,6 +943,21 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   const ModalModel& tension_model = held != nullptr ? held->remainder_model() : hose;
   ModalLoadsInput& loads = held != nullptr ? workspace.held->loads : workspace.loads;
   TensionShape(model, workspace, q, v);
+  // the axial force balance at the end of the step, in the air and frame motion of the step
+  o.tension_root_N = CoupledRootTension(tension_model, shape, q, loads, state);
+  o.least_tension_N = o.tension_root_N;  // no tension along the hose is computed per frame
+  o.slack_predicted = SlackPredicted(model, o.tension_root_N);
+  // what an image generator is shown: the state, or while a re-linearisation's strain fit fades
+  // in, the state with what is left of the fit's correction taken out (its rate with it)
+  const DisplayBlend blend = DisplayBlendAt(state);
+  if (blend.weight > 0.0 || blend.rate_1ps != 0.0) {
+    ModalStateVector& shown = workspace.y_display;
+    shown = state.y + blend.weight * state.display_offset;
+    shown.tail(n) += blend.rate_1ps * state.display_offset.head(n);
+    q = shown.data();
+    v = q + n;
+    BasketShape(model, workspace, q, v);
+  }
   o.p_WH = frame.p_WH;
   o.q_WA = Quat(frame.R_WA);
   o.v_WH = frame.v_WH;
@@ -974,10 +991,6 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   o.w_WD_D = R_WD.transpose() * (frame.R_WA * (frame.w_A + shape.omega_D));
   o.hose_length_m =
       state.docking.reel_in_loop ? state.docking.reel.length : hose.params().steady.length;
-  // the axial force balance at the end of the step, in the air and frame motion of the step
-  o.tension_root_N = CoupledRootTension(tension_model, shape, q, loads, state);
-  o.least_tension_N = o.tension_root_N;  // no tension along the hose is computed per frame
-  o.slack_predicted = SlackPredicted(model, o.tension_root_N);
   PublishDocking(state.docking.report, o);
 }
 
@@ -1071,6 +1084,18 @@ SimStatus ModalStep(const ModalSimModel& model, ModalSimState& state, ModalSimWo
   return state.status;
 }
 
+DisplayBlend DisplayBlendAt(const ModalSimState& state) noexcept {
+  const double length = state.display_blend_s;
+  const double tau = state.time_s - state.display_blend_start_s;
+  if (!(length > 0.0) || !(tau >= 0.0) || !(tau < length)) return {};
+  const double phase = std::numbers::pi * tau / length;
+  return {0.5 * (1.0 + std::cos(phase)), -0.5 * std::numbers::pi / length * std::sin(phase)};
+}
+
+bool DockingEngaged(const ModalSimState& state) noexcept {
+  return state.docking.report.phase != DockingPhase::kFree || state.docking.reel_in_loop;
+}
+
 void AdoptModalState(const ModalSimModel& to_model, ModalSimState& to, ModalSimWorkspace& ws,
                      const ModalSimModel& from_model, const ModalSimState& from) noexcept {
   to.time_s = from.time_s;
@@ -1085,8 +1110,19 @@ void AdoptModalState(const ModalSimModel& to_model, ModalSimState& to, ModalSimW
   to.docking.reel.length += to_model.hose().length() - from_model.hose().length();
   const double* y_prev = from.y.data();
   double* y = to.y.data();
+  ModalStateVector& fit = ws.y_display;
   to_model.hose().AdoptCoordinates(from_model.hose(), y_prev, y_prev + from_model.size(), y,
-                                   y + to_model.size(), ws.shape);
+                                   y + to_model.size(), ws.shape, fit.data());
+  // the outputs show the fit fading in: the offset is the hose where it was (the projection) less
+  // the adopted state, and what is left of an earlier fade stays in it (the axial functions are
+  // the same functions of u = s/L in both models, their directions a few degrees apart)
+  const DisplayBlend earlier = DisplayBlendAt(from);
+  to.display_offset = -fit;
+  if (earlier.weight > 0.0 && from.display_offset.size() == to.display_offset.size()) {
+    to.display_offset += earlier.weight * from.display_offset;
+  }
+  to.display_blend_start_s = from.time_s;
+  to.display_blend_s = to_model.params().relinearisation.blend_s;
 }
 
 ModalSimulator::ModalSimulator(const HoseSimParams& params)
@@ -1137,10 +1173,15 @@ void ModalSimulator::ShapeA(int count, Vec3* points_A) const {
   const double length = hose.params().steady.length;
   const Vec3 offset = RootOffsetA(*model_, state_.docking.reel);
   const double inside = state_.docking.reel_in_loop ? length - state_.docking.reel.length : 0.0;
+  // the coefficients the outputs show (ModalOutputs): the state, or during a fade the state
+  // with what is left of the strain fit's correction taken out
+  const DisplayBlend blend = DisplayBlendAt(state_);
+  ModalStateVector shown = state_.y;
+  if (blend.weight > 0.0) shown += blend.weight * state_.display_offset;
   for (int i = 0; i < count; ++i) {
     const double s = count > 1 ? inside + (length - inside) * i / (count - 1) : inside;
     points_A[i] =
-        (state_.docking.reel_in_loop ? offset : Vec3::Zero()) + hose.PointAt(state_.y.data(), s);
+        (state_.docking.reel_in_loop ? offset : Vec3::Zero()) + hose.PointAt(shown.data(), s);
   }
 }
 

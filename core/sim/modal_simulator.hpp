@@ -102,7 +102,30 @@ struct ModalSimState {
   HoseFrame frame_A;
   SimStatus status = SimStatus::kOk;  ///< outcome of the last step
   ModalDockingState docking;          ///< probe contact and coupling
+  /// what the outputs show beside y while a re-linearisation's strain fit fades in
+  /// (AdoptModalState): (q, q dot) of the hose where it was less its re-expression, shown as
+  /// y + w display_offset with the weight w of DisplayBlendAt() [m, rad, m/s, rad/s]
+  ModalStateVector display_offset;
+  double display_blend_start_s = 0.0;  ///< when the fade began (the swap) [s]
+  double display_blend_s = 0.0;        ///< its length (0: the outputs show y itself) [s]
 };
+
+/// The weight of ModalSimState::display_offset at the state's time and its rate.
+struct DisplayBlend {
+  double weight = 0.0;    ///< w: 1 at the swap, 0 from display_blend_s after it [-]
+  double rate_1ps = 0.0;  ///< dw/dt [1/s]
+};
+
+/// w = (1 + cos(pi tau / T)) / 2 at tau = time_s - display_blend_start_s in [0, T], T =
+/// display_blend_s (C1: no velocity step where it starts or ends); zero outside. Real-time safe.
+[[nodiscard]] DisplayBlend DisplayBlendAt(const ModalSimState& state) noexcept;
+
+/// Whether docking holds the hose: a probe touches or is latched to the basket, or the reel has
+/// the root (ModalDockingState::reel_in_loop). A re-linearisation waits while it does
+/// (RelinearisationDue), because re-expressing the hose about another steady shape moves the
+/// basket and the root by the two linearisations' difference, which a contact or the coupling
+/// would feel as a load. Real-time safe.
+[[nodiscard]] bool DockingEngaged(const ModalSimState& state) noexcept;
 
 /// The root tension's first-order response at rest in steady air (on the rule the outputs take it
 /// on, ModalOutputs), for the reel's implicit law (ModalStep).
@@ -271,6 +294,7 @@ class ModalSimWorkspace {
   CoordinateVector remainder;                         ///< explicit remainder R (n)
   CoordinateVector published;                         ///< published coefficients c (n)
   CoordinateVector published_rate;                    ///< their rates c dot (n)
+  ModalStateVector y_display;                         ///< what the outputs show (2n)
   std::array<Vec3, kMaxFlowPoints> points{};          ///< where the air is sampled, in A [m]
   std::array<Vec3, kMaxFlowPoints> air_samples{};     ///< the air there, in A [m/s]
   EnvironmentWorkspace environment;                   ///< the flow field's scratch
@@ -304,7 +328,11 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
 /// same parameters, usually at another point): time, frame, environment and filter states
 /// carried over, hose and basket re-expressed in `to_model`'s coordinates
 /// (ModalModel::AdoptCoordinates: same physical positions and velocities, projected; a different
-/// length keeps the coefficients in u = s/L). Real-time safe when `to` already has its sizes.
+/// length keeps the coefficients in u = s/L). The strain fit's correction moves the hose along
+/// its tangent (the two linear models' second-order strains differ); the outputs show it faded
+/// in over relinearisation.blend_s (ModalSimState::display_offset, with what is left of an
+/// earlier fade), while the state and the root tension take it at once. Real-time safe when
+/// `to` already has its sizes.
 void AdoptModalState(const ModalSimModel& to_model, ModalSimState& to,
                      ModalSimWorkspace& to_workspace, const ModalSimModel& from_model,
                      const ModalSimState& from) noexcept;

@@ -61,9 +61,11 @@ bool AdvanceTrigger(RelinearisationTrigger& trigger, double departure, std::uint
 
 bool RelinearisationDue(const ModalSimulator& sim, RelinearisationTrigger& trigger,
                         const RelinearisationParams& params) noexcept {
-  return AdvanceTrigger(
+  const bool due = AdvanceTrigger(
       trigger, RelinearisationDeparture(sim.point(), sim.MeasuredLinearisationPoint(), params),
       sim.outputs().frame, params, sim.dt());
+  // while docking holds the hose the trigger keeps its state; the swap follows the release
+  return due && !DockingEngaged(sim.state());
 }
 
 std::uint64_t RelinearisingSimulator::MinIntervalFrames() const noexcept {

@@ -6,8 +6,8 @@
 ///   RelinearisationDeparture(point(), MeasuredLinearisationPoint(), params.relinearisation);
 ///   when RelinearisationDue (armed for llround(hold_s / dt) frames and at least
 ///   llround(min_interval_s / dt) frames since the last swap, frame 0 at the start and after
-///   Reset()), build ModalSimulator(params, measured point, revision + 1), call its
-///   AdoptState(running one) and step k + 1 with it —
+///   Reset(), and docking not holding the hose: DockingEngaged), build ModalSimulator(params,
+///   measured point, revision + 1), call its AdoptState(running one) and step k + 1 with it —
 /// and rebuilds synchronously. aar_node reproduces the same rule with the rebuild off the
 /// real-time thread (same frames, so lock-step runs stay bit-identical); this class is for
 /// aar_sim and the tests. MakeHoseSimulator(params, kModal) returns it when
@@ -50,7 +50,9 @@ bool AdvanceTrigger(RelinearisationTrigger& trigger, double departure, std::uint
 
 /// The rule of the file comment after a step of `sim` that succeeded: updates `trigger` with the
 /// departure of the measured point from sim.point() (AdvanceTrigger) and returns true when a swap
-/// is due. The caller makes the swap and calls RestartTrigger. Real-time safe.
+/// is due; never while docking holds the hose (DockingEngaged), when the trigger keeps its state
+/// and the swap follows the release. The caller makes the swap and calls RestartTrigger.
+/// Real-time safe.
 bool RelinearisationDue(const ModalSimulator& sim, RelinearisationTrigger& trigger,
                         const RelinearisationParams& params) noexcept;
 

@@ -39,6 +39,8 @@ struct RelinearisationParams {
   double release_fraction = 0.5;     ///< the trigger disarms below this share of a threshold [-]
   double hold_s = 1.0;               ///< the trigger must stay armed this long to swap [s]
   double min_interval_s = 1.0;       ///< least time between two re-linearisations [s]
+  double blend_s =
+      0.5;  ///< the outputs fade a swap's strain fit in over this time (0: at once) [s]
 };
 
 /// What surrounds the hose: the exit on the tanker, the frame step and the flow field.

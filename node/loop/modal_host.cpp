@@ -125,9 +125,10 @@ void ModalHost::AfterStep(SimStatus status) noexcept {
     r.kind = RequestKind::kParameters;
     r.parameters = pending_text_;
     submitted = Submit(r);
-  } else if (reel_target_m_ != length_m &&
+  } else if (reel_target_m_ != length_m && !DockingEngaged(sim.state()) &&
              sim.outputs().frame - last_reel_frame_ >= reel_interval_frames_) {
-    // the reel: one step of at most reel_step_m toward the target per reel interval
+    // the reel: one step of at most reel_step_m toward the target per reel interval (a new
+    // length is a new model: it waits, as a re-linearisation does, while docking holds the hose)
     const double step = std::min(reel_step_m_, std::abs(reel_target_m_ - length_m));
     r.kind = RequestKind::kLength;
     r.point.hose_length_m = length_m + std::copysign(step, reel_target_m_ - length_m);

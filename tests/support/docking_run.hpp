@@ -240,6 +240,7 @@ struct CoupledEquilibrium {
   double tension_root_N = 0.0;   ///< its settled root tension [N]
   double drift_m = 0.0;          ///< the coupling point's travel over the last second [m]
   double tension_swing_N = 0.0;  ///< the root tension's range over the last second [N]
+  double length_m = 0.0;         ///< the hose length it settled at (the reel's) [m]
   SteadyStateResult held;        ///< the held-end steady state at hold_A
   [[nodiscard]] double position_error_m() const { return (p_AD - held.p_drogue_A).norm(); }
   [[nodiscard]] double tension_error() const {
@@ -286,6 +287,7 @@ inline CoupledEquilibrium SettleCoupled(DockingRun& run, const Vec3& target_A, d
   e.p_AD = o.p_AD;
   e.tension_root_N = o.tension_root_N;
   e.tension_swing_N = t_max - t_min;
+  e.length_m = o.hose_length_m;
   SteadyStateParams held = SteadyStateParamsFromConfig(run.config());
   held.length = o.hose_length_m;
   e.held = SolveHeldSteadyState(held, target_A);
@@ -318,9 +320,9 @@ inline void PrintEquilibrium(const char* model, const EquilibriumProbe& probe,
   std::printf(
       "%s coupled at %s: coupling point %.3f mm from the held end (probe force %.0f N), root "
       "tension %.1f N against %.1f N held (%.2f %%); last second drift %.3f mm, tension swing "
-      "%.2f N\n",
+      "%.2f N; hose length %.4f m\n",
       model, probe.name, e.position_error_m() * 1e3, e.held.probe_force_A.norm(), e.tension_root_N,
-      e.held.tension_root, e.tension_error() * 1e2, e.drift_m * 1e3, e.tension_swing_N);
+      e.held.tension_root, e.tension_error() * 1e2, e.drift_m * 1e3, e.tension_swing_N, e.length_m);
 }
 
 /// Closure speed of the captures the push-in runs start from [m/s].

@@ -145,6 +145,10 @@ TEST(ConfigRejects, RelinearisationThresholds) {
   ExpectRejected("hose: {relinearisation: {release_fraction: 1}}",
                  {"hose.relinearisation.release_fraction = 1 (fraction)"});
   ExpectRejected("hose: {relinearisation: {hold_s: 1e9}}", {"hose.relinearisation.hold_s = "});
+  ExpectRejected("hose: {relinearisation: {blend_s: 11}}",
+                 {"hose.relinearisation.blend_s = 11 s", "must be in [0, 10] s"});
+  ExpectRejected("hose: {relinearisation: {blend_s: -0.1}}",
+                 {"hose.relinearisation.blend_s = -0.1 s"});
   ExpectRejected("hose: {slack_tension_fraction: 1.5}",
                  {"hose.slack_tension_fraction = 1.5 (fraction)"});
   ExpectRejected("hose: {relinearisation: {enabled: sometimes}}", {"hose.relinearisation.enabled"});

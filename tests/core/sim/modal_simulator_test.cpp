@@ -697,19 +697,87 @@ TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointIsContinuousToTheT
       const double c = std::clamp(chord.normalized().dot(b.model().FrameVector(0, s)), -1.0, 1.0);
       axial_shift += (1.0 - c) * config.hose.length_m / (kSamples - 1);
     }
-    const double bound = kTruncationShare * (steady_difference + tilt * deviation) + axial_shift;
+    // the outputs show the hose where it was, the strain fit faded in over blend_s: what they
+    // show jumps by the truncation alone; the state takes the fit at once
+    const double truncation = kTruncationShare * (steady_difference + tilt * deviation);
+    const double bound = truncation + axial_shift;
     const double basket = (b.outputs().p_AD - a.outputs().p_AD).norm();
     const double basket_speed = (b.outputs().v_WD - a.outputs().v_WD).norm();
+    const double length = config.hose.length_m;
+    const double basket_state = (b.model().PointAt(b.state().y.data(), length) -
+                                 a.model().PointAt(a.state().y.data(), length))
+                                    .norm();
     std::printf(
         "[measured] adoption across %.1f deg after %d frames: steady shapes differ by %.3f "
-        "m, shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s, bound "
-        "%.2e m (strain fit's share %.2e m)\n",
-        tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, bound,
-        axial_shift);
+        "m; shown: shape jump %.2e m, basket jump %.2e m, basket speed jump %.2e m/s (bound "
+        "%.2e m); the state's basket moves %.2e m (bound %.2e m, the strain fit's share %.2e "
+        "m)\n",
+        tilt / kDegToRad, frames, steady_difference, jump, basket, basket_speed, truncation,
+        basket_state, bound, axial_shift);
     EXPECT_GT(steady_difference, 0.1);  // the points differ for real
-    EXPECT_LT(jump, bound);
-    EXPECT_LT(basket, bound);
+    EXPECT_LT(jump, truncation);
+    EXPECT_LT(basket, truncation);
+    EXPECT_LT(basket_state, bound);
   }
+}
+
+TEST(ModalSimulatorRelinearisation, TheStrainFitFadesIntoTheOutputsOverTheBlendTime) {
+  // in the roll-in, a model 3 deg away adopts the state twice: once with the configured fade,
+  // once with none. The fade is in the outputs only: the states, and so the root tensions, stay
+  // the same to the bit. The basket shown is x0(y + w offset) and x0 is linear in the
+  // coordinates, so the two outputs differ by w(t) times their difference at the swap, to the
+  // rounding of positions of tens of metres (1e-12 m), and not at all once the fade is over
+  constexpr double kLinearity = 1e-12;  // [m]
+  const Scenario scenario = LoadScenario(kScenarios + "turn15.yaml");
+  const Config config = LoadConfigForScenario(kDefaultConfig, scenario, {});
+  const double tilt = config.hose.relinearisation.gravity_direction_change_rad;
+  const double blend = config.hose.relinearisation.blend_s;
+  ASSERT_GT(blend, 0.0);
+  constexpr int kFrames = 900;
+  ModalSimulator a(HoseSimParamsFromConfig(config));
+  FlyScenario(a, scenario, config, kFrames);
+  ModalSimulator faded(HoseSimParamsFromConfig(config), BankedPoint(config, tilt));
+  ModalSimulator at_once(faded.shared_model());
+  faded.AdoptState(a);
+  at_once.AdoptState(a);
+  ModalSimState s = at_once.MakeState();
+  at_once.Snapshot(s);
+  s.display_blend_s = 0.0;
+  at_once.Restore(s);
+  const Vec3 shift = faded.outputs().p_AD - at_once.outputs().p_AD;
+  EXPECT_GT(shift.norm(), 1e-3);  // the fit moves the basket for real (4 cm in this roll-in)
+  const auto fade_frames = static_cast<int>(std::ceil(blend / a.dt()));
+  // the fade's own step per frame: |dw/dt| <= pi / (2 T) times the shift, over dt
+  const double fade_step = 0.5 * std::numbers::pi / blend * a.dt() * shift.norm();
+  double largest_step = 0.0, largest_own_step = 0.0;
+  Vec3 last = faded.outputs().p_AD, last_state = at_once.outputs().p_AD;
+  std::array<Vec3, 61> shape{};
+  for (int k = 0; k <= fade_frames + 2; ++k) {
+    const SimInputs in =
+        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), (kFrames + k) * a.dt());
+    ASSERT_EQ(faded.Step(in), SimStatus::kOk);
+    ASSERT_EQ(at_once.Step(in), SimStatus::kOk);
+    ASSERT_EQ(Hash(faded.state().y), Hash(at_once.state().y)) << k;
+    ASSERT_EQ(faded.outputs().tension_root_N, at_once.outputs().tension_root_N) << k;
+    const double w = DisplayBlendAt(faded.state()).weight;
+    const Vec3 difference = faded.outputs().p_AD - at_once.outputs().p_AD;
+    EXPECT_LT((difference - w * shift).norm(), kLinearity) << k;
+    // the hose an image generator draws ends at the basket it is shown
+    faded.ShapeA(static_cast<int>(shape.size()), shape.data());
+    EXPECT_LT((shape.back() - faded.outputs().p_AD).norm(), kLinearity) << k;
+    largest_step = std::max(largest_step, (faded.outputs().p_AD - last).norm());
+    const Vec3 own = (faded.outputs().p_AD - last) - (at_once.outputs().p_AD - last_state);
+    largest_own_step = std::max(largest_own_step, own.norm());
+    last = faded.outputs().p_AD;
+    last_state = at_once.outputs().p_AD;
+  }
+  EXPECT_LE(largest_own_step, fade_step + kLinearity);
+  EXPECT_EQ(faded.outputs().p_AD, at_once.outputs().p_AD);
+  EXPECT_EQ(faded.outputs().v_WD, at_once.outputs().v_WD);
+  std::printf(
+      "[measured] strain fit of %.2e m faded in over %.2f s: largest frame step of the basket "
+      "shown %.2e m, of which the fade's %.2e m (bound %.2e m)\n",
+      shift.norm(), blend, largest_step, largest_own_step, fade_step);
 }
 
 TEST(ModalSimulatorRelinearisation, AdoptingAcrossANearbyPointKeepsTheRootTension) {

@@ -337,6 +337,62 @@ TEST(RelinearisingSimulator, ATankerHeaveDoesNotRelineariseTheHose) {
   }
 }
 
+TEST(RelinearisingSimulator, ACoupledTurnWaitsForTheReleaseToRelinearise) {
+  // refuelling in a turn: a receiver captured in straight flight (config/scenarios/dock.yaml's
+  // approach) holds the capture point while the tanker rolls into a 15 deg bank, then backs out
+  // at 0.5 m/s. A swap re-expresses the hose about the banked steady shape: the strain fit moves
+  // the basket along the hose by the two linear models' second-order difference (centimetres,
+  // ModalSimulatorRelinearisation tests) and the reel's retraction turns with the root tangent;
+  // held by the coupling spring, a centimetre is kilonewtons. So no swap while docking holds the
+  // hose, the trigger stays armed, and the swap follows the release
+  const Config config = LoadConfig(kDefaultConfig);
+  const Scenario scenario = LoadScenarioFromString(
+      "duration_s: 22\n"
+      "tanker: {true_airspeed_mps: 110.0, alpha_deg: 3.0, start_position_m: [0, 0, -3048],\n"
+      "  segments: [{kind: straight, duration_s: 3}, {kind: turn, duration_s: 19, bank_deg: 15,\n"
+      "  roll_rate_deg_per_s: 5, roll_acceleration_deg_per_s2: 10}]}\n"
+      "receiver: {id: 2, waypoints: [\n"
+      "  {time_s: 0.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
+      "  {time_s: 1.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
+      "  {time_s: 2.3335, probe_tld_m: [28.2689, 0.67205, 10.12413]},\n"
+      "  {time_s: 12.0, probe_tld_m: [28.2689, 0.67205, 10.12413]},\n"
+      "  {time_s: 16.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
+      "  {time_s: 22.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}]}\n",
+      "dock_turn.yaml");
+  RelinearisingSimulator sim(HoseSimParamsFromConfig(config));
+  std::uint32_t revision = sim.outputs().model_revision;
+  bool armed_while_engaged = false;
+  std::int64_t released = -1, first_swap = -1;
+  const ScenarioRunSummary run =
+      RunScenario(sim, scenario, ScenarioGeometryFromConfig(config),
+                  [&](std::int64_t k, const SimInputs&, const SimOutputs& o) {
+                    const bool engaged = DockingEngaged(sim.active().state());
+                    if (o.model_revision != revision) {
+                      EXPECT_FALSE(engaged) << k;
+                      if (first_swap < 0) first_swap = k;
+                      revision = o.model_revision;
+                    }
+                    if (engaged && sim.trigger().armed) armed_while_engaged = true;
+                    if (o.docking.captures > 0 && !engaged && released < 0) released = k;
+                  });
+  std::printf(
+      "[measured] coupled turn: released at frame %lld, first swap at frame %lld, %lld swaps; "
+      "%llu captures, %llu disconnects, %llu breakaways\n",
+      static_cast<long long>(released), static_cast<long long>(first_swap),
+      static_cast<long long>(sim.relinearisations()),
+      static_cast<unsigned long long>(sim.outputs().docking.captures),
+      static_cast<unsigned long long>(sim.outputs().docking.disconnects),
+      static_cast<unsigned long long>(sim.outputs().docking.breakaways));
+  EXPECT_EQ(run.rejected, 0);
+  EXPECT_EQ(sim.outputs().docking.captures, 1U);
+  EXPECT_EQ(sim.outputs().docking.disconnects, 1U);
+  EXPECT_EQ(sim.outputs().docking.breakaways, 0U);
+  EXPECT_TRUE(armed_while_engaged);  // a swap was due while coupled: the rule held it back
+  ASSERT_GE(released, 0);
+  EXPECT_GE(sim.relinearisations(), 1);
+  EXPECT_GE(first_swap, released);  // the frame it is released or later
+}
+
 }  // namespace
 }  // namespace aar
 

@@ -49,6 +49,7 @@ hose:
     density_change: 0.02        # ASSUMPTION: 2 % of density = ~200 m of altitude, a 2 % change of every aerodynamic load
     filter_time_s: 1.0          # ASSUMPTION: below the pendulum period of the hose (~10 s), above the gust pulses (~2 s) it should ignore
     min_interval_s: 1.0         # ASSUMPTION: a rebuild costs ~30 ms off the real-time thread; at most one per second
+    blend_s: 0.5                # the outputs fade a swap's strain fit in over 0.5 s (0 = at once): the fit moves the hose along its tangent, up to 4 cm at the basket in a turn's roll-in, which an image generator would show as a one-frame step (docs/validation.md §5)
 
 drogue:
   mass_kg: 29.5                 # ASSUMPTION: 65 lb, typical of pod drogues with coupling
