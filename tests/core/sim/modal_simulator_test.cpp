@@ -752,10 +752,17 @@ TEST(ModalSimulatorRelinearisation, TheStrainFitFadesIntoTheOutputsOverTheBlendT
   double largest_step = 0.0, largest_own_step = 0.0;
   Vec3 last = faded.outputs().p_AD, last_state = at_once.outputs().p_AD;
   std::array<Vec3, 61> shape{};
+  std::uint64_t allocations = 0;
   for (int k = 0; k <= fade_frames + 2; ++k) {
     const SimInputs in =
         ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), (kFrames + k) * a.dt());
-    ASSERT_EQ(faded.Step(in), SimStatus::kOk);
+    SimStatus status = SimStatus::kOk;
+    {
+      const test::AllocationCounter counter;  // the fading outputs allocate nothing either
+      status = faded.Step(in);
+      allocations += counter.count();
+    }
+    ASSERT_EQ(status, SimStatus::kOk);
     ASSERT_EQ(at_once.Step(in), SimStatus::kOk);
     ASSERT_EQ(Hash(faded.state().y), Hash(at_once.state().y)) << k;
     ASSERT_EQ(faded.outputs().tension_root_N, at_once.outputs().tension_root_N) << k;
@@ -772,6 +779,7 @@ TEST(ModalSimulatorRelinearisation, TheStrainFitFadesIntoTheOutputsOverTheBlendT
     last_state = at_once.outputs().p_AD;
   }
   EXPECT_LE(largest_own_step, fade_step + kLinearity);
+  EXPECT_EQ(allocations, 0U);
   EXPECT_EQ(faded.outputs().p_AD, at_once.outputs().p_AD);
   EXPECT_EQ(faded.outputs().v_WD, at_once.outputs().v_WD);
   std::printf(
@@ -1284,6 +1292,36 @@ TEST_P(ModalDocking, ContactCaptureAndReleaseAllocateNothing) {
   CaptureAndHold(run, log);
   ASSERT_GE(PullOut(run, log, -0.5 * run.axis_A(), 3.0, forces), 0);
   EXPECT_EQ(counter.count(), 0u);
+}
+
+TEST(ModalDockingScenario, TheWholeDockScenarioAllocatesNothing) {
+  // issue acceptance: the loop stays allocation-free through contact, capture, reel and release,
+  // on config/scenarios/dock.yaml: the approach, the capture, the 1.5 m push-in with the reel
+  // taking the hose in, the hold and the back-out's pay-out and disconnect (checked to happen,
+  // so that the count covers them)
+  const Scenario scenario = LoadScenario(kScenarios + "dock.yaml");
+  const Config config = LoadConfig(std::string(AAR_SOURCE_DIR) + "/config/c130_gripen.yaml");
+  ModalSimulator sim(HoseSimParamsFromConfig(config));
+  const ScenarioGeometry geometry = ScenarioGeometryFromConfig(config);
+  const std::int64_t frames = ScenarioFrames(scenario, sim.dt());
+  ASSERT_EQ(sim.Step(ScenarioInputsAt(scenario, geometry, 0.0)), SimStatus::kOk);
+  double shortest_m = config.hose.length_m;
+  std::uint64_t allocations = 0;
+  for (std::int64_t k = 1; k < frames; ++k) {
+    const SimInputs in = ScenarioInputsAt(scenario, geometry, static_cast<double>(k) * sim.dt());
+    SimStatus status = SimStatus::kOk;
+    {
+      const test::AllocationCounter counter;
+      status = sim.Step(in);
+      allocations += counter.count();
+    }
+    ASSERT_EQ(status, SimStatus::kOk) << k;
+    shortest_m = std::min(shortest_m, sim.outputs().hose_length_m);
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(sim.outputs().docking.captures, 1U);
+  EXPECT_EQ(sim.outputs().docking.disconnects, 1U);
+  EXPECT_LT(shortest_m, config.hose.length_m - 1.0);  // the reel took the push-in
 }
 
 TEST(ModalDockingScenario, TheDockScenarioGivesOneSequenceAtEveryFrameRate) {
