@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -132,8 +133,17 @@ TEST(HoseEnvironment, TheRootFrameMovesWithTheRootAsItRetractsInATurn) {
   const HoseFrame root = RootFrame(TurningFrame(kW, centre, exit0, t0), d0, u, alpha);
   const Vec3 v = (root_W(t0 + h) - root_W(t0 - h)) / (2.0 * h);
   const Vec3 a = (root_W(t0 + h) - 2.0 * root_W(t0) + root_W(t0 - h)) / (h * h);
-  constexpr double kVelocity = 1e-7;      // [m/s]
-  constexpr double kAcceleration = 1e-3;  // [m/s^2]: rounding of 3e3 m over h^2
+  // the second difference of positions of |p| ~ 3e3 m: four roundings of eps |p| over h^2, and
+  // the truncation h^2/12 of the fourth derivative (w^4 |p| = 0.02 m/s^4: 2e-9 m/s^2)
+  const double scale = root.p_WH.norm();
+  const double kAcceleration = 4.0 * std::numeric_limits<double>::epsilon() * scale / (h * h) +
+                               h * h / 12.0 * std::pow(kW, 4) * scale;  // [m/s^2]
+  const double kVelocity = 2.0 * std::numeric_limits<double>::epsilon() * scale / (2.0 * h) +
+                           h * h / 6.0 * std::pow(kW, 3) * scale;  // [m/s]
+  std::printf(
+      "[measured] root frame against differences: velocity %.2e m/s (bound %.2e), "
+      "acceleration %.2e m/s^2 (bound %.2e)\n",
+      (root.v_WH - v).norm(), kVelocity, (root.a_WH - a).norm(), kAcceleration);
   EXPECT_NEAR((root.p_WH - root_W(t0)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((root.v_WH - v).norm(), 0.0, kVelocity);
   EXPECT_NEAR((root.a_WH - a).norm(), 0.0, kAcceleration);
