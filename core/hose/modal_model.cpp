@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 
@@ -13,6 +14,15 @@
 #include "core/hose/normal_mode_basis.hpp"
 
 namespace aar {
+namespace {
+
+/// Index of entry (j, k) of a row-major table of `columns` columns [-].
+std::size_t TableIndex(int j, int columns, int k) noexcept {
+  return static_cast<std::size_t>(j) * static_cast<std::size_t>(columns) +
+         static_cast<std::size_t>(k);
+}
+
+}  // namespace
 
 ModalModel::SteadyAt ModalModel::Interpolate(double s) const noexcept {
   const auto& samples = steady_.samples;
@@ -22,12 +32,12 @@ ModalModel::SteadyAt ModalModel::Interpolate(double s) const noexcept {
   const int j = std::min(static_cast<int>(x), last - 1);
   const double f = x - j;
   const SteadySample& a = samples[static_cast<std::size_t>(j)];
-  const SteadySample& b = samples[static_cast<std::size_t>(j + 1)];
+  const SteadySample& b = samples[static_cast<std::size_t>(j) + 1];
   SteadyAt out;
   out.r = (1.0 - f) * a.p_A + f * b.p_A;
   out.t = ((1.0 - f) * a.tangent_A + f * b.tangent_A).normalized();
   const Vec3 n_raw = (1.0 - f) * frame_n_[static_cast<std::size_t>(j)] +
-                     f * frame_n_[static_cast<std::size_t>(j + 1)];
+                     f * frame_n_[static_cast<std::size_t>(j) + 1];
   out.n = (n_raw - n_raw.dot(out.t) * out.t).normalized();
   out.b = out.t.cross(out.n);
   out.stretch = (1.0 - f) * a.stretch + f * b.stretch;
@@ -134,7 +144,7 @@ ModalModel::ModalModel(const ModalModelParams& params, const SteadyStateResult& 
       const double f = x - j;
       steady_input_.air_A[static_cast<std::size_t>(i)] =
           (1.0 - f) * samples[static_cast<std::size_t>(j)].v_rel_A +
-          f * samples[static_cast<std::size_t>(j + 1)].v_rel_A;
+          f * samples[static_cast<std::size_t>(j) + 1].v_rel_A;
     }
     steady_input_.air_basket_A = samples.back().v_rel_A;
   }
@@ -297,20 +307,18 @@ void ModalModel::BuildCompanions() {
     cu_[dd] = SampleMatrix::Zero(n_quad_, nd);
     kappa_d_[dd] = PointVector::Zero(n_quad_);
     cu_end_[dd] = ModalVector::Zero(nd);
-    companion_table_[dd].assign(static_cast<std::size_t>((last + 1) * nd), 0.0);
+    companion_table_[dd].assign(TableIndex(last + 1, nd, 0), 0.0);
     if (!params_.inextensional_companions) continue;
     std::vector<double>& table = companion_table_[dd];
     for (int j = 0; j < last; ++j) {
       for (int k = 0; k < nd; ++k) {
-        table[static_cast<std::size_t>((j + 1) * nd + k)] =
-            table[static_cast<std::size_t>(j * nd + k)];
+        table[TableIndex(j + 1, nd, k)] = table[TableIndex(j, nd, k)];
       }
       for (int g = 0; g < kIntervalPoints; ++g) {
         const double sg = (j + unit.nodes(g)) * h;
         const double weight = h * unit.weights(g) * CurvatureComponent(d, sg);
         for (int k = 0; k < nd; ++k) {
-          table[static_cast<std::size_t>((j + 1) * nd + k)] +=
-              weight * bases_[dd].Evaluate(k, sg / length_).b;
+          table[TableIndex(j + 1, nd, k)] += weight * bases_[dd].Evaluate(k, sg / length_).b;
         }
       }
     }
@@ -321,7 +329,7 @@ void ModalModel::BuildCompanions() {
       for (int k = 0; k < nd; ++k) cu_[dd](i, k) = Companion(d, k, s_(i));
     }
     for (int k = 0; k < nd; ++k) {
-      cu_end_[dd](k) = table[static_cast<std::size_t>(last * nd + k)];
+      cu_end_[dd](k) = table[TableIndex(last, nd, k)];
     }
   }
 }
@@ -335,7 +343,7 @@ double ModalModel::Companion(int direction, int k, double s) const noexcept {
   const double h = length_ / last;
   const double x = std::clamp(s / h, 0.0, static_cast<double>(last));
   const int j = std::min(static_cast<int>(x), last - 1);
-  double u = companion_table_[dd][static_cast<std::size_t>(j * nd + k)];
+  double u = companion_table_[dd][TableIndex(j, nd, k)];
   // the rest of the interval [s_j, s] by three-point Gauss-Legendre (nodes and weights on [0, 1])
   constexpr std::array<double, 3> kNodes = {0.1127016653792583, 0.5, 0.8872983346207417};
   constexpr std::array<double, 3> kWeights = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
@@ -397,7 +405,7 @@ void ModalModel::BuildMass() {
 }
 
 Eigen::MatrixXd ModalModel::FirstOrderMatrix() const {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n_, 2 * n_);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * Eigen::Index{n_}, 2 * Eigen::Index{n_});
   a.topRightCorner(n_, n_).setIdentity();
   a.bottomLeftCorner(n_, n_) = -mass_inverse_ * stiffness_;
   a.bottomRightCorner(n_, n_) = -mass_inverse_ * damping_;
@@ -802,7 +810,7 @@ void ModalModel::AdoptCoordinates(const ModalModel& previous, const double* q_pr
   // a length counts as the same up to round-off of its arithmetic
   constexpr double kSameLengthRel = 1e-9;
   const int nt = n_ - 2;
-  if (fit_out != nullptr) std::fill(fit_out, fit_out + 2 * n_, 0.0);
+  if (fit_out != nullptr) std::fill(fit_out, fit_out + 2 * std::ptrdiff_t{n_}, 0.0);
   previous.Shape(q_prev, v_prev, scratch, false);
   const Vec3 axis_prev = scratch.axis_D;
   const Vec3 omega_prev = scratch.omega_D;

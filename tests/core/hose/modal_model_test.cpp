@@ -52,6 +52,7 @@ std::vector<double> BlockFrequencies(const ModalModel& m, int d) {
   const Eigen::MatrixXd ks = 0.5 * (k + k.transpose());
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(ks, mm);
   std::vector<double> f;
+  f.reserve(static_cast<std::size_t>(es.eigenvalues().size()));
   for (int i = 0; i < es.eigenvalues().size(); ++i) {
     f.push_back(std::sqrt(std::max(0.0, es.eigenvalues()(i))) / (2.0 * M_PI));
   }
@@ -185,7 +186,8 @@ TEST(ModalModel, AnUndampedHangingChainKeepsItsEnergy) {
                                                                      Block(model, model.mass(), 1));
   const int n_t = model.functions()[0];
   const Eigen::VectorXd shape = es.eigenvectors().col(0);
-  for (int k = 0; k < shape.size(); ++k) y[static_cast<std::size_t>(n_t + k)] = shape(k);
+  for (int k = 0; k < shape.size(); ++k)
+    y[static_cast<std::size_t>(n_t) + static_cast<std::size_t>(k)] = shape(k);
   auto energy = [&] {
     const Eigen::Map<const Eigen::VectorXd> q(y.data(), n);
     const Eigen::Map<const Eigen::VectorXd> v(y.data() + n, n);
@@ -435,8 +437,8 @@ TEST(ModalModel, PublishedCoefficientsDrawTheHoseToTheCouplingPoint) {
   int offset = 0;
   for (int d = 0; d < 3; ++d) {
     for (int k = 0; k < model.functions()[static_cast<std::size_t>(d)]; ++k) {
-      drawn += published[static_cast<std::size_t>(offset + k)] * model.BasisValue(d, k, 1.0) *
-               model.FrameVector(d, length);
+      drawn += published[static_cast<std::size_t>(offset) + static_cast<std::size_t>(k)] *
+               model.BasisValue(d, k, 1.0) * model.FrameVector(d, length);
     }
     offset += model.functions()[static_cast<std::size_t>(d)];
   }
