@@ -346,19 +346,8 @@ TEST(RelinearisingSimulator, ACoupledTurnWaitsForTheReleaseToRelinearise) {
   // held by the coupling spring, a centimetre is kilonewtons. So no swap while docking holds the
   // hose, the trigger stays armed, and the swap follows the release
   const Config config = LoadConfig(kDefaultConfig);
-  const Scenario scenario = LoadScenarioFromString(
-      "duration_s: 22\n"
-      "tanker: {true_airspeed_mps: 110.0, alpha_deg: 3.0, start_position_m: [0, 0, -3048],\n"
-      "  segments: [{kind: straight, duration_s: 3}, {kind: turn, duration_s: 19, bank_deg: 15,\n"
-      "  roll_rate_deg_per_s: 5, roll_acceleration_deg_per_s2: 10}]}\n"
-      "receiver: {id: 2, waypoints: [\n"
-      "  {time_s: 0.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
-      "  {time_s: 1.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
-      "  {time_s: 2.3335, probe_tld_m: [28.2689, 0.67205, 10.12413]},\n"
-      "  {time_s: 12.0, probe_tld_m: [28.2689, 0.67205, 10.12413]},\n"
-      "  {time_s: 16.0, probe_tld_m: [30.2688, 0.7085, 10.1475]},\n"
-      "  {time_s: 22.0, probe_tld_m: [30.2688, 0.7085, 10.1475]}]}\n",
-      "dock_turn.yaml");
+  const Scenario scenario =
+      LoadScenario(std::string(AAR_SOURCE_DIR) + "/tests/data/dock_turn.yaml");
   RelinearisingSimulator sim(HoseSimParamsFromConfig(config));
   std::uint32_t revision = sim.outputs().model_revision;
   bool armed_while_engaged = false;

@@ -13,6 +13,7 @@
 #include "core/config/scenario_file.hpp"
 #include "core/sim/relinearising_simulator.hpp"
 #include "core/sim/scenario.hpp"
+#include "core/sim/scenario_run.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace aar::node {
@@ -95,16 +96,15 @@ TEST(ModalHost, ReLinearisesInATurnOffTheLoopThreadAndPublishesEachNewModelFirst
   EXPECT_EQ(host.active().outputs().model_revision, published.back());
 }
 
-TEST(ModalHost, LockstepSwapsOnTheSameFramesAsTheOfflineSimulatorBitForBit) {
-  const Config config = DefaultConfig({"node.timing=lockstep"});
-  ModalHost host(config);
-  RelinearisingSimulator offline(HoseSimParamsFromConfig(config));
-  const Scenario turn = LoadScenario(Source("config/scenarios/turn15.yaml"));
-  constexpr std::uint64_t kFrames = 1500;  // 15 s of the turn entry at 100 Hz
+// Steps a lock-step `host` and the offline re-linearising simulator side by side through the
+// first `frames` frames of `scenario`, asserting the same model revision, basket and published
+// coefficients to the bit in every frame.
+void ExpectLockstepAsOffline(ModalHost& host, RelinearisingSimulator& offline,
+                             const Scenario& scenario, const Config& config, std::uint64_t frames) {
   const double dt = offline.dt();
-  for (std::uint64_t k = 0; k < kFrames; ++k) {
+  for (std::uint64_t k = 0; k < frames; ++k) {
     const SimInputs in =
-        ScenarioInputsAt(turn, ScenarioGeometryFromConfig(config), static_cast<double>(k) * dt);
+        ScenarioInputsAt(scenario, ScenarioGeometryFromConfig(config), static_cast<double>(k) * dt);
     ASSERT_EQ(host.active().Step(in), SimStatus::kOk);
     host.AfterStep(SimStatus::kOk);
     ASSERT_EQ(offline.Step(in), SimStatus::kOk);
@@ -120,6 +120,33 @@ TEST(ModalHost, LockstepSwapsOnTheSameFramesAsTheOfflineSimulatorBitForBit) {
       }
     }
   }
+}
+
+TEST(ModalHost, LockstepSwapsOnTheSameFramesAsTheOfflineSimulatorBitForBit) {
+  const Config config = DefaultConfig({"node.timing=lockstep"});
+  ModalHost host(config);
+  RelinearisingSimulator offline(HoseSimParamsFromConfig(config));
+  const Scenario turn = LoadScenario(Source("config/scenarios/turn15.yaml"));
+  constexpr std::uint64_t kFrames = 1500;  // 15 s of the turn entry at 100 Hz
+  ExpectLockstepAsOffline(host, offline, turn, config, kFrames);
+  EXPECT_GE(offline.relinearisations(), 1);
+  EXPECT_EQ(static_cast<std::int64_t>(host.relinearisations()), offline.relinearisations());
+}
+
+TEST(ModalHost, LockstepHoldsTheSwapWhileCoupledAsTheOfflineSimulatorDoes) {
+  // a capture, a 15 deg roll-in while coupled, a back-out disconnect (tests/data/dock_turn.yaml):
+  // the node applies the same rule, so no swap while docking holds the hose, and the frames stay
+  // bit-identical to the offline run through the capture, the held swap and the release
+  const Config config = DefaultConfig({"node.timing=lockstep"});
+  ModalHost host(config);
+  RelinearisingSimulator offline(HoseSimParamsFromConfig(config));
+  const Scenario scenario = LoadScenario(Source("tests/data/dock_turn.yaml"));
+  ExpectLockstepAsOffline(host, offline, scenario, config,
+                          static_cast<std::uint64_t>(ScenarioFrames(scenario, offline.dt())));
+  const SimOutputs& o = host.active().outputs();
+  EXPECT_EQ(o.docking.captures, 1U);
+  EXPECT_EQ(o.docking.disconnects, 1U);
+  EXPECT_EQ(o.docking.breakaways, 0U);
   EXPECT_GE(offline.relinearisations(), 1);
   EXPECT_EQ(static_cast<std::int64_t>(host.relinearisations()), offline.relinearisations());
 }
