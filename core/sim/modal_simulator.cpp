@@ -196,6 +196,20 @@ double EndRootTension(const ModalSimModel& model, const ModalSimState& state,
 }
 
 /// Whether the frame may need the docking step: a receiver is there or the basket is not free.
+/// The coordinates (q, q dot) the outputs show while `blend` is under way: the state with the
+/// weighted share of its display offset, the positions' fade adding its rate to the velocities.
+void ShownState(const ModalSimState& state, const DisplayBlend& blend,
+                ModalStateVector& shown) noexcept {
+  const Eigen::Index n = state.y.size() / 2;
+  shown = state.y + blend.weight * state.display_offset;
+  shown.tail(n) += blend.rate_1ps * state.display_offset.head(n);
+}
+
+/// Whether the outputs show anything but the state itself (a fade is under way).
+bool Blending(const DisplayBlend& blend) noexcept {
+  return blend.weight > 0.0 || blend.rate_1ps != 0.0;
+}
+
 bool DockingInPlay(const ModalSimState& state, const SimInputs& in) noexcept {
   return AnyReceiver(in) || state.docking.report.phase != DockingPhase::kFree;
 }
@@ -950,11 +964,9 @@ void ModalOutputs(const ModalSimModel& model, const ModalSimState& state,
   // what an image generator is shown: the state, or while a re-linearisation's strain fit fades
   // in, the state with what is left of the fit's correction taken out (its rate with it)
   const DisplayBlend blend = DisplayBlendAt(state);
-  if (blend.weight > 0.0 || blend.rate_1ps != 0.0) {
-    ModalStateVector& shown = workspace.y_display;
-    shown = state.y + blend.weight * state.display_offset;
-    shown.tail(n) += blend.rate_1ps * state.display_offset.head(n);
-    q = shown.data();
+  if (Blending(blend)) {
+    ShownState(state, blend, workspace.y_display);
+    q = workspace.y_display.data();
     v = q + n;
     BasketShape(model, workspace, q, v);
   }
@@ -1176,12 +1188,15 @@ void ModalSimulator::ShapeA(int count, Vec3* points_A) const {
   // the coefficients the outputs show (ModalOutputs): the state, or during a fade the state
   // with what is left of the strain fit's correction taken out
   const DisplayBlend blend = DisplayBlendAt(state_);
-  ModalStateVector shown = state_.y;
-  if (blend.weight > 0.0) shown += blend.weight * state_.display_offset;
+  ModalStateVector shown;
+  const double* q = state_.y.data();
+  if (Blending(blend)) {
+    ShownState(state_, blend, shown);
+    q = shown.data();
+  }
   for (int i = 0; i < count; ++i) {
     const double s = count > 1 ? inside + (length - inside) * i / (count - 1) : inside;
-    points_A[i] =
-        (state_.docking.reel_in_loop ? offset : Vec3::Zero()) + hose.PointAt(shown.data(), s);
+    points_A[i] = (state_.docking.reel_in_loop ? offset : Vec3::Zero()) + hose.PointAt(q, s);
   }
 }
 

@@ -294,15 +294,15 @@ class ModalSimWorkspace {
   CoordinateVector remainder;                         ///< explicit remainder R (n)
   CoordinateVector published;                         ///< published coefficients c (n)
   CoordinateVector published_rate;                    ///< their rates c dot (n)
-  ModalStateVector y_display;                         ///< what the outputs show (2n)
-  std::array<Vec3, kMaxFlowPoints> points{};          ///< where the air is sampled, in A [m]
-  std::array<Vec3, kMaxFlowPoints> air_samples{};     ///< the air there, in A [m/s]
-  EnvironmentWorkspace environment;                   ///< the flow field's scratch
-  CoordinateVector acceleration;                      ///< q ddot without contact (n)
-  DockingInputs docking_in;                           ///< the docking step's inputs
-  DockingState docking_next;                          ///< the docking state after the step
-  DockingWorkspace docking;                           ///< its scratch
-  DockingOutputs docking_out;                         ///< its outputs
+  ModalStateVector y_display;  ///< what the outputs show (2n); the strain fit in AdoptModalState
+  std::array<Vec3, kMaxFlowPoints> points{};       ///< where the air is sampled, in A [m]
+  std::array<Vec3, kMaxFlowPoints> air_samples{};  ///< the air there, in A [m/s]
+  EnvironmentWorkspace environment;                ///< the flow field's scratch
+  CoordinateVector acceleration;                   ///< q ddot without contact (n)
+  DockingInputs docking_in;                        ///< the docking step's inputs
+  DockingState docking_next;                       ///< the docking state after the step
+  DockingWorkspace docking;                        ///< its scratch
+  DockingOutputs docking_out;                      ///< its outputs
 
  private:
   const ModalSimModel* model_;
